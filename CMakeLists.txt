@@ -1,0 +1,27 @@
+cmake_minimum_required(VERSION 3.21)
+project(Treeplate VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+# Warnings are bugs.
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(PkgConfig REQUIRED)
+find_package(yaml-cpp REQUIRED)
+pkg_check_modules(GV REQUIRED IMPORTED_TARGET libgvc libcgraph)
+find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets Test)
+
+set(CMAKE_AUTOMOC ON)
+enable_testing()
+
+# Where the bundled examples and the built-in template library live, for tools and tests.
+set(TREEPLATE_RESOURCES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/resources")
+
+add_subdirectory(core)
+add_subdirectory(ui)
+add_subdirectory(app)
+add_subdirectory(tests)

@@ -1,0 +1,384 @@
+// treeplate-cli: validate, expand, run and draw behavior-tree files from the command line.
+#include "build.h"
+#include "document_io.h"
+#include "dot_writer.h"
+#include "executor.h"
+#include "view_tree.h"
+
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+using namespace tp;
+
+namespace {
+
+constexpr const char* kUsage = R"(Usage: treeplate-cli COMMAND FILE [OPTIONS]
+
+Behavior trees with memory and node templates (ABTM-1 and ABTM-2 YAML).
+
+Commands:
+  validate FILE    list every error and warning as file:line:col: message (exit 1 on errors)
+  expand FILE      print the template-free (expanded) YAML
+  run FILE         tick the tree and print each tick
+  dot FILE         print Graphviz DOT of the tree
+
+Run `treeplate-cli COMMAND --help` for a command's options.
+Exit status: 0 success, 1 the file has errors, 2 bad command line.
+)";
+
+constexpr const char* kValidateHelp = R"(Usage: treeplate-cli validate FILE [--strict]
+
+Loads FILE, its imports and templates, expands and compiles it, and prints every error and warning
+as `file:line:col: severity: message`, then a summary line.
+  --strict    a variable that is read but declared nowhere is an error (default: a warning)
+Exit status: 0 no errors, 1 errors, 2 bad command line.
+)";
+
+constexpr const char* kExpandHelp = R"(Usage: treeplate-cli expand FILE [-o OUT] [--strict]
+
+Prints FILE with every templated node replaced by the primary nodes it expands to (no templates, no
+imports). The result loads and runs with the same trace.
+  -o, --output OUT   write to OUT (atomically) instead of standard output
+  --strict           undeclared variables are errors
+)";
+
+constexpr const char* kRunHelp = R"(Usage: treeplate-cli run FILE [--samples S.yaml] [--ticks N] [--format text|yaml|jsonl] [--states]
+
+Ticks the tree: each tick applies the next input sample, ticks the root once, and prints the tick
+number, the root's state and the variables that changed.
+  --samples S.yaml   input samples (a `samples:` list or a plain list) instead of the file's own
+  --ticks N          number of ticks (default: one per sample, or 1 without samples)
+  --format F         text (default), yaml, or jsonl (one JSON object per line)
+  --states           also print every node's state after each tick
+  --strict           undeclared variables are errors
+)";
+
+constexpr const char* kDotHelp = R"(Usage: treeplate-cli dot FILE [--expanded] [--states-at TICK] [--positions] [-o OUT]
+
+Prints Graphviz DOT of the tree as Treeplate shows it: templated nodes hidden (one node with the
+template's name and arguments) unless --expanded.
+  --expanded         draw every templated node's members instead
+  --states-at TICK   colour nodes and edges by their state after tick TICK (runs the tree)
+  --positions        include node positions from Treeplate's layout (pos="x,y!")
+  -o, --output OUT   write to OUT instead of standard output
+)";
+
+struct Args {
+    std::string command, file, output, samples, format = "text";
+    long ticks = -1, statesAt = -1;
+    bool strict = false, states = false, expanded = false, positions = false, help = false;
+};
+
+int usageError(const std::string& msg, const std::string& command = {}) {
+    std::cerr << "treeplate-cli: " << msg << "\n";
+    std::cerr << "See `treeplate-cli " << (command.empty() ? "" : command + " ") << "--help`.\n";
+    return 2;
+}
+
+std::optional<long> parseCount(const std::string& s) {
+    if (s.empty() || s.size() > 12) return std::nullopt;
+    for (char c : s)
+        if (c < '0' || c > '9') return std::nullopt;
+    return std::stol(s);
+}
+
+const char* helpFor(const std::string& cmd) {
+    if (cmd == "validate") return kValidateHelp;
+    if (cmd == "expand") return kExpandHelp;
+    if (cmd == "run") return kRunHelp;
+    if (cmd == "dot") return kDotHelp;
+    return nullptr;
+}
+
+// Parses argv; returns an exit code when the command line is wrong, nullopt when it is fine.
+std::optional<int> parseArgs(int argc, char** argv, Args& a) {
+    std::vector<std::string> v(argv + 1, argv + argc);
+    if (v.empty()) return usageError("no command given");
+    if (v[0] == "--help" || v[0] == "-h" || v[0] == "help") {
+        a.help = true;
+        return std::nullopt;
+    }
+    if (v[0] == "--version") {
+        std::cout << "treeplate-cli 0.1.0\n";
+        return 0;
+    }
+    a.command = v[0];
+    const char* help = helpFor(a.command);
+    if (!help) return usageError("unknown command `" + a.command + "` (expected validate, expand, run or dot)");
+    for (std::size_t i = 1; i < v.size(); ++i) {
+        const std::string& s = v[i];
+        auto value = [&](const char* what) -> std::optional<std::string> {
+            if (i + 1 >= v.size()) return std::nullopt;
+            (void)what;
+            return v[++i];
+        };
+        auto need = [&](const std::string& opt) { return usageError("option " + opt + " needs a value", a.command); };
+        if (s == "--help" || s == "-h") a.help = true;
+        else if (s == "--strict") a.strict = true;
+        else if (s == "--states" && a.command == "run") a.states = true;
+        else if (s == "--expanded" && a.command == "dot") a.expanded = true;
+        else if (s == "--positions" && a.command == "dot") a.positions = true;
+        else if ((s == "-o" || s == "--output") && (a.command == "expand" || a.command == "dot")) {
+            auto x = value("file");
+            if (!x) return need(s);
+            a.output = *x;
+        } else if (s == "--samples" && a.command == "run") {
+            auto x = value("file");
+            if (!x) return need(s);
+            a.samples = *x;
+        } else if (s == "--format" && a.command == "run") {
+            auto x = value("format");
+            if (!x) return need(s);
+            if (*x != "text" && *x != "yaml" && *x != "jsonl")
+                return usageError("--format must be text, yaml or jsonl, not `" + *x + "`", a.command);
+            a.format = *x;
+        } else if (s == "--ticks" && a.command == "run") {
+            auto x = value("count");
+            if (!x) return need(s);
+            auto n = parseCount(*x);
+            if (!n) return usageError("--ticks needs a whole number >= 0, not `" + *x + "`", a.command);
+            a.ticks = *n;
+        } else if (s == "--states-at" && a.command == "dot") {
+            auto x = value("tick");
+            if (!x) return need(s);
+            auto n = parseCount(*x);
+            if (!n) return usageError("--states-at needs a tick number >= 0, not `" + *x + "`", a.command);
+            a.statesAt = *n;
+        } else if (!s.empty() && s[0] == '-' && s != "-") {
+            return usageError("unknown option `" + s + "` for " + a.command, a.command);
+        } else if (a.file.empty()) {
+            a.file = s;
+        } else {
+            return usageError("more than one FILE given (`" + a.file + "` and `" + s + "`)", a.command);
+        }
+    }
+    if (a.help) return std::nullopt;
+    if (a.file.empty()) return usageError(a.command + " needs a FILE", a.command);
+    if (!std::filesystem::exists(a.file)) {
+        std::cerr << a.file << ": error: no such file\n";
+        return 1;
+    }
+    return std::nullopt;
+}
+
+void printDiagnostics(const Diagnostics& d, std::ostream& os) {
+    for (const auto& x : d.all()) os << x.format() << "\n";
+}
+
+// Writes through a temporary file and a rename, so a failed write never leaves half a file.
+bool writeFileAtomically(const std::string& path, const std::string& text) {
+    std::string tmp = path + ".tmp-treeplate";
+    {
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        if (!out) return false;
+        out << text;
+        out.flush();
+        if (!out) {
+            std::remove(tmp.c_str());
+            return false;
+        }
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, path, ec);
+    if (ec) std::remove(tmp.c_str());
+    return !ec;
+}
+
+int emit(const Args& a, const std::string& text) {
+    if (a.output.empty()) {
+        std::cout << text;
+        return 0;
+    }
+    if (!writeFileAtomically(a.output, text)) {
+        std::cerr << a.output << ": error: cannot write the file\n";
+        return 1;
+    }
+    return 0;
+}
+
+std::unique_ptr<Build> load(const Args& a) {
+    BuildOptions opt;
+    opt.strict = a.strict;
+    opt.samplesFile = a.samples;
+    return buildFromFile(a.file, opt);
+}
+
+// A file with only `samples:` (or a plain list) is an input file, such as ABTM-1's flight_input.yaml.
+bool isInputFile(const Build& b) {
+    const auto& d = b.document;
+    return d && !d->hasNodes && d->templates.empty() && !d->samples.isNull();
+}
+
+int cmdValidate(const Args& a) {
+    auto b = load(a);
+    if (isInputFile(*b)) {
+        Diagnostics d;
+        std::optional<Value> s = loadSamplesFile(a.file, d);
+        printDiagnostics(d, std::cout);
+        std::cout << a.file << ": " << d.errorCount() << " errors; an input file with "
+                  << (s && s->isList() ? s->items().size() : 0) << " samples (use it with `run TREE --samples "
+                  << a.file << "`)\n";
+        return d.hasErrors() ? 1 : 0;
+    }
+    printDiagnostics(b->diags, std::cout);
+    int errors = b->diags.errorCount();
+    int warnings = static_cast<int>(b->diags.all().size()) - errors;
+    std::cout << a.file << ": " << errors << (errors == 1 ? " error, " : " errors, ") << warnings
+              << (warnings == 1 ? " warning" : " warnings");
+    if (!errors)
+        std::cout << "; " << b->tree.nodes.size() << " nodes, " << b->tree.instances.size() << " templated nodes";
+    std::cout << "\n";
+    return errors ? 1 : 0;
+}
+
+int cmdExpand(const Args& a) {
+    auto b = load(a);
+    printDiagnostics(b->diags, std::cerr);
+    if (b->diags.hasErrors()) return 1;
+    return emit(a, saveDocument(expandedDocument(*b)));
+}
+
+std::string jsonString(const std::string& s) {
+    std::string out = "\"";
+    for (unsigned char c : s) {
+        if (c == '"' || c == '\\') out += '\\', out += static_cast<char>(c);
+        else if (c < 0x20) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\u%04x", c);
+            out += buf;
+        } else out += static_cast<char>(c);
+    }
+    return out + '"';
+}
+
+std::string jsonNumber(double v) {
+    std::string s = formatNumber(v);
+    return (s == "nan" || s == "inf" || s == "-inf") ? jsonString(s) : s;
+}
+
+int cmdRun(const Args& a) {
+    auto b = load(a);
+    if (isInputFile(*b)) {
+        std::cerr << a.file << ": error: this is an input-samples file, not a tree: use `treeplate-cli run TREE "
+                  << "--samples " << a.file << "`\n";
+        return 1;
+    }
+    printDiagnostics(b->diags, std::cerr);
+    if (!b->runnable()) {
+        std::cerr << a.file << ": cannot run: " << (b->diags.hasErrors() ? "the file has errors" : "no root") << "\n";
+        return 1;
+    }
+    const Program& p = b->program;
+    const Tree& t = b->tree;
+    Executor ex(p);
+    long ticks = a.ticks >= 0 ? a.ticks : (p.samples.empty() ? 1 : static_cast<long>(p.samples.size()));
+    const std::size_t nodeSlots = t.nodes.size(); // slots [0, n) are __STATE__ of the nodes
+    std::string out;
+    for (long k = 0; k < ticks; ++k) {
+        State root = ex.tick();
+        std::vector<std::pair<std::string, double>> changed;
+        for (const auto& [slot, v] : ex.trace().changesAt(ex.tickCount()))
+            if (static_cast<std::size_t>(slot) >= nodeSlots) changed.emplace_back(p.slotNames[slot], v);
+        const std::size_t tickNo = ex.tickCount();
+        if (a.format == "text") {
+            out += "tick " + std::to_string(tickNo) + ": " + t.nodes[t.root].name + " = " +
+                   std::string(stateName(root));
+            if (!changed.empty()) {
+                out += "  |";
+                for (const auto& [n, v] : changed) out += " " + n + "=" + formatNumber(v);
+            }
+            out += "\n";
+            if (a.states) {
+                out += "  states:";
+                for (std::size_t i = 0; i < t.nodes.size(); ++i)
+                    out += std::string(" ") + t.nodes[i].name + "=" + stateLetter(ex.state(static_cast<int>(i)));
+                out += "\n";
+            }
+        } else if (a.format == "yaml") {
+            out += "- tick: " + std::to_string(tickNo) + "\n  root: " + std::string(stateName(root)) + "\n  changed:";
+            if (changed.empty()) out += " {}\n";
+            else {
+                out += "\n";
+                for (const auto& [n, v] : changed) out += "    " + n + ": " + formatNumber(v) + "\n";
+            }
+            if (a.states) {
+                out += "  states:\n";
+                for (std::size_t i = 0; i < t.nodes.size(); ++i)
+                    out += "    " + t.nodes[i].name + ": " + std::string(1, stateLetter(ex.state(static_cast<int>(i)))) + "\n";
+            }
+        } else {
+            out += "{\"tick\":" + std::to_string(tickNo) + ",\"root\":" + jsonString(std::string(stateName(root))) +
+                   ",\"changed\":{";
+            for (std::size_t i = 0; i < changed.size(); ++i)
+                out += (i ? "," : "") + jsonString(changed[i].first) + ":" + jsonNumber(changed[i].second);
+            out += "}";
+            if (a.states) {
+                out += ",\"states\":{";
+                for (std::size_t i = 0; i < t.nodes.size(); ++i)
+                    out += (i ? "," : "") + jsonString(t.nodes[i].name) + ":\"" +
+                           stateLetter(ex.state(static_cast<int>(i))) + "\"";
+                out += "}";
+            }
+            out += "}\n";
+        }
+        if (out.size() > (1u << 20)) {
+            std::cout << out;
+            out.clear();
+        }
+    }
+    std::cout << out;
+    return 0;
+}
+
+int cmdDot(const Args& a) {
+    auto b = load(a);
+    printDiagnostics(b->diags, std::cerr);
+    if (b->tree.root < 0) {
+        std::cerr << a.file << ": cannot draw: the tree has no root\n";
+        return 1;
+    }
+    ViewOptions vo = ViewOptions::initial(b->tree);
+    vo.expandAll = a.expanded;
+    std::vector<double> memory;
+    DotOptions dopt;
+    dopt.positions = a.positions;
+    if (a.statesAt >= 0) {
+        if (!b->runnable()) {
+            std::cerr << a.file << ": cannot run to tick " << a.statesAt << ": the file has errors\n";
+            return 1;
+        }
+        Executor ex(b->program);
+        for (long k = 0; k < a.statesAt; ++k) ex.tick();
+        memory = ex.memory();
+        dopt.memory = &memory;
+    }
+    ViewTree view = buildViewTree(b->tree, vo, dopt.memory);
+    return emit(a, writeDot(b->tree, view, dopt));
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    Args a;
+    if (std::optional<int> rc = parseArgs(argc, argv, a)) return *rc;
+    if (a.help) {
+        const char* h = helpFor(a.command);
+        std::cout << (h ? h : kUsage);
+        return 0;
+    }
+    try {
+        if (a.command == "validate") return cmdValidate(a);
+        if (a.command == "expand") return cmdExpand(a);
+        if (a.command == "run") return cmdRun(a);
+        return cmdDot(a);
+    } catch (const std::exception& e) {
+        std::cerr << a.file << ": internal error: " << e.what() << "\n";
+        return 3;
+    }
+}

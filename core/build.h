@@ -1,0 +1,44 @@
+// The whole pipeline from a file to something that runs: parse, resolve imports, expand templates,
+// compile. Every stage reports into one Diagnostics; a stage that fails leaves the later ones empty.
+#pragma once
+
+#include "diagnostics.h"
+#include "document.h"
+#include "expander.h"
+#include "program.h"
+#include "template_library.h"
+#include "tree.h"
+
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace tp {
+
+struct BuildOptions {
+    bool strict = false;     // undeclared variables are errors
+    ExpandOptions expand;
+    std::string samplesFile; // an input file whose samples replace the document's `samples`
+};
+
+struct Build {
+    std::optional<Document> document;
+    Library library;
+    Tree tree;
+    Program program;
+    Diagnostics diags;
+
+    bool runnable() const { return program.runnable(); }
+};
+
+std::unique_ptr<Build> buildFromFile(const std::string& path, const BuildOptions& opt = {});
+std::unique_ptr<Build> buildFromText(const std::string& text, const std::string& path, const BuildOptions& opt = {});
+
+// A template-free document with the same nodes, variables and samples: it loads and runs with the same
+// trace as the original.
+Document expandedDocument(const Build& build);
+
+// Shortest text that reads back as the same double ("0.1", "3", "-inf", "nan").
+std::string formatNumber(double v);
+
+} // namespace tp

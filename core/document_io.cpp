@@ -1,0 +1,153 @@
+#include "document_io.h"
+
+#include "yaml_emitter.h"
+#include "yaml_reader.h"
+
+#include <array>
+
+namespace tp {
+namespace {
+
+constexpr std::array kCanonicalOrder = {"import", "common", "root", "variables", "set", "vars",
+                                        "templates", "nodes", "samples"};
+
+void readNodes(const Value& v, Document& doc, Diagnostics& diags) {
+    doc.hasNodes = true;
+    if (v.isNull()) return;
+    if (!v.isMap()) {
+        diags.error(v.loc, "`nodes` must be a map from node names to their fields");
+        return;
+    }
+    for (const auto& e : v.entries()) {
+        if (!e.value.isMap()) {
+            diags.error(e.keyLoc, "node `" + e.key + "` must be a map of fields (type, children, ...)");
+            continue;
+        }
+        doc.nodes.push_back({e.key, e.keyLoc, e.value});
+    }
+}
+
+void readTemplates(const Value& v, Document& doc, Diagnostics& diags) {
+    if (v.isNull()) return;
+    if (!v.isMap()) {
+        diags.error(v.loc, "`templates` must be a map from template names to their definitions");
+        return;
+    }
+    for (const auto& e : v.entries()) {
+        if (!e.value.isMap()) {
+            diags.error(e.keyLoc, "template `" + e.key + "` must be a map (args, nodes, children)");
+            continue;
+        }
+        doc.templates.push_back({e.key, e.keyLoc, e.value, {}, false});
+    }
+}
+
+Value nodesToValue(const std::vector<NodeDecl>& nodes) {
+    Value m = Value::map();
+    for (const auto& n : nodes) m.entries().push_back({n.name, n.loc, n.body});
+    return m;
+}
+
+Value templatesToValue(const std::vector<TemplateDecl>& templates) {
+    Value m = Value::map();
+    for (const auto& t : templates) m.entries().push_back({t.name, t.loc, t.body});
+    return m;
+}
+
+// The value of one known section, or nullptr when the document doesn't have it.
+std::optional<Value> sectionValue(const Document& doc, std::string_view key) {
+    auto present = [](const Value& v) -> std::optional<Value> {
+        if (v.isNull()) return std::nullopt;
+        return v;
+    };
+    if (key == "import") return present(doc.imports);
+    if (key == "common") return present(doc.common);
+    if (key == "root") return present(doc.root);
+    if (key == "variables") return present(doc.variables);
+    if (key == "set") return present(doc.set);
+    if (key == "vars") return present(doc.vars);
+    if (key == "samples") return present(doc.samples);
+    if (key == "templates") {
+        if (doc.templates.empty()) return std::nullopt;
+        return templatesToValue(doc.templates);
+    }
+    if (key == "nodes") {
+        if (!doc.hasNodes && doc.nodes.empty()) return std::nullopt;
+        return nodesToValue(doc.nodes);
+    }
+    for (const auto& e : doc.extra)
+        if (e.key == key) return e.value;
+    return std::nullopt;
+}
+
+} // namespace
+
+std::optional<Document> parseDocument(const std::string& text, const std::string& path, Diagnostics& diags) {
+    std::optional<Value> top = readYaml(text, path, diags);
+    if (!top) return std::nullopt;
+    Document doc;
+    doc.path = path;
+    if (top->isNull()) {
+        diags.error({internPath(path), 1, 1}, "the file is empty: a tree file needs a `nodes` section");
+        return doc;
+    }
+    if (!top->isMap()) {
+        diags.error(top->loc, "the top level must be a map with sections such as `nodes`, `templates`, `vars`");
+        return doc;
+    }
+    for (const auto& e : top->entries()) {
+        doc.sectionOrder.push_back(e.key);
+        const Value& v = e.value;
+        if (e.key == "nodes") readNodes(v, doc, diags);
+        else if (e.key == "templates") readTemplates(v, doc, diags);
+        else if (e.key == "import") doc.imports = v;
+        else if (e.key == "common") doc.common = v;
+        else if (e.key == "root") doc.root = v;
+        else if (e.key == "variables") doc.variables = v;
+        else if (e.key == "set") doc.set = v;
+        else if (e.key == "vars") doc.vars = v;
+        else if (e.key == "samples") doc.samples = v;
+        else {
+            diags.warning(e.keyLoc, "unknown top-level section `" + e.key + "`: kept on save, otherwise ignored");
+            doc.extra.push_back(e);
+        }
+    }
+    return doc;
+}
+
+std::optional<Document> loadDocumentFile(const std::string& path, Diagnostics& diags) {
+    std::optional<std::string> text = readTextFile(path, diags);
+    if (!text) return std::nullopt;
+    return parseDocument(*text, path, diags);
+}
+
+Value documentToValue(const Document& doc) {
+    Value top = Value::map();
+    auto add = [&](const std::string& key) {
+        if (top.find(key)) return;
+        if (std::optional<Value> v = sectionValue(doc, key)) top.set(key, std::move(*v));
+    };
+    for (const auto& key : doc.sectionOrder) add(key);
+    for (const char* key : kCanonicalOrder) add(key);
+    for (const auto& e : doc.extra) add(e.key);
+    return top;
+}
+
+std::string saveDocument(const Document& doc) { return emitYaml(documentToValue(doc)); }
+
+std::optional<Value> loadSamplesFile(const std::string& path, Diagnostics& diags) {
+    std::optional<std::string> text = readTextFile(path, diags);
+    if (!text) return std::nullopt;
+    std::optional<Value> top = readYaml(*text, path, diags);
+    if (!top) return std::nullopt;
+    if (top->isMap()) {
+        if (const Value* s = top->find("samples")) return *s;
+        diags.error(top->loc, "an input file needs a top-level `samples:` list");
+        return std::nullopt;
+    }
+    if (top->isList() || top->isNull()) return top;
+    diags.error(top->loc, "an input file is a list of samples, or a map with a `samples:` list");
+    return std::nullopt;
+}
+
+} // namespace tp

@@ -1,0 +1,11 @@
+# Writes OUT: a C++ table {file name, text} of every built-in template file in FILES.
+string(REPLACE "|" ";" FILES "${FILES}")
+set(body "// Generated from resources/templates/*.yaml. Do not edit.\n#include \"builtin_templates.h\"\nnamespace tp {\nconst std::vector<BuiltinFile>& builtinTemplateFiles() {\n    static const std::vector<BuiltinFile> files = {\n")
+foreach(f ${FILES})
+  file(READ ${f} text)
+  get_filename_component(name ${f} NAME)
+  set(body "${body}        {\"${name}\", R\"TPLRAW(${text})TPLRAW\"},\n")
+endforeach()
+set(body "${body}    };\n    return files;\n}\n} // namespace tp\n")
+file(WRITE ${OUT}.tmp "${body}")
+execute_process(COMMAND ${CMAKE_COMMAND} -E copy_if_different ${OUT}.tmp ${OUT})

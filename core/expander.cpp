@@ -1,0 +1,561 @@
+#include "expander.h"
+
+#include "substitution.h"
+
+#include <algorithm>
+#include <set>
+#include <unordered_set>
+
+namespace tp {
+
+bool isViewField(std::string_view key) {
+    return key == "type" || key == "hide" || key == "color" || key == "class" || key == "view" || key == "parent";
+}
+
+namespace {
+
+// Argument names a template may not declare: they are fields of every node.
+bool isReservedArgName(std::string_view n) {
+    return n == "type" || n == "hide" || n == "color" || n == "parent" || n == "class" || n == "name";
+}
+
+bool isIdentifier(std::string_view s) {
+    if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+    return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+}
+
+struct ArgSpec {
+    std::vector<std::pair<std::string, SourceLoc>> required;
+    std::vector<Value::Entry> optional; // name -> default
+    std::vector<Value::Entry> construct;
+    bool has(const std::string& n) const {
+        for (const auto& r : required)
+            if (r.first == n) return true;
+        for (const auto& o : optional)
+            if (o.key == n) return true;
+        for (const auto& c : construct)
+            if (c.key == n) return true;
+        return false;
+    }
+    std::string list() const {
+        std::string out;
+        for (const auto& r : required) out += (out.empty() ? "" : ", ") + r.first;
+        for (const auto& o : optional) out += (out.empty() ? "" : ", ") + o.key;
+        return out.empty() ? "no arguments" : out;
+    }
+};
+
+class Expander {
+public:
+    Expander(const Library& lib, Diagnostics& diags, const ExpandOptions& opt)
+        : lib_(lib), diags_(diags), opt_(opt) {}
+
+    Tree run(const Document& doc);
+
+private:
+    void addNode(const std::string& name, const SourceLoc& loc, const Value& body, int instance, int depth);
+    void instantiate(const std::string& name, const SourceLoc& loc, const Value& body, int parentInstance,
+                     int depth);
+    bool readArgSpec(const TemplateDecl& t, ArgSpec& spec, bool report);
+    bool bindArguments(const TemplateDecl& t, const ArgSpec& spec, const std::string& name,
+                       const SourceLoc& loc, const Value& body, Substitution& sub);
+    void addVars(const Value& vars, const Substitution& sub);
+    void checkUnusedTemplate(const TemplateDecl& t);
+    std::string describe(int instance) const;
+    void link(const Document& doc);
+    void chooseRoot(const Document& doc);
+    void checkCycles();
+
+    const Library& lib_;
+    Diagnostics& diags_;
+    ExpandOptions opt_;
+    Tree tree_;
+    std::vector<std::vector<Value>> pendingViewChildren_; // per instance, names before resolution
+    std::unordered_set<std::string> failed_;             // nodes that could not be built (no cascades)
+    std::set<std::string> usedTemplates_;
+    bool tooLarge_ = false;
+};
+
+std::string Expander::describe(int instance) const {
+    if (instance < 0) return "the file";
+    const auto& in = tree_.instances[instance];
+    return "instance `" + in.name + "` of template `" + in.templateName + "`";
+}
+
+void Expander::addNode(const std::string& name, const SourceLoc& loc, const Value& body, int instance,
+                       int depth) {
+    if (tooLarge_) return;
+    const Value* typeV = body.find("type");
+    if (!typeV || !typeV->isScalar() || typeV->text().empty()) {
+        diags_.error(loc, "node `" + name + "` has no `type` (sequence, selector, skipper, parallel, action, "
+                          "condition, or t/TEMPLATE)");
+        failed_.insert(name);
+        return;
+    }
+    const std::string& type = typeV->text();
+    if (type.rfind("t/", 0) == 0 || type.rfind("template/", 0) == 0) {
+        instantiate(name, loc, body, instance, depth);
+        return;
+    }
+    std::optional<NodeType> t = parseNodeType(type);
+    if (!t) {
+        diags_.error(typeV->loc, "unknown node type `" + type + "` for node `" + name +
+                                     "` (expected sequence, selector, skipper, parallel, action, condition, "
+                                     "or t/TEMPLATE)");
+        failed_.insert(name);
+        return;
+    }
+    if (auto it = tree_.byName.find(name); it != tree_.byName.end()) {
+        const TreeNode& other = tree_.nodes[it->second];
+        std::string where = other.loc.known() ? " at " + other.loc.fileName() + ":" + std::to_string(other.loc.line) : "";
+        diags_.error(loc, "duplicate node name `" + name + "`: made by " + describe(instance) +
+                              " and already by " + describe(other.instance) + where);
+        return;
+    }
+    if (tree_.nodes.size() >= opt_.maxNodes) {
+        diags_.error(loc, "the expanded tree exceeds the limit of " + std::to_string(opt_.maxNodes) +
+                              " nodes (while expanding " + describe(instance) + ")");
+        tooLarge_ = true;
+        return;
+    }
+    TreeNode n;
+    n.name = name;
+    n.type = *t;
+    n.loc = loc;
+    n.fields = body;
+    n.instance = instance;
+    if (const Value* h = body.find("hide"); h && h->isScalar())
+        n.hide = !(h->text() == "0" || h->text() == "false" || h->text() == "no" || h->text().empty());
+    tree_.byName.emplace(name, static_cast<int>(tree_.nodes.size()));
+    tree_.nodes.push_back(std::move(n));
+}
+
+bool Expander::readArgSpec(const TemplateDecl& t, ArgSpec& spec, bool report) {
+    const Value* args = t.body.find("args");
+    if (!args || args->isNull()) return true;
+    bool ok = true;
+    auto problem = [&](const SourceLoc& l, const std::string& m) {
+        if (report) diags_.error(l, m);
+        else diags_.warning(l, m + " (template `" + t.name + "` is not used)");
+        ok = false;
+    };
+    if (!args->isMap()) {
+        problem(args->loc, "`args` of template `" + t.name + "` must be a map {required: [...], optional: {...}}");
+        return false;
+    }
+    auto checkName = [&](const std::string& n, const SourceLoc& l) {
+        if (isReservedArgName(n)) problem(l, "`" + n + "` cannot be an argument name: it is a field of every node");
+        else if (!isIdentifier(n)) problem(l, "argument name `" + n + "` is not an identifier");
+    };
+    for (const auto& e : args->entries()) {
+        if (e.key == "required") {
+            std::vector<Value> items = e.value.isList() ? e.value.items() : std::vector<Value>{e.value};
+            for (const auto& item : items) {
+                if (!item.isScalar()) {
+                    problem(item.loc, "a required argument is a name");
+                    continue;
+                }
+                checkName(item.text(), item.loc);
+                spec.required.emplace_back(item.text(), item.loc);
+            }
+        } else if (e.key == "optional") {
+            if (!e.value.isMap()) {
+                if (!e.value.isNull()) problem(e.value.loc, "`optional` must be a map {argument: default}");
+                continue;
+            }
+            for (const auto& o : e.value.entries()) {
+                checkName(o.key, o.keyLoc);
+                spec.optional.push_back(o);
+            }
+        } else if (e.key == "construct") {
+            if (!e.value.isMap()) {
+                problem(e.value.loc, "`construct` must be a map {new_argument: {from: list_argument, V: pattern}}");
+                continue;
+            }
+            for (const auto& c : e.value.entries()) {
+                checkName(c.key, c.keyLoc);
+                spec.construct.push_back(c);
+            }
+        } else {
+            problem(e.keyLoc, "unknown key `" + e.key + "` in `args` (expected required, optional, construct)");
+        }
+    }
+    return ok;
+}
+
+bool Expander::bindArguments(const TemplateDecl& t, const ArgSpec& spec, const std::string& name,
+                             const SourceLoc& loc, const Value& body, Substitution& sub) {
+    bool ok = true;
+    std::set<std::string> given;
+    for (const auto& e : body.entries()) {
+        if (isViewField(e.key) && !spec.has(e.key)) continue;
+        if (!spec.has(e.key)) {
+            diags_.error(e.keyLoc, "unknown argument `" + e.key + "` for template `" + t.name + "` (it takes " +
+                                       spec.list() + ")");
+            ok = false;
+            continue;
+        }
+        if (e.value.isMap() || (e.value.isList() && std::any_of(e.value.items().begin(), e.value.items().end(),
+                                                                 [](const Value& v) { return !v.isScalar(); }))) {
+            diags_.error(e.value.loc, "argument `" + e.key + "` must be a text or a list of texts");
+            ok = false;
+            continue;
+        }
+        given.insert(e.key);
+        sub.set(e.key, e.value);
+    }
+    for (const auto& [r, rloc] : spec.required)
+        if (!given.count(r)) {
+            diags_.error(loc, "instance `" + name + "` of template `" + t.name + "` misses the required argument `" +
+                                  r + "`");
+            ok = false;
+        }
+    // Defaults may refer to other arguments and to $name: resolve them to a fixed point.
+    std::vector<const Value::Entry*> defaulted;
+    for (const auto& o : spec.optional)
+        if (!given.count(o.key)) {
+            defaulted.push_back(&o);
+            sub.set(o.key, o.value);
+        }
+    bool settled = defaulted.empty();
+    for (std::size_t round = 0; round <= defaulted.size() + 1 && !settled; ++round) {
+        settled = true;
+        for (const Value::Entry* o : defaulted) {
+            Value v = sub.value(o->value, diags_);
+            if (!(v == *sub.get(o->key))) {
+                sub.set(o->key, v);
+                settled = false;
+            }
+        }
+    }
+    if (!settled) {
+        diags_.error(loc, "the defaults of template `" + t.name + "` refer to each other without end");
+        ok = false;
+    }
+    // construct: {new: {from: list, V: "pattern with $V and $K"}}
+    for (const auto& c : spec.construct) {
+        const Value* from = c.value.find("from");
+        const Value* pattern = c.value.find("V");
+        if (!from || !from->isScalar() || !pattern || !pattern->isScalar()) {
+            diags_.error(c.keyLoc, "construct `" + c.key + "` needs `from: LIST_ARGUMENT` and `V: PATTERN`");
+            ok = false;
+            continue;
+        }
+        const Value* list = sub.get(from->text());
+        if (!list || !list->isList()) {
+            diags_.error(from->loc, "construct `" + c.key + "`: `" + from->text() + "` is not a list argument");
+            ok = false;
+            continue;
+        }
+        Value built = Value::list(c.keyLoc);
+        for (std::size_t k = 0; k < list->items().size(); ++k) {
+            Substitution inner = sub;
+            inner.set("V", list->items()[k]);
+            inner.set("K", Value::scalar(std::to_string(k)));
+            built.push(Value::scalar(inner.text(pattern->text(), pattern->loc, diags_), pattern->loc));
+        }
+        sub.set(c.key, built);
+    }
+    return ok;
+}
+
+void Expander::addVars(const Value& vars, const Substitution& sub) {
+    if (vars.isNull()) return;
+    if (!vars.isMap()) {
+        diags_.error(vars.loc, "template `vars` must be a map {variable: initial value}");
+        return;
+    }
+    Value v = sub.value(vars, diags_);
+    for (const auto& e : v.entries()) tree_.variables.push_back({e.key, e.value.text(), e.keyLoc, ""});
+}
+
+void Expander::instantiate(const std::string& name, const SourceLoc& loc, const Value& body, int parentInstance,
+                           int depth) {
+    const Value* typeV = body.find("type");
+    std::string tname = typeV->text().substr(typeV->text().find('/') + 1);
+    const TemplateDecl* t = lib_.templates.find(tname);
+    if (!t) {
+        diags_.error(typeV->loc, "unknown template `" + tname + "` for node `" + name + "`");
+        failed_.insert(name);
+        return;
+    }
+    usedTemplates_.insert(tname);
+    Value args = Value::map(body.loc);
+    for (const auto& e : body.entries())
+        if (e.key != "type") args.entries().push_back(e);
+    // Same template with the same arguments further up: it would never end.
+    for (int p = parentInstance; p >= 0; p = tree_.instances[p].parentInstance) {
+        if (tree_.instances[p].templateName == tname && tree_.instances[p].args == args) {
+            diags_.error(loc, "template recursion without end: `" + tname + "` instantiates itself with the same "
+                              "arguments (through " + describe(p) + ")");
+            failed_.insert(name);
+            return;
+        }
+    }
+    if (depth >= opt_.maxDepth) {
+        diags_.error(loc, "templates nested deeper than " + std::to_string(opt_.maxDepth) +
+                              " levels: recursion without end? (at " + describe(parentInstance) + ")");
+        failed_.insert(name);
+        return;
+    }
+    ArgSpec spec;
+    Substitution sub(name);
+    if (!readArgSpec(*t, spec, true) || !bindArguments(*t, spec, name, loc, body, sub)) {
+        failed_.insert(name);
+        return;
+    }
+    int self = static_cast<int>(tree_.instances.size());
+    TemplateInstance inst;
+    inst.name = name;
+    inst.templateName = tname;
+    inst.loc = loc;
+    inst.args = std::move(args);
+    inst.parentInstance = parentInstance;
+    tree_.instances.push_back(std::move(inst));
+    pendingViewChildren_.emplace_back();
+    if (!tree_.instanceByName.emplace(name, self).second) {
+        // Reported as a duplicate node name when its $name node is added.
+    }
+
+    // The node collection: `nodes`, then every `unpack` section, each substituted.
+    std::vector<Value::Entry> generated;
+    if (const Value* nodes = t->body.find("nodes"); nodes && nodes->isMap()) {
+        Value v = sub.value(*nodes, diags_);
+        generated = v.entries();
+    } else {
+        diags_.error(t->loc, "template `" + tname + "` has no `nodes` map");
+        failed_.insert(name);
+        return;
+    }
+    addVars(t->body.find("vars") ? *t->body.find("vars") : Value(), sub);
+    if (const Value* unpack = t->body.find("unpack"); unpack && unpack->isMap()) {
+        for (const auto& u : unpack->entries()) {
+            const Value* list = sub.get(u.key);
+            if (!list || !list->isList()) {
+                diags_.error(u.keyLoc, "unpack `" + u.key + "`: not a list argument of template `" + tname + "`");
+                continue;
+            }
+            for (std::size_t k = 0; k < list->items().size(); ++k) {
+                Substitution inner = sub;
+                inner.set("V", list->items()[k]);
+                inner.set("K", Value::scalar(std::to_string(k)));
+                Value block = inner.value(u.value, diags_);
+                if (const Value* n = block.find("nodes"); n && n->isMap())
+                    generated.insert(generated.end(), n->entries().begin(), n->entries().end());
+                if (const Value* vs = block.find("vars")) addVars(*vs, Substitution(name));
+            }
+        }
+    }
+    if (std::none_of(generated.begin(), generated.end(), [&](const Value::Entry& e) { return e.key == name; })) {
+        diags_.error(t->loc, "template `" + tname + "` has no `$name` node (the node its parent ticks)");
+        failed_.insert(name);
+        return;
+    }
+    if (const Value* vc = t->body.find("children")) {
+        Value v = sub.value(*vc, diags_);
+        if (v.isList()) pendingViewChildren_[self] = v.items();
+        else if (v.isScalar()) pendingViewChildren_[self] = {v};
+    }
+    for (const auto& e : generated) {
+        if (!e.value.isMap()) {
+            diags_.error(e.keyLoc, "node `" + e.key + "` of template `" + tname + "` must be a map of fields");
+            continue;
+        }
+        Value nodeBody = e.value;
+        // The instance's own view fields (hide, color, ...) go to its $name node.
+        if (e.key == name)
+            for (const auto& f : body.entries())
+                if (f.key != "type" && isViewField(f.key) && !spec.has(f.key)) nodeBody.set(f.key, f.value, f.keyLoc);
+        addNode(e.key, e.keyLoc, nodeBody, self, depth + 1);
+    }
+}
+
+void Expander::checkUnusedTemplate(const TemplateDecl& t) {
+    ArgSpec spec;
+    readArgSpec(t, spec, false);
+    const Value* nodes = t.body.find("nodes");
+    if (!nodes || !nodes->isMap()) {
+        diags_.warning(t.loc, "template `" + t.name + "` has no `nodes` map (it is not used)");
+        return;
+    }
+    if (!nodes->find("$name"))
+        diags_.warning(t.loc, "template `" + t.name + "` has no `$name` node (it is not used)");
+    for (const auto& e : t.body.entries())
+        if (e.key != "args" && e.key != "nodes" && e.key != "children" && e.key != "vars" && e.key != "unpack" &&
+            e.key != "view_exclude" && e.key != "comment")
+            diags_.warning(e.keyLoc, "unknown key `" + e.key + "` in template `" + t.name + "`");
+}
+
+void Expander::link(const Document& doc) {
+    (void)doc;
+    const int n = static_cast<int>(tree_.nodes.size());
+    std::vector<std::string> parentName(n);
+    for (int i = 0; i < n; ++i) {
+        TreeNode& node = tree_.nodes[i];
+        const Value* ch = node.fields.find("children");
+        if (!isControl(node.type)) {
+            if (ch && ch->isList() && !ch->items().empty())
+                diags_.warning(ch->loc, "`" + node.name + "` is a " + std::string(nodeTypeName(node.type)) +
+                                            ": its children are ignored");
+            continue;
+        }
+        if (!ch || ch->isNull() || (ch->isList() && ch->items().empty())) {
+            diags_.error(ch ? ch->loc : node.loc, "control node `" + node.name + "` has no children (`children` is "
+                                                  "missing or empty)");
+            continue;
+        }
+        std::vector<Value> items = ch->isList() ? ch->items() : std::vector<Value>{*ch};
+        if (ch->isScalar())
+            diags_.warning(ch->loc, "`children` of `" + node.name + "` should be a list: [" + ch->text() + "]");
+        for (const auto& item : items) {
+            if (!item.isScalar()) {
+                diags_.error(item.loc, "a child is a node name");
+                continue;
+            }
+            int c = tree_.find(item.text());
+            if (c < 0) {
+                if (!failed_.count(item.text()))
+                    diags_.error(item.loc, "child `" + item.text() + "` of `" + node.name + "` does not exist");
+                continue;
+            }
+            if (tree_.nodes[c].parent >= 0) {
+                diags_.error(item.loc, "node `" + item.text() + "` has two parents: `" + parentName[c] + "` and `" +
+                                           node.name + "`");
+                continue;
+            }
+            if (c == i) {
+                diags_.error(item.loc, "node `" + node.name + "` is its own child");
+                continue;
+            }
+            tree_.nodes[c].parent = i;
+            parentName[c] = node.name;
+            node.children.push_back(c);
+        }
+    }
+    // Instances: root, members, view children, nesting.
+    for (std::size_t k = 0; k < tree_.instances.size(); ++k) {
+        TemplateInstance& in = tree_.instances[k];
+        in.rootNode = tree_.find(in.name);
+        if (in.parentInstance >= 0) tree_.instances[in.parentInstance].childInstances.push_back(static_cast<int>(k));
+        for (const auto& vc : pendingViewChildren_[k]) {
+            if (!vc.isScalar()) continue;
+            int c = tree_.find(vc.text());
+            if (c >= 0) in.viewChildren.push_back(c);
+            else if (!failed_.count(vc.text()))
+                diags_.error(in.loc, "view child `" + vc.text() + "` of " + describe(static_cast<int>(k)) +
+                                         " does not exist");
+        }
+    }
+    for (int i = 0; i < n; ++i)
+        for (int k = tree_.nodes[i].instance; k >= 0; k = tree_.instances[k].parentInstance)
+            tree_.instances[k].members.push_back(i);
+}
+
+void Expander::chooseRoot(const Document& doc) {
+    auto pick = [&](const Value* v, const char* how) {
+        if (!v || !v->isScalar()) return false;
+        int r = tree_.find(v->text());
+        if (r < 0) {
+            if (!failed_.count(v->text()))
+                diags_.error(v->loc, std::string("the root `") + v->text() + "` (" + how + ") does not exist");
+            return true;
+        }
+        tree_.root = r;
+        return true;
+    };
+    if (doc.common.isMap() && pick(doc.common.find("root_child"), "common.root_child")) return;
+    for (const auto& nd : doc.nodes) {
+        const Value* p = nd.body.find("parent");
+        if (p && (p->isNull() || (p->isScalar() && p->text().empty() && p->quoted))) {
+            Value name = Value::scalar(nd.name, nd.loc);
+            pick(&name, "parent: \"\"");
+            return;
+        }
+    }
+    if (pick(doc.root.isScalar() ? &doc.root : nullptr, "root:")) return;
+    std::vector<int> orphans;
+    for (int i = 0; i < static_cast<int>(tree_.nodes.size()); ++i)
+        if (tree_.nodes[i].parent < 0) orphans.push_back(i);
+    if (orphans.size() == 1) {
+        tree_.root = orphans[0];
+        return;
+    }
+    if (orphans.empty()) {
+        if (!tree_.nodes.empty())
+            diags_.error(doc.nodes.empty() ? SourceLoc{} : doc.nodes.front().loc,
+                         "no root: every node is somebody's child (a cycle?)");
+        return;
+    }
+    std::string list;
+    for (std::size_t i = 0; i < orphans.size() && i < 10; ++i) list += (i ? ", " : "") + tree_.nodes[orphans[i]].name;
+    if (orphans.size() > 10) list += ", ...";
+    diags_.error(tree_.nodes[orphans[0]].loc, std::to_string(orphans.size()) +
+                                                  " nodes are nobody's child, so the root is ambiguous: " + list +
+                                                  " (name it with `root: NAME` or `common: {root_child: NAME}`)");
+}
+
+void Expander::checkCycles() {
+    const int n = static_cast<int>(tree_.nodes.size());
+    // 0 = unknown, 1 = on the current parent chain, 2 = leads to a node without parent.
+    std::vector<char> mark(n, 0);
+    for (int i = 0; i < n; ++i) {
+        std::vector<int> chain;
+        int j = i;
+        while (j >= 0 && mark[j] == 0) {
+            mark[j] = 1;
+            chain.push_back(j);
+            j = tree_.nodes[j].parent;
+        }
+        if (j >= 0 && mark[j] == 1) {
+            std::string text;
+            auto start = std::find(chain.begin(), chain.end(), j);
+            for (auto it = chain.end(); it != start;) text += tree_.nodes[*--it].name + " -> ";
+            text += tree_.nodes[j].name;
+            diags_.error(tree_.nodes[j].loc, "cycle in the tree: " + text);
+            for (int c : chain) tree_.nodes[c].parent = -1; // break it so later passes terminate
+            for (int c : chain)
+                for (auto& node : tree_.nodes)
+                    node.children.erase(std::remove(node.children.begin(), node.children.end(), c), node.children.end());
+        }
+        for (int c : chain) mark[c] = 2;
+    }
+}
+
+Tree Expander::run(const Document& doc) {
+    tree_.variables = lib_.importedVariables;
+    for (auto& v : declaredVariables(doc, diags_)) tree_.variables.push_back(std::move(v));
+    for (const auto& nd : doc.nodes) addNode(nd.name, nd.loc, nd.body, -1, 0);
+    link(doc);
+    checkCycles();
+    chooseRoot(doc);
+    if (tree_.root >= 0 && tree_.nodes[tree_.root].parent >= 0)
+        diags_.warning(tree_.nodes[tree_.root].loc, "the root `" + tree_.nodes[tree_.root].name +
+                                                        "` has a parent: only its subtree runs");
+    if (tree_.root >= 0) {
+        std::vector<char> reached(tree_.nodes.size(), 0);
+        std::vector<int> stack{tree_.root};
+        while (!stack.empty()) {
+            int k = stack.back();
+            stack.pop_back();
+            reached[k] = 1;
+            for (int c : tree_.nodes[k].children) stack.push_back(c);
+        }
+        for (std::size_t i = 0; i < reached.size(); ++i)
+            if (!reached[i] && tree_.nodes[i].parent < 0)
+                diags_.warning(tree_.nodes[i].loc, "node `" + tree_.nodes[i].name +
+                                                       "` is not reachable from the root and never runs");
+    }
+    for (const auto& t : doc.templates)
+        if (!usedTemplates_.count(t.name)) checkUnusedTemplate(t);
+    tree_.samples = doc.samples;
+    return std::move(tree_);
+}
+
+} // namespace
+
+Tree expandDocument(const Document& doc, const Library& lib, Diagnostics& diags, const ExpandOptions& opt) {
+    Expander e(lib, diags, opt);
+    return e.run(doc);
+}
+
+} // namespace tp

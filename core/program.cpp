@@ -1,0 +1,333 @@
+#include "program.h"
+
+#include <cmath>
+#include <cstdlib>
+
+namespace tp {
+
+std::optional<double> parseNumber(const std::string& raw) {
+    std::string text = raw;
+    while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.pop_back();
+    std::size_t start = text.find_first_not_of(" \t");
+    if (start == std::string::npos) return text.empty() && raw.empty() ? std::optional<double>(0.0) : std::nullopt;
+    text = text.substr(start);
+    char* end = nullptr;
+    double v = std::strtod(text.c_str(), &end);
+    if (end && *end == '\0' && !std::isnan(v)) return v;
+    if (text == "true" || text == "True" || text == "TRUE" || text == "yes") return 1.0;
+    if (text == "false" || text == "False" || text == "FALSE" || text == "no") return 0.0;
+    if (std::optional<State> s = parseState(text)) return static_cast<double>(*s);
+    bool readsVariable = false;
+    ExprResult r = compileExpression(text, [&](std::string_view, int) {
+        readsVariable = true;
+        return 0;
+    });
+    if (r.expr && !readsVariable)
+        if (std::optional<double> c = r.expr->constant()) return c;
+    return std::nullopt;
+}
+
+namespace {
+
+bool isIdentifier(std::string_view s) {
+    if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+    for (char c : s)
+        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.')) return false;
+    return true;
+}
+
+std::string trim(std::string s) {
+    std::size_t a = s.find_first_not_of(" \t\r\n");
+    if (a == std::string::npos) return {};
+    std::size_t b = s.find_last_not_of(" \t\r\n");
+    return s.substr(a, b - a + 1);
+}
+
+// One `target = expression` of an ABTM-2 `expr:` action, with its offset in the whole text.
+struct RawAssign {
+    std::string target, expr;
+    SourceLoc targetLoc, exprLoc;
+};
+
+class Compiler {
+public:
+    Compiler(const Tree& tree, Diagnostics& diags, const CompileOptions& opt) : tree_(tree), diags_(diags), opt_(opt) {}
+    Program run();
+
+private:
+    std::int32_t slotFor(const std::string& name, const std::string& scope = {});
+    std::int32_t compile(const Value& v, const std::string& text, int offset);
+    void collectAssignments(const TreeNode& n, std::vector<RawAssign>& out);
+    void buildCondition(const TreeNode& n, ExecNode& e);
+    void buildAction(const TreeNode& n, ExecNode& e, const std::vector<RawAssign>& assigns);
+    static SourceLoc textLoc(const Value& v, int offset) {
+        return v.loc.shifted(offset + (v.quoted ? 1 : 0));
+    }
+
+    const Tree& tree_;
+    Diagnostics& diags_;
+    CompileOptions opt_;
+    Program p_;
+    bool failed_ = false;
+};
+
+std::int32_t Compiler::slotFor(const std::string& name, const std::string& scope) {
+    auto [it, fresh] = p_.slotByName.emplace(name, static_cast<std::int32_t>(p_.slotNames.size()));
+    if (fresh) {
+        p_.slotNames.push_back(name);
+        p_.initial.push_back(0.0);
+        p_.slotScope.push_back(scope);
+    } else if (!scope.empty() && p_.slotScope[it->second].empty()) {
+        p_.slotScope[it->second] = scope;
+    }
+    return it->second;
+}
+
+std::int32_t Compiler::compile(const Value& v, const std::string& text, int offset) {
+    ExprResult r = compileExpression(text, [&](std::string_view name, int column) {
+        std::string n(name);
+        auto it = p_.slotByName.find(n);
+        if (it != p_.slotByName.end()) return it->second;
+        SourceLoc at = textLoc(v, offset + column - 1);
+        std::string msg = "variable `" + n + "` is read but declared nowhere (it starts at 0)";
+        if (opt_.strict) {
+            diags_.error(at, msg);
+            failed_ = true;
+        } else {
+            diags_.warning(at, msg);
+        }
+        return slotFor(n);
+    });
+    for (const auto& d : r.diags) {
+        SourceLoc at = textLoc(v, offset + d.column - 1);
+        if (d.error) diags_.error(at, d.message + " in `" + text + "`");
+        else diags_.warning(at, d.message);
+    }
+    if (!r.expr) {
+        failed_ = true;
+        return -1;
+    }
+    p_.exprs.push_back(std::move(*r.expr));
+    return static_cast<std::int32_t>(p_.exprs.size() - 1);
+}
+
+void Compiler::collectAssignments(const TreeNode& n, std::vector<RawAssign>& out) {
+    if (const Value* a = n.fields.find("assign")) {
+        if (!a->isMap()) {
+            diags_.error(a->loc, "`assign` of `" + n.name + "` must be a map {variable: expression}");
+            failed_ = true;
+        } else {
+            for (const auto& e : a->entries()) {
+                if (!e.value.isScalar()) {
+                    diags_.error(e.value.loc, "the value assigned to `" + e.key + "` must be an expression");
+                    failed_ = true;
+                    continue;
+                }
+                out.push_back({e.key, e.value.text(), e.keyLoc, textLoc(e.value, 0)});
+            }
+        }
+    }
+    if (const Value* x = n.fields.find("expr")) {
+        if (!x->isScalar()) {
+            diags_.error(x->loc, "`expr` of action `" + n.name + "` must be `variable = expression; ...`");
+            failed_ = true;
+            return;
+        }
+        const std::string& s = x->text();
+        std::size_t pos = 0;
+        while (pos <= s.size()) {
+            std::size_t end = s.find(';', pos);
+            if (end == std::string::npos) end = s.size();
+            std::string part = s.substr(pos, end - pos);
+            std::size_t lead = part.find_first_not_of(" \t\r\n");
+            if (lead != std::string::npos) {
+                std::size_t eq = part.find('=');
+                bool isCompare = eq != std::string::npos && eq + 1 < part.size() && part[eq + 1] == '=';
+                if (eq == std::string::npos || isCompare || (eq > 0 && std::string("!<>").find(part[eq - 1]) != std::string::npos)) {
+                    diags_.error(textLoc(*x, static_cast<int>(pos + lead)),
+                                 "expected `variable = expression` in action `" + n.name + "`: `" + trim(part) + "`");
+                    failed_ = true;
+                } else {
+                    out.push_back({trim(part.substr(0, eq)), part.substr(eq + 1),
+                                   textLoc(*x, static_cast<int>(pos + lead)),
+                                   textLoc(*x, static_cast<int>(pos + eq + 1))});
+                }
+            }
+            pos = end + 1;
+        }
+    }
+}
+
+void Compiler::buildAction(const TreeNode& n, ExecNode& e, const std::vector<RawAssign>& assigns) {
+    e.first = static_cast<std::uint32_t>(p_.assigns.size());
+    for (const auto& a : assigns) {
+        if (!isIdentifier(a.target)) {
+            diags_.error(a.targetLoc, "cannot assign to `" + a.target + "`: not a variable name");
+            failed_ = true;
+            continue;
+        }
+        std::int32_t slot = slotFor(a.target);
+        std::string rhs = trim(a.expr);
+        std::int32_t expr;
+        if (rhs == "default") {
+            CompiledExpr one = *compileExpression("1", {}).expr;
+            p_.exprs.push_back(one);
+            expr = static_cast<std::int32_t>(p_.exprs.size() - 1);
+        } else {
+            Value where = Value::scalar(a.expr, a.exprLoc);
+            int lead = static_cast<int>(a.expr.find_first_not_of(" \t"));
+            expr = compile(where, rhs, lead < 0 ? 0 : lead);
+        }
+        if (expr >= 0) p_.assigns.push_back({slot, expr});
+    }
+    e.count = static_cast<std::uint32_t>(p_.assigns.size()) - e.first;
+    if (assigns.empty() && !n.fields.find("assign") && !n.fields.find("expr"))
+        diags_.warning(n.loc, "action `" + n.name + "` has no `assign` (or `expr`): it does nothing and returns S");
+}
+
+void Compiler::buildCondition(const TreeNode& n, ExecNode& e) {
+    e.first = static_cast<std::uint32_t>(p_.rules.size());
+    const Value* x = n.fields.find("expr");
+    bool abtm1 = n.fields.find("S") || n.fields.find("F") || n.fields.find("R");
+    auto stateField = [&](const char* key, State dflt) {
+        const Value* v = n.fields.find(key);
+        if (!v) return dflt;
+        if (v->isScalar())
+            if (std::optional<State> s = parseState(v->text())) return *s;
+        diags_.error(v->loc, std::string("`") + key + "` of `" + n.name + "` must be a state (S, F, R)");
+        failed_ = true;
+        return dflt;
+    };
+    if (abtm1) {
+        if (x) diags_.warning(x->loc, "condition `" + n.name + "` has both S/F/R and `expr`: `expr` is ignored");
+        bool haveDefault = false;
+        for (const char* key : {"F", "S", "R"}) {
+            const Value* v = n.fields.find(key);
+            if (!v) continue;
+            State st = *parseState(key);
+            if (!v->isScalar()) {
+                diags_.error(v->loc, std::string("`") + key + "` of `" + n.name + "` must be an expression or `default`");
+                failed_ = true;
+                continue;
+            }
+            if (trim(v->text()) == "default") {
+                if (!haveDefault) e.fallback = st;
+                haveDefault = true;
+                continue;
+            }
+            std::int32_t ex = compile(*v, v->text(), 0);
+            if (ex >= 0) p_.rules.push_back({ex, st});
+        }
+        if (!haveDefault) e.fallback = State::Running;
+    } else if (x) {
+        State t = stateField("true_state", State::Success);
+        State f = stateField("false_state", State::Running);
+        if (!x->isScalar()) {
+            diags_.error(x->loc, "`expr` of condition `" + n.name + "` must be an expression");
+            failed_ = true;
+        } else if (trim(x->text()) == "default") {
+            e.fallback = t;
+        } else {
+            std::int32_t ex = compile(*x, x->text(), 0);
+            if (ex >= 0) p_.rules.push_back({ex, t});
+            e.fallback = f;
+        }
+    } else {
+        diags_.error(n.loc, "condition `" + n.name + "` has neither S/F/R nor `expr`");
+        failed_ = true;
+    }
+    e.count = static_cast<std::uint32_t>(p_.rules.size()) - e.first;
+}
+
+Program Compiler::run() {
+    const auto& nodes = tree_.nodes;
+    // Slot i is __STATE__ of node i: a node's state is its memory slot, nothing is kept twice.
+    for (const auto& n : nodes) slotFor("__STATE__" + n.name);
+    for (std::size_t i = 0; i < nodes.size(); ++i) p_.initial[i] = static_cast<double>(State::Undefined);
+    for (const auto& v : tree_.variables) {
+        if (!isIdentifier(v.name)) {
+            diags_.warning(v.loc, "`" + v.name + "` is not a valid variable name for expressions");
+        }
+        std::int32_t s = slotFor(v.name, v.scope);
+        if (v.initial.empty()) continue;
+        if (std::optional<double> num = parseNumber(v.initial)) p_.initial[s] = *num;
+        else diags_.warning(v.loc, "initial value `" + v.initial + "` of `" + v.name + "` is not a number; 0 is used");
+    }
+    if (tree_.samples.isList())
+        for (const auto& s : tree_.samples.items())
+            if (s.isMap())
+                for (const auto& e : s.entries()) slotFor(e.key);
+    std::vector<std::vector<RawAssign>> assigns(nodes.size());
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+        if (nodes[i].type == NodeType::Action) {
+            collectAssignments(nodes[i], assigns[i]);
+            for (const auto& a : assigns[i])
+                if (isIdentifier(a.target)) slotFor(a.target);
+        }
+
+    p_.nodes.resize(nodes.size());
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+        const TreeNode& n = nodes[i];
+        ExecNode& e = p_.nodes[i];
+        e.type = n.type;
+        e.stateSlot = static_cast<std::int32_t>(i);
+        if (isControl(n.type)) {
+            e.first = static_cast<std::uint32_t>(p_.childIndex.size());
+            for (int c : n.children) p_.childIndex.push_back(static_cast<std::uint32_t>(c));
+            e.count = static_cast<std::uint32_t>(n.children.size());
+        } else if (n.type == NodeType::Condition) {
+            buildCondition(n, e);
+        } else {
+            buildAction(n, e, assigns[i]);
+        }
+    }
+    p_.samples = compileSamples(tree_.samples, p_, diags_);
+    p_.root = tree_.root;
+    if (failed_ || diags_.hasErrors()) p_.root = -1;
+    return std::move(p_);
+}
+
+} // namespace
+
+std::vector<std::vector<std::pair<std::int32_t, double>>> compileSamples(const Value& samples, Program& p,
+                                                                         Diagnostics& diags) {
+    std::vector<std::vector<std::pair<std::int32_t, double>>> out;
+    if (samples.isNull()) return out;
+    if (!samples.isList()) {
+        diags.error(samples.loc, "`samples` must be a list of {variable: value} maps, one per tick");
+        return out;
+    }
+    for (const auto& s : samples.items()) {
+        auto& row = out.emplace_back();
+        if (s.isNull()) continue;
+        if (!s.isMap()) {
+            diags.error(s.loc, "a sample must be a map {variable: value}");
+            continue;
+        }
+        for (const auto& e : s.entries()) {
+            std::int32_t slot = p.slot(e.key);
+            if (slot < 0) {
+                slot = static_cast<std::int32_t>(p.slotNames.size());
+                p.slotByName.emplace(e.key, slot);
+                p.slotNames.push_back(e.key);
+                p.initial.push_back(0.0);
+                p.slotScope.push_back("input");
+                diags.warning(e.keyLoc, "sample variable `" + e.key + "` is used by no node");
+            }
+            std::optional<double> v = e.value.isScalar() ? parseNumber(e.value.text()) : std::nullopt;
+            if (!v) {
+                diags.error(e.value.loc, "sample value of `" + e.key + "` must be a number");
+                continue;
+            }
+            row.emplace_back(slot, *v);
+        }
+    }
+    return out;
+}
+
+Program compileProgram(const Tree& tree, Diagnostics& diags, const CompileOptions& opt) {
+    Compiler c(tree, diags, opt);
+    return c.run();
+}
+
+} // namespace tp

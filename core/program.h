@@ -1,0 +1,75 @@
+// The executable form of a Tree: memory slots, compiled expressions, flat node arrays (SPEC §2-§4).
+// Built once; the executor ticks it without any string work or look-ups.
+#pragma once
+
+#include "diagnostics.h"
+#include "expression.h"
+#include "node_type.h"
+#include "state.h"
+#include "tree.h"
+
+#include <cstdint>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace tp {
+
+struct ConditionRule {
+    std::int32_t expr = -1; // index into Program::exprs; -1 = `default` (always true)
+    State state = State::Running;
+};
+
+struct Assignment {
+    std::int32_t slot = 0;
+    std::int32_t expr = 0;
+};
+
+struct ExecNode {
+    NodeType type = NodeType::Sequence;
+    std::uint32_t first = 0;  // children: Program::childIndex[first, first + count); rules/assigns likewise
+    std::uint32_t count = 0;
+    std::int32_t stateSlot = 0;
+    State fallback = State::Running; // condition: the state when no rule fires
+};
+
+struct Program {
+    // Memory: one slot per variable; __STATE__N slots included.
+    std::vector<std::string> slotNames;
+    std::unordered_map<std::string, std::int32_t> slotByName;
+    std::vector<double> initial;
+    std::vector<std::string> slotScope; // ABTM-1 scope per slot ("" if none)
+
+    std::vector<ExecNode> nodes; // same indices as Tree::nodes
+    std::vector<std::uint32_t> childIndex;
+    std::vector<ConditionRule> rules;
+    std::vector<Assignment> assigns;
+    std::vector<CompiledExpr> exprs;
+    int root = -1;
+
+    // Samples: one list of (slot, value) per tick.
+    std::vector<std::vector<std::pair<std::int32_t, double>>> samples;
+
+    std::int32_t slot(const std::string& name) const {
+        auto it = slotByName.find(name);
+        return it == slotByName.end() ? -1 : it->second;
+    }
+    bool runnable() const { return root >= 0; }
+};
+
+struct CompileOptions {
+    bool strict = false; // a variable read but declared nowhere is an error (else a warning)
+};
+
+// Compiles conditions, actions, initial values and samples. On any error the program is not runnable.
+Program compileProgram(const Tree& tree, Diagnostics& diags, const CompileOptions& opt = {});
+
+// Reads a sample list ({variable: value} maps) into (slot, value) pairs; unknown variables get slots
+// only when `program` can still grow (before compile finishes), otherwise they are reported.
+std::vector<std::vector<std::pair<std::int32_t, double>>> compileSamples(const Value& samples, Program& program,
+                                                                         Diagnostics& diags);
+
+// A number as written in a file: 12, -1.5, 1e3, true/false, a state name, or a constant expression.
+std::optional<double> parseNumber(const std::string& text);
+
+} // namespace tp

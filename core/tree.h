@@ -1,0 +1,63 @@
+// The expanded tree: primary nodes only (what runs), plus for every templated node its instance record
+// (template, arguments as written, members, view children) for the hidden and expanded views.
+#pragma once
+
+#include "node_type.h"
+#include "source_loc.h"
+#include "value.h"
+
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace tp {
+
+struct TreeNode {
+    std::string name;
+    NodeType type = NodeType::Sequence;
+    SourceLoc loc;       // of the name (inside the template for template members)
+    Value fields;        // the node's fields after substitution (type, children, S/F/R, assign, ...)
+    std::vector<int> children;
+    int parent = -1;
+    int instance = -1;   // innermost templated node that generated it, -1 for a node of the file
+    bool hide = false;   // `hide:` view field: starts collapsed
+};
+
+struct TemplateInstance {
+    std::string name;         // the templated node's name (= the name of its `$name` node)
+    std::string templateName;
+    SourceLoc loc;
+    Value args;               // the templated node's fields as written, without `type`
+    int parentInstance = -1;  // the instance whose template wrote this one, -1 for the file's
+    int rootNode = -1;        // the `$name` node (what the parent ticks)
+    std::vector<int> members; // every primary node it generated, nested instances' included
+    std::vector<int> viewChildren;  // nodes shown as its children when hidden
+    std::vector<int> childInstances; // instances nested directly in it
+};
+
+// A declared variable with its initial value and the ABTM-1 scope it was declared in ("" if none).
+struct VariableDecl {
+    std::string name;
+    std::string initial; // as written ("" = 0)
+    SourceLoc loc;
+    std::string scope;   // input, output, pure_output, output_no_send_zero, or ""
+};
+
+struct Tree {
+    std::vector<TreeNode> nodes;
+    std::vector<TemplateInstance> instances;
+    std::vector<VariableDecl> variables; // file, imports and template `vars`, in declaration order
+    Value samples;                        // list of {variable: value}
+    int root = -1;
+    std::unordered_map<std::string, int> byName; // primary node name -> index
+    std::unordered_map<std::string, int> instanceByName;
+
+    int find(const std::string& name) const {
+        auto it = byName.find(name);
+        return it == byName.end() ? -1 : it->second;
+    }
+    // The instances whose `$name` node is `node`, outermost first.
+    std::vector<int> instancesRootedAt(int node) const;
+};
+
+} // namespace tp

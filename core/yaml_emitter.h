@@ -1,0 +1,26 @@
+// Writes a Value as YAML, byte for byte the same for the same Value, so that saved behaviour-tree files
+// diff cleanly. Block maps in entry order, short scalar lists in flow style, plain scalars wherever a YAML
+// 1.2 parser (yaml-cpp) reads them back as the same text, double quotes otherwise.
+#pragma once
+
+#include "value.h"
+
+#include <string>
+
+namespace tp {
+
+struct EmitOptions {
+    // Spaces per nesting level; values below 2 are treated as 2, since a list dash needs "- ".
+    int indent = 2;
+    // A scalar list is written `[a, b]` when its whole line, indentation and key included, fits in this
+    // many columns (characters, not bytes).
+    int flowListWidth = 100;
+};
+
+// The document, ending with exactly one "\n". Top-level map entries are separated by one blank line.
+std::string emitYaml(const Value& root, const EmitOptions& opt = {});
+
+// One scalar as it would be written in block context: plain if safe, else double-quoted with escapes.
+std::string emitScalar(const std::string& text);
+
+} // namespace tp

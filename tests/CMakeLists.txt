@@ -1,0 +1,24 @@
+# Every tests/test_*.cpp is a Qt Test suite run by ctest under the offscreen platform.
+file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(src ${TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE treeplate_core Qt6::Test)
+  target_compile_definitions(${name} PRIVATE
+    TREEPLATE_RESOURCES="${TREEPLATE_RESOURCES_DIR}"
+    TREEPLATE_CLI="$<TARGET_FILE:treeplate-cli>")
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 600)
+endforeach()
+
+# Benchmarks (Google Benchmark): built, never run by ctest. tests/run_benchmarks.sh prints the table.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+  foreach(src ${BENCH_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE treeplate_core benchmark::benchmark)
+    target_compile_definitions(${name} PRIVATE TREEPLATE_RESOURCES="${TREEPLATE_RESOURCES_DIR}")
+  endforeach()
+endif()

@@ -1,0 +1,463 @@
+// Tree layout: Graphviz dot and the tidy tree, checked against the same geometric rules.
+#include "layout.h"
+
+#include <QTest>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
+
+using tp::LayoutInput;
+using tp::LayoutPoint;
+using tp::LayoutResult;
+
+namespace {
+
+// Graphviz rounds to whole points and works in inches: allow a little slack.
+constexpr double kTolerance = 1.5;
+
+LayoutResult run(bool dot, const LayoutInput& in) {
+    return dot ? tp::layoutWithDot(in) : tp::layoutTidy(in);
+}
+
+// A random tree shaped like a behavior tree: a random node of the frontier gets 1..4 children, until `n`
+// nodes. Boxes have varied sizes, as text labels give them.
+LayoutInput randomTree(int n, unsigned seed) {
+    std::mt19937 rng(seed);
+    LayoutInput in;
+    in.nodes.resize(n);
+    in.children.resize(n);
+    for (auto& node : in.nodes) {
+        node.width = std::uniform_int_distribution<int>(40, 200)(rng);
+        node.height = std::uniform_int_distribution<int>(24, 60)(rng);
+    }
+    std::vector<int> frontier{0};
+    int next = 1;
+    while (next < n) {
+        const size_t pick = std::uniform_int_distribution<size_t>(0, frontier.size() - 1)(rng);
+        const int v = frontier[pick];
+        frontier[pick] = frontier.back();
+        frontier.pop_back();
+        const int k = std::uniform_int_distribution<int>(1, 4)(rng);
+        for (int i = 0; i < k && next < n; ++i) {
+            in.children[v].push_back(next);
+            frontier.push_back(next++);
+        }
+    }
+    return in;
+}
+
+// Nodes 0..n-1 in one line, each the only child of the previous one.
+LayoutInput chain(int n) {
+    LayoutInput in;
+    in.nodes.resize(n);
+    in.children.resize(n);
+    for (int i = 0; i + 1 < n; ++i) in.children[i] = {i + 1};
+    return in;
+}
+
+struct Rect {
+    double left, top, right, bottom;
+};
+
+Rect rectOf(const LayoutInput& in, const LayoutResult& r, int i) {
+    const LayoutPoint c = r.centers[i];
+    const double w = in.nodes[i].width / 2, h = in.nodes[i].height / 2;
+    return {c.x - w, c.y - h, c.x + w, c.y + h};
+}
+
+double distance(LayoutPoint a, LayoutPoint b) {
+    return std::hypot(a.x - b.x, a.y - b.y);
+}
+
+// The first pair of overlapping boxes, as a message, or an empty string. Sorted by left edge, each box is
+// compared only with those that start before it ends.
+std::string findOverlap(const LayoutInput& in, const LayoutResult& r) {
+    const int n = static_cast<int>(in.nodes.size());
+    std::vector<int> order(n);
+    for (int i = 0; i < n; ++i) order[i] = i;
+    std::sort(order.begin(), order.end(),
+              [&](int a, int b) { return rectOf(in, r, a).left < rectOf(in, r, b).left; });
+    constexpr double eps = 0.01;
+    for (int a = 0; a < n; ++a) {
+        const Rect ra = rectOf(in, r, order[a]);
+        for (int b = a + 1; b < n; ++b) {
+            const Rect rb = rectOf(in, r, order[b]);
+            if (rb.left >= ra.right - eps) break;
+            if (rb.top < ra.bottom - eps && ra.top < rb.bottom - eps)
+                return "nodes " + std::to_string(order[a]) + " and " + std::to_string(order[b]) + " overlap";
+        }
+    }
+    return {};
+}
+
+// Siblings left to right in input order, with at least nodeSep between them.
+std::string findDisorder(const LayoutInput& in, const LayoutResult& r) {
+    for (size_t p = 0; p < in.children.size(); ++p) {
+        const std::vector<int>& c = in.children[p];
+        for (size_t k = 1; k < c.size(); ++k) {
+            const double gap = rectOf(in, r, c[k]).left - rectOf(in, r, c[k - 1]).right;
+            if (r.centers[c[k]].x <= r.centers[c[k - 1]].x || gap < in.nodeSep - kTolerance)
+                return "children " + std::to_string(c[k - 1]) + ", " + std::to_string(c[k]) + " of " +
+                       std::to_string(p) + " are out of order or too close";
+        }
+    }
+    return {};
+}
+
+// Every child's top is at least rankSep below its parent's bottom.
+std::string findInversion(const LayoutInput& in, const LayoutResult& r) {
+    for (size_t p = 0; p < in.children.size(); ++p)
+        for (int c : in.children[p])
+            if (rectOf(in, r, c).top - rectOf(in, r, p).bottom < in.rankSep - kTolerance)
+                return "node " + std::to_string(c) + " is not below its parent " + std::to_string(p);
+    return {};
+}
+
+// One edge per (parent, child) in input order, from the parent's bottom centre to the child's top centre,
+// made of 3k+1 bezier points.
+std::string findBadEdge(const LayoutInput& in, const LayoutResult& r) {
+    size_t k = 0;
+    for (size_t p = 0; p < in.children.size(); ++p) {
+        for (int c : in.children[p]) {
+            if (k >= r.edges.size()) return "too few edges";
+            const std::vector<LayoutPoint>& e = r.edges[k++];
+            const std::string name = "edge " + std::to_string(p) + "->" + std::to_string(c);
+            if (e.size() < 4 || e.size() % 3 != 1) return name + " is not a bezier";
+            const LayoutPoint from{r.centers[p].x, rectOf(in, r, p).bottom};
+            const LayoutPoint to{r.centers[c].x, rectOf(in, r, c).top};
+            if (distance(e.front(), from) > kTolerance)
+                return name + " does not start at the parent's bottom";
+            if (distance(e.back(), to) > kTolerance) return name + " does not end at the child's top";
+        }
+    }
+    return k == r.edges.size() ? std::string() : "too many edges";
+}
+
+// All boxes inside [0,width]x[0,height], touching its left and top sides.
+std::string findOutside(const LayoutInput& in, const LayoutResult& r) {
+    if (in.nodes.empty()) return {};
+    double left = 1e300, top = 1e300;
+    for (int i = 0; i < static_cast<int>(in.nodes.size()); ++i) {
+        const Rect b = rectOf(in, r, i);
+        if (b.left < -kTolerance || b.top < -kTolerance || b.right > r.width + kTolerance ||
+            b.bottom > r.height + kTolerance)
+            return "node " + std::to_string(i) + " is outside the bounding box";
+        left = std::min(left, b.left);
+        top = std::min(top, b.top);
+    }
+    if (std::abs(left) > kTolerance || std::abs(top) > kTolerance)
+        return "the bounding box does not start at 0,0";
+    return {};
+}
+
+// All the rules at once; the message names the first one broken.
+std::string checkLayout(const LayoutInput& in, const LayoutResult& r) {
+    if (!r.ok) return "layout failed: " + r.error;
+    if (r.centers.size() != in.nodes.size()) return "wrong number of centres";
+    for (auto check : {findOverlap, findDisorder, findInversion, findBadEdge, findOutside})
+        if (std::string error = check(in, r); !error.empty()) return error;
+    return {};
+}
+
+#define QVERIFY_LAYOUT(in, r)                                                                                \
+    do {                                                                                                     \
+        const std::string layoutError = checkLayout(in, r);                                                  \
+        QVERIFY2(layoutError.empty(), layoutError.c_str());                                                  \
+    } while (false)
+
+} // namespace
+
+class TestLayout : public QObject {
+    Q_OBJECT
+
+  private:
+    static void addAlgorithms() {
+        QTest::addColumn<bool>("dot");
+        QTest::newRow("dot") << true;
+        QTest::newRow("tidy") << false;
+    }
+
+  private slots:
+    void smallTree_data() { addAlgorithms(); }
+    void smallTree() {
+        QFETCH(bool, dot);
+        // 0 -> (1 -> (4, 5), 2, 3 -> 6), widths differ so that centring and separation are visible.
+        LayoutInput in;
+        in.nodes = {{100, 40}, {80, 30}, {150, 40}, {60, 50}, {120, 40}, {40, 40}, {90, 30}};
+        in.children = {{1, 2, 3}, {4, 5}, {}, {6}, {}, {}, {}};
+        const LayoutResult r = run(dot, in);
+        QVERIFY_LAYOUT(in, r);
+        QCOMPARE(r.edges.size(), size_t(6));
+        QVERIFY(r.centers[1].x < r.centers[2].x && r.centers[2].x < r.centers[3].x);
+        QVERIFY(r.centers[4].x < r.centers[5].x);
+    }
+
+    void randomTrees_data() { addAlgorithms(); }
+    void randomTrees() {
+        QFETCH(bool, dot);
+        for (unsigned seed = 1; seed <= 20; ++seed) {
+            const LayoutInput in = randomTree(static_cast<int>(10 + seed * 7), seed);
+            const LayoutResult r = run(dot, in);
+            QVERIFY_LAYOUT(in, r);
+        }
+    }
+
+    void separations_data() { addAlgorithms(); }
+    void separations() {
+        QFETCH(bool, dot);
+        // Wide gaps make a broken unit conversion (points vs inches) visible.
+        LayoutInput in = randomTree(60, 7);
+        in.rankSep = 90;
+        in.nodeSep = 50;
+        const LayoutResult r = run(dot, in);
+        QVERIFY_LAYOUT(in, r);
+        // The gaps are not much larger than asked for either: siblings of one leaf-only parent are packed.
+        for (size_t p = 0; p < in.children.size(); ++p) {
+            const std::vector<int>& c = in.children[p];
+            if (c.size() < 2) continue;
+            const double gap = rectOf(in, r, c[1]).left - rectOf(in, r, c[0]).right;
+            const double rank = rectOf(in, r, c[0]).top - rectOf(in, r, static_cast<int>(p)).bottom;
+            QVERIFY2(rank < in.rankSep + 60 + kTolerance, "levels too far apart");
+            if (in.children[c[0]].empty() && in.children[c[1]].empty())
+                QVERIFY2(gap < in.nodeSep + kTolerance, "leaf siblings too far apart");
+        }
+    }
+
+    void singleNode_data() { addAlgorithms(); }
+    void singleNode() {
+        QFETCH(bool, dot);
+        LayoutInput in;
+        in.nodes = {{130, 44}};
+        const LayoutResult r = run(dot, in);
+        QVERIFY2(r.ok, r.error.c_str());
+        QCOMPARE(r.centers.size(), size_t(1));
+        QVERIFY(r.edges.empty());
+        QVERIFY(std::abs(r.centers[0].x - 65) <= kTolerance && std::abs(r.centers[0].y - 22) <= kTolerance);
+        QVERIFY(std::abs(r.width - 130) <= kTolerance && std::abs(r.height - 44) <= kTolerance);
+    }
+
+    void emptyInput_data() { addAlgorithms(); }
+    void emptyInput() {
+        QFETCH(bool, dot);
+        const LayoutResult r = run(dot, LayoutInput{});
+        QVERIFY2(r.ok, r.error.c_str());
+        QVERIFY(r.centers.empty());
+        QVERIFY(r.edges.empty());
+        QCOMPARE(r.width, 0.0);
+        QCOMPARE(r.height, 0.0);
+    }
+
+    void forest_data() { addAlgorithms(); }
+    void forest() {
+        QFETCH(bool, dot);
+        // Roots 0, 3 and 5 (a deep tree, a single node, a bush), with child lists missing for the last
+        // leaves.
+        LayoutInput in;
+        in.nodes = {{100, 40}, {80, 40}, {80, 40}, {60, 30}, {70, 40},
+                    {120, 50}, {50, 40}, {50, 40}, {50, 40}};
+        in.children = {{1}, {2}, {}, {}, {}, {6, 7, 8, 4}};
+        const LayoutResult r = run(dot, in);
+        QVERIFY_LAYOUT(in, r);
+        QCOMPARE(r.edges.size(), size_t(6));
+        // The roots share the top rank and keep their index order left to right.
+        const std::vector<int> roots{0, 3, 5};
+        for (int root : roots) {
+            QVERIFY2(std::abs(r.centers[root].y - r.centers[0].y) <= kTolerance, "roots on different ranks");
+            for (int i = 0; i < static_cast<int>(in.nodes.size()); ++i)
+                if (std::find(roots.begin(), roots.end(), i) == roots.end())
+                    QVERIFY2(r.centers[i].y > r.centers[root].y, "a non-root on the top rank");
+        }
+        QVERIFY(rectOf(in, r, 0).right < rectOf(in, r, 3).left);
+        QVERIFY(rectOf(in, r, 3).right < rectOf(in, r, 5).left);
+        // Each tree stays on its side of the next: the bush lies right of the deep tree.
+        QVERIFY(rectOf(in, r, 2).right < rectOf(in, r, 6).left);
+    }
+
+    void rootsInIndexOrder_data() { addAlgorithms(); }
+    void rootsInIndexOrder() {
+        QFETCH(bool, dot);
+        // Roots 2 and 4 come after the nodes below them: still, root 2's tree is on the left.
+        LayoutInput in;
+        in.nodes.resize(5);
+        in.children = {{}, {}, {1}, {}, {0, 3}};
+        const LayoutResult r = run(dot, in);
+        QVERIFY_LAYOUT(in, r);
+        QVERIFY(rectOf(in, r, 2).right < rectOf(in, r, 4).left);
+        QVERIFY(rectOf(in, r, 1).right < rectOf(in, r, 0).left);
+        QCOMPARE(r.centers[2].y, r.centers[4].y);
+    }
+
+    void manyRoots_data() { addAlgorithms(); }
+    void manyRoots() {
+        QFETCH(bool, dot);
+        // Ten copies of a small tree, concatenated: ten roots.
+        const LayoutInput one = randomTree(12, 3);
+        LayoutInput in;
+        for (int copy = 0; copy < 10; ++copy) {
+            const int base = static_cast<int>(in.nodes.size());
+            for (size_t i = 0; i < one.nodes.size(); ++i) {
+                in.nodes.push_back(one.nodes[i]);
+                in.children.push_back(one.children[i]);
+                for (int& c : in.children.back()) c += base;
+            }
+        }
+        const LayoutResult r = run(dot, in);
+        QVERIFY_LAYOUT(in, r);
+        for (int copy = 1; copy < 10; ++copy)
+            QVERIFY2(r.centers[copy * 12].x > r.centers[(copy - 1) * 12].x, "roots out of order");
+    }
+
+    void invalidInput_data() {
+        QTest::addColumn<bool>("dot");
+        QTest::addColumn<int>("nodeCount");
+        QTest::addColumn<std::vector<std::vector<int>>>("children");
+        const std::vector<std::pair<const char*, std::vector<std::vector<int>>>> cases = {
+            {"index out of range", {{1, 3}, {}, {}}},
+            {"negative index", {{-1}, {}, {}}},
+            {"own child", {{1}, {1}, {}}},
+            {"two parents", {{1, 2}, {2}, {}}},
+            {"cycle without root", {{1}, {2}, {0}}},
+            {"cycle beside a root", {{}, {2}, {1}}},
+            {"more lists than nodes", {{1}, {2}, {}, {}}},
+        };
+        for (bool dot : {true, false})
+            for (const auto& [name, children] : cases)
+                QTest::newRow((std::string(dot ? "dot: " : "tidy: ") + name).c_str()) << dot << 3 << children;
+    }
+    void invalidInput() {
+        QFETCH(bool, dot);
+        QFETCH(int, nodeCount);
+        QFETCH(std::vector<std::vector<int>>, children);
+        LayoutInput in;
+        in.nodes.resize(nodeCount);
+        in.children = children;
+        const LayoutResult r = run(dot, in);
+        QVERIFY(!r.ok);
+        QVERIFY(!r.error.empty());
+        QVERIFY(!tp::layoutTree(in).ok);
+    }
+
+    void invalidSizes_data() { addAlgorithms(); }
+    void invalidSizes() {
+        QFETCH(bool, dot);
+        LayoutInput in = chain(3);
+        in.nodes[1].width = -5;
+        QVERIFY(!run(dot, in).ok);
+        in.nodes[1].width = std::nan("");
+        QVERIFY(!run(dot, in).ok);
+        in = chain(3);
+        in.rankSep = -1;
+        QVERIFY(!run(dot, in).ok);
+    }
+
+    void tidyCentresParents() {
+        const LayoutInput in = randomTree(300, 11);
+        const LayoutResult r = tp::layoutTidy(in);
+        QVERIFY_LAYOUT(in, r);
+        for (size_t p = 0; p < in.children.size(); ++p) {
+            const std::vector<int>& c = in.children[p];
+            if (c.empty()) continue;
+            const double mid = (r.centers[c.front()].x + r.centers[c.back()].x) / 2;
+            QVERIFY2(std::abs(r.centers[p].x - mid) < 1e-6, "parent not centred over its children");
+        }
+    }
+
+    void tidyLevelsShareACentreLine() {
+        LayoutInput in = chain(4);
+        in.nodes = {{100, 40}, {100, 40}, {100, 40}, {100, 40}, {50, 80}};
+        in.children = {{1, 4}, {2}, {3}, {}, {}};
+        in.rankSep = 30;
+        const LayoutResult r = tp::layoutTidy(in);
+        QVERIFY_LAYOUT(in, r);
+        // Level 1 holds nodes 1 (height 40) and 4 (height 80): its band is 80 high, starting at 40 + 30.
+        QCOMPARE(r.centers[0].y, 20.0);
+        QCOMPARE(r.centers[1].y, 110.0);
+        QCOMPARE(r.centers[4].y, 110.0);
+        QCOMPARE(r.centers[2].y, 150.0 + 30 + 20);
+        QCOMPARE(r.height, 150.0 + 30 + 40 + 30 + 40);
+    }
+
+    // Small subtrees between two big ones are spread evenly rather than pushed to one side (Walker's shifts).
+    void tidySpreadsSmallSubtrees() {
+        LayoutInput in;
+        // 0 -> (1, 2, 3, 4); 1 and 4 have five children each, 2 and 3 are leaves.
+        in.nodes.resize(15);
+        in.children.resize(15);
+        in.children[0] = {1, 2, 3, 4};
+        in.children[1] = {5, 6, 7, 8, 9};
+        in.children[4] = {10, 11, 12, 13, 14};
+        const LayoutResult r = tp::layoutTidy(in);
+        QVERIFY_LAYOUT(in, r);
+        const double g1 = r.centers[2].x - r.centers[1].x, g2 = r.centers[3].x - r.centers[2].x,
+                     g3 = r.centers[4].x - r.centers[3].x;
+        QVERIFY2(std::abs(g1 - g2) < 1e-6 && std::abs(g2 - g3) < 1e-6, "middle subtrees not spread evenly");
+    }
+
+    void bigRandomTree_data() { addAlgorithms(); }
+    void bigRandomTree() {
+        QFETCH(bool, dot);
+        const LayoutInput in = randomTree(2000, 42);
+        const LayoutResult r = run(dot, in);
+        QVERIFY_LAYOUT(in, r);
+        QCOMPARE(r.edges.size(), size_t(1999));
+    }
+
+    void deepChainTidy() {
+        LayoutInput in = chain(20000);
+        in.nodes[500].width = 300; // the widest box sets the width
+        const LayoutResult r = tp::layoutTidy(in);
+        QVERIFY_LAYOUT(in, r);
+        QCOMPARE(r.width, 300.0);
+        for (int i = 1; i < 20000; ++i) QCOMPARE(r.centers[i].x, r.centers[0].x);
+        QCOMPARE(r.height, 20000 * 40.0 + 19999 * 40.0);
+    }
+
+    void deepForestTidy() {
+        // Two deep chains side by side, each a root: their contours are compared all the way down.
+        LayoutInput in = chain(20000);
+        in.children[9999].clear();
+        const LayoutResult r = tp::layoutTidy(in);
+        QVERIFY_LAYOUT(in, r);
+        QVERIFY(r.centers[10000].x > r.centers[9999].x);
+        QCOMPARE(r.centers[10000].y, r.centers[0].y);
+    }
+
+    void layoutTreeChooses() {
+        const LayoutInput in = randomTree(40, 5);
+        const LayoutResult tidy = tp::layoutTidy(in), dot = tp::layoutWithDot(in);
+        QVERIFY(tidy.ok && dot.ok);
+        auto same = [](const LayoutResult& a, const LayoutResult& b) {
+            for (size_t i = 0; i < a.centers.size(); ++i)
+                if (a.centers[i].x != b.centers[i].x || a.centers[i].y != b.centers[i].y) return false;
+            return a.width == b.width && a.height == b.height;
+        };
+        QVERIFY2(!same(tidy, dot),
+                 "the two algorithms gave the same layout: this test cannot tell them apart");
+        QVERIFY(same(tp::layoutTree(in, 40), dot));
+        QVERIFY(same(tp::layoutTree(in, 39), tidy));
+        QVERIFY(same(tp::layoutTree(in, 0), tidy));
+    }
+
+    // The lock serialises Graphviz: concurrent callers get the same layout as a lone one.
+    void dotFromThreads() {
+        const LayoutInput in = randomTree(150, 9);
+        const LayoutResult expected = tp::layoutWithDot(in);
+        QVERIFY(expected.ok);
+        std::vector<LayoutResult> results(4);
+        std::vector<std::thread> threads;
+        for (auto& result : results) threads.emplace_back([&in, &result] { result = tp::layoutWithDot(in); });
+        for (auto& t : threads) t.join();
+        for (const auto& result : results) {
+            QVERIFY2(result.ok, result.error.c_str());
+            QCOMPARE(result.width, expected.width);
+            QCOMPARE(result.centers[149].x, expected.centers[149].x);
+        }
+    }
+};
+
+QTEST_APPLESS_MAIN(TestLayout)
+#include "test_layout.moc"
