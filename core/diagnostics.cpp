@@ -34,6 +34,11 @@ void Diagnostics::warning(const SourceLoc& loc, std::string message) {
     items_.push_back({Severity::Warning, loc, std::move(message)});
 }
 
+void Diagnostics::add(Diagnostic d) {
+    if (d.severity == Severity::Error) ++errorCount_;
+    items_.push_back(std::move(d));
+}
+
 void Diagnostics::append(const Diagnostics& other) {
     for (const auto& d : other.items_) items_.push_back(d);
     errorCount_ += other.errorCount_;

@@ -22,7 +22,7 @@ class Diagnostics {
 public:
     void error(const SourceLoc& loc, std::string message);
     void warning(const SourceLoc& loc, std::string message);
-    void add(Diagnostic d) { items_.push_back(std::move(d)); }
+    void add(Diagnostic d);
     void append(const Diagnostics& other);
 
     bool hasErrors() const { return errorCount_ > 0; }

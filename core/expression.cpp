@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <iterator>
 
 namespace tp {
 
@@ -21,7 +22,9 @@ struct SyntaxError {
 // ---- The interpreter, shared by eval and by constant folding so both compute exactly the same values.
 
 // Branch-free (setcc + convert): condition values change from tick to tick and would defeat prediction.
-inline double truth(bool b) { return static_cast<double>(b); }
+inline double truth(bool b) {
+    return static_cast<double>(b);
+}
 
 // The stack keeps its top in a register. A push first saves the old top (0 at the start) into the array,
 // so a program whose stack is at most kMaxDepth deep writes at most kMaxDepth entries.
@@ -31,22 +34,60 @@ inline double run(const Instr* ip, const Instr* end, const double* memory) {
     double top = 0;
     for (; ip != end; ++ip) {
         switch (ip->op) {
-        case Op::Const: *sp++ = top; top = ip->value; break;
-        case Op::Load: *sp++ = top; top = memory[ip->slot]; break;
-        case Op::Neg: top = -top; break;
-        case Op::Not: top = truth(top == 0); break;
-        case Op::Add: top = *--sp + top; break;
-        case Op::Sub: top = *--sp - top; break;
-        case Op::Mul: top = *--sp * top; break;
-        case Op::Div: top = *--sp / top; break;
-        case Op::Eq: top = truth(*--sp == top); break;
-        case Op::Ne: top = truth(*--sp != top); break;
-        case Op::Lt: top = truth(*--sp < top); break;
-        case Op::Gt: top = truth(*--sp > top); break;
-        case Op::Le: top = truth(*--sp <= top); break;
-        case Op::Ge: top = truth(*--sp >= top); break;
-        case Op::And: { const double a = *--sp; top = truth((a != 0) & (top != 0)); break; }
-        case Op::Or: { const double a = *--sp; top = truth((a != 0) | (top != 0)); break; }
+        case Op::Const:
+            *sp++ = top;
+            top = ip->value;
+            break;
+        case Op::Load:
+            *sp++ = top;
+            top = memory[ip->slot];
+            break;
+        case Op::Neg:
+            top = -top;
+            break;
+        case Op::Not:
+            top = truth(top == 0);
+            break;
+        case Op::Add:
+            top = *--sp + top;
+            break;
+        case Op::Sub:
+            top = *--sp - top;
+            break;
+        case Op::Mul:
+            top = *--sp * top;
+            break;
+        case Op::Div:
+            top = *--sp / top;
+            break;
+        case Op::Eq:
+            top = truth(*--sp == top);
+            break;
+        case Op::Ne:
+            top = truth(*--sp != top);
+            break;
+        case Op::Lt:
+            top = truth(*--sp < top);
+            break;
+        case Op::Gt:
+            top = truth(*--sp > top);
+            break;
+        case Op::Le:
+            top = truth(*--sp <= top);
+            break;
+        case Op::Ge:
+            top = truth(*--sp >= top);
+            break;
+        case Op::And: {
+            const double a = *--sp;
+            top = truth((a != 0) & (top != 0));
+            break;
+        }
+        case Op::Or: {
+            const double a = *--sp;
+            top = truth((a != 0) | (top != 0));
+            break;
+        }
         }
     }
     return top;
@@ -55,19 +96,30 @@ inline double run(const Instr* ip, const Instr* end, const double* memory) {
 int stackEffect(Op op) {
     switch (op) {
     case Op::Const:
-    case Op::Load: return 1;
+    case Op::Load:
+        return 1;
     case Op::Neg:
-    case Op::Not: return 0;
-    default: return -1;
+    case Op::Not:
+        return 0;
+    default:
+        return -1;
     }
 }
 
 // ---- Tokens
 
-bool isDigit(char c) { return c >= '0' && c <= '9'; }
-bool isIdentStart(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
-bool isIdentChar(char c) { return isIdentStart(c) || isDigit(c) || c == '.'; }
-bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
+bool isDigit(char c) {
+    return c >= '0' && c <= '9';
+}
+bool isIdentStart(char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+}
+bool isIdentChar(char c) {
+    return isIdentStart(c) || isDigit(c) || c == '.';
+}
+bool isSpace(char c) {
+    return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
+}
 
 enum class Tok : std::uint8_t { End, Number, Ident, LParen, RParen, Operator };
 
@@ -92,13 +144,15 @@ struct Punctuation {
 
 // Two-character spellings first, so the longest match wins.
 constexpr Punctuation kOperators[] = {
-    {"&&", Op::And, 0}, {"||", Op::Or, 0}, {"==", Op::Eq, 1}, {"!=", Op::Ne, 1}, {"<=", Op::Le, 1},
-    {">=", Op::Ge, 1},  {"&", Op::And, 0}, {"|", Op::Or, 0},  {"=", Op::Eq, 1},  {"!", Op::Ne, 1},
-    {"<", Op::Lt, 1},   {">", Op::Gt, 1},  {"+", Op::Add, 2}, {"-", Op::Sub, 2}, {"*", Op::Mul, 3},
-    {"/", Op::Div, 3},
+    {"&&", Op::And, 0}, {"||", Op::Or, 0}, {"==", Op::Eq, 1}, {"!=", Op::Ne, 1},
+    {"<=", Op::Le, 1},  {">=", Op::Ge, 1}, {"&", Op::And, 0}, {"|", Op::Or, 0},
+    {"=", Op::Eq, 1},   {"!", Op::Ne, 1},  {"<", Op::Lt, 1},  {">", Op::Gt, 1},
+    {"+", Op::Add, 2},  {"-", Op::Sub, 2}, {"*", Op::Mul, 3}, {"/", Op::Div, 3},
 };
 
-std::string quoted(std::string_view s) { return "`" + std::string(s) + "`"; }
+std::string quoted(std::string_view s) {
+    return "`" + std::string(s) + "`";
+}
 
 std::string hexByte(unsigned char c) {
     constexpr char digits[] = "0123456789ABCDEF";
@@ -126,14 +180,15 @@ bool overflows(std::string_view s) {
     if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
         ++i;
         if (i < s.size() && (s[i] == '+' || s[i] == '-')) negative = s[i++] == '-';
-        for (; i < s.size() && isDigit(s[i]); ++i) exponent = std::min(exponent * 10 + (s[i] - '0'), 1000000L);
+        for (; i < s.size() && isDigit(s[i]); ++i)
+            exponent = std::min(exponent * 10 + (s[i] - '0'), 1000000L);
     }
     return magnitude + (negative ? -exponent : exponent) > 0;
 }
 
 // Splits the text lazily, one token ahead of the parser, so errors are reported in text order.
 class Lexer {
-public:
+  public:
     explicit Lexer(std::string_view text) : text_(text) {}
 
     Token next() {
@@ -141,7 +196,8 @@ public:
         const size_t start = pos_;
         if (start == text_.size()) return make(Tok::End, start, start);
         const char c = text_[start];
-        if (isDigit(c) || (c == '.' && start + 1 < text_.size() && isDigit(text_[start + 1]))) return number();
+        if (isDigit(c) || (c == '.' && start + 1 < text_.size() && isDigit(text_[start + 1])))
+            return number();
         if (isIdentStart(c)) return identifier();
         if (c == '(' || c == ')') {
             ++pos_;
@@ -150,7 +206,7 @@ public:
         return punctuation();
     }
 
-private:
+  private:
     Token make(Tok kind, size_t start, size_t end) const {
         Token t;
         t.kind = kind;
@@ -253,7 +309,7 @@ bool isUnaryOperator(const Token& t) {
 // ---- The compiler: recursive descent, one function per precedence level, emitting postfix code.
 
 class ExprCompiler {
-public:
+  public:
     struct Occurrence {
         std::string_view name;
         int column;
@@ -267,11 +323,13 @@ public:
         if (tok_.kind == Tok::End) throw SyntaxError{1, "empty expression"};
         parseLevel(kLogicLevel);
         if (tok_.kind == Tok::RParen) throw SyntaxError{tok_.column, "unexpected `)` without a matching `(`"};
-        if (tok_.kind != Tok::End) throw SyntaxError{tok_.column, "expected an operator before " + quoted(tok_.text)};
+        if (tok_.kind != Tok::End)
+            throw SyntaxError{tok_.column, "expected an operator before " + quoted(tok_.text)};
         checkStack();
     }
 
-    // Replaces each Load's occurrence index by the slot the resolver gives, in text order.
+    // Replaces each Load's occurrence index by the slot the resolver gives, in text order. A negative slot
+    // (or no resolver) would read outside memory: it is an error at the name.
     void bind(const SlotResolver& resolve) {
         for (Instr& in : code_) {
             if (in.op != Op::Load) continue;
@@ -291,7 +349,7 @@ public:
     const std::vector<Occurrence>& identifiers() const { return idents_; }
     std::vector<ExprDiag>& warnings() { return warnings_; }
 
-private:
+  private:
     void advance() {
         prev_ = tok_;
         hasPrev_ = !prev_.text.empty(); // false before the first token
@@ -332,7 +390,9 @@ private:
 
     void parsePrimary() {
         switch (tok_.kind) {
-        case Tok::Number: emit({Op::Const, 0, tok_.number}, tok_.column); break;
+        case Tok::Number:
+            emit({Op::Const, 0, tok_.number}, tok_.column);
+            break;
         case Tok::Ident:
             if (const auto c = stateConstant(tok_.text)) {
                 emit({Op::Const, 0, *c}, tok_.column);
@@ -341,8 +401,10 @@ private:
                 idents_.push_back({tok_.text, tok_.column});
             }
             break;
-        case Tok::LParen: return parseParenthesized();
-        default: throw missingOperand();
+        case Tok::LParen:
+            return parseParenthesized();
+        default:
+            throw missingOperand();
         }
         advance();
     }
@@ -360,16 +422,18 @@ private:
     }
 
     SyntaxError missingOperand() const {
-        std::string message = hasPrev_ ? "expected an operand after " + quoted(prev_.text) : "expected an operand";
+        std::string message =
+            hasPrev_ ? "expected an operand after " + quoted(prev_.text) : "expected an operand";
         if (tok_.kind != Tok::End) message += ", found " + quoted(tok_.text);
         return {tok_.column, message};
     }
 
     void warnMixed(const Token& first, const Token& second) {
-        warnings_.push_back({false, second.column,
-                             quoted(first.text) + " and " + quoted(second.text) +
-                                 " mixed without parentheses: they have equal precedence here, evaluated left "
-                                 "to right (unlike C)"});
+        warnings_.push_back(
+            {false, second.column,
+             quoted(first.text) + " and " + quoted(second.text) +
+                 " mixed without parentheses: they have equal precedence here, evaluated left "
+                 "to right (unlike C)"});
     }
 
     void emit(Instr in, int column) {
@@ -420,7 +484,9 @@ private:
     int maxStack_ = 0;
 };
 
-double CompiledExpr::eval(const double* memory) const { return run(code_.data(), code_.data() + code_.size(), memory); }
+double CompiledExpr::eval(const double* memory) const {
+    return run(code_.data(), code_.data() + code_.size(), memory);
+}
 
 std::optional<double> CompiledExpr::constant() const {
     if (code_.empty()) return std::nullopt;

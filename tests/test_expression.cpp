@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <iterator>
 #include <limits>
 #include <memory>
 #include <new>
@@ -20,8 +21,12 @@ void* operator new(std::size_t size) {
     if (void* p = std::malloc(size ? size : 1)) return p;
     throw std::bad_alloc();
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p) noexcept {
+    std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+    std::free(p);
+}
 
 namespace {
 
@@ -42,7 +47,9 @@ struct Memory {
             return -1;
         };
     }
-    ExprResult compile(const QByteArray& text) { return tp::compileExpression(text.toStdString(), resolver()); }
+    ExprResult compile(const QByteArray& text) {
+        return tp::compileExpression(text.toStdString(), resolver());
+    }
 };
 
 bool hasError(const ExprResult& r) {
@@ -59,7 +66,9 @@ QString describe(const ExprResult& r) {
 }
 
 // Exact equality, NaN equal to NaN: folded and evaluated code must agree bit for bit on the value.
-bool same(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
+bool same(double a, double b) {
+    return (std::isnan(a) && std::isnan(b)) || a == b;
+}
 
 QStringList toQt(const std::vector<std::string>& v) {
     QStringList out;
@@ -67,7 +76,9 @@ QStringList toQt(const std::vector<std::string>& v) {
     return out;
 }
 
-QByteArray repeated(const char* piece, int n) { return QByteArray(piece).repeated(n); }
+QByteArray repeated(const char* piece, int n) {
+    return QByteArray(piece).repeated(n);
+}
 
 // ---- A random expression tree with its own reference semantics, printed with the fewest parentheses the
 // grammar needs (or fully parenthesized), for a differential test against the compiler.
@@ -83,9 +94,9 @@ struct BinarySpelling {
     const char* text;
     int level;
 };
-const BinarySpelling kBinary[] = {{"&", 0},  {"&&", 0}, {"|", 0},  {"||", 0}, {"=", 1},  {"==", 1},
-                                  {"!", 1},  {"!=", 1}, {"<", 1},  {">", 1},  {"<=", 1}, {">=", 1},
-                                  {"+", 2},  {"-", 2},  {"*", 3},  {"/", 3}};
+const BinarySpelling kBinary[] = {{"&", 0}, {"&&", 0}, {"|", 0}, {"||", 0}, {"=", 1},  {"==", 1},
+                                  {"!", 1}, {"!=", 1}, {"<", 1}, {">", 1},  {"<=", 1}, {">=", 1},
+                                  {"+", 2}, {"-", 2},  {"*", 3}, {"/", 3}};
 const char* const kNumbers[] = {"0", "1", "2", "3", "0.5", ".25", "1e1", "2.5E-1", "7"};
 const char* const kVariables[] = {"a", "b", "c", "x", "y", "zero", "x.y"};
 
@@ -116,7 +127,8 @@ std::unique_ptr<Node> randomTree(std::mt19937& rng, int depth) {
 
 double reference(const Node& n, const Memory& m) {
     switch (n.kind) {
-    case Node::Number: return n.value;
+    case Node::Number:
+        return n.value;
     case Node::Variable:
         for (size_t i = 0; i < m.names.size(); ++i)
             if (m.names[i] == n.text) return m.values[i];
@@ -127,7 +139,8 @@ double reference(const Node& n, const Memory& m) {
         if (n.text == "!") return v == 0 ? 1 : 0;
         return v;
     }
-    case Node::Binary: break;
+    case Node::Binary:
+        break;
     }
     const double a = reference(*n.left, m), b = reference(*n.right, m);
     const std::string& op = n.text;
@@ -148,13 +161,15 @@ double reference(const Node& n, const Memory& m) {
 std::string print(const Node& n, bool minimal) {
     switch (n.kind) {
     case Node::Number:
-    case Node::Variable: return n.text;
+    case Node::Variable:
+        return n.text;
     case Node::Unary: {
         const bool wrap = !minimal || n.left->kind == Node::Binary;
         const std::string operand = print(*n.left, minimal);
         return n.text + " " + (wrap ? "(" + operand + ")" : operand);
     }
-    case Node::Binary: break;
+    case Node::Binary:
+        break;
     }
     // Left to right at equal precedence: only a right operand of the same level needs parentheses.
     const bool wrapLeft = !minimal || (n.left->kind == Node::Binary && n.left->level < n.level);
@@ -168,7 +183,7 @@ std::string print(const Node& n, bool minimal) {
 class TestExpression : public QObject {
     Q_OBJECT
 
-private slots:
+  private slots:
     void evaluate_data();
     void evaluate();
     void stateConstants_data();
@@ -450,8 +465,8 @@ void TestExpression::identifiers_data() {
     QTest::addColumn<QStringList>("expected");
     QTest::newRow("repeat") << QByteArray("a + b * a") << QStringList{"a", "b"};
     QTest::newRow("order") << QByteArray("c & b & a") << QStringList{"c", "b", "a"};
-    QTest::newRow("constants excluded") << QByteArray("x.y > SUCCESS & __STATE__n = RUNNING")
-                                        << QStringList{"x.y", "__STATE__n"};
+    QTest::newRow("constants excluded")
+        << QByteArray("x.y > SUCCESS & __STATE__n = RUNNING") << QStringList{"x.y", "__STATE__n"};
     QTest::newRow("constants only") << QByteArray("FAILURE | UNDEFINED") << QStringList{};
     QTest::newRow("numbers only") << QByteArray("1 + 2") << QStringList{};
     QTest::newRow("constants are case sensitive") << QByteArray("success") << QStringList{"success"};
@@ -630,7 +645,8 @@ void TestExpression::fuzzRandomText() {
         const bool bytes = i % 10 == 0; // some inputs of arbitrary bytes
         for (char& c : text) c = bytes ? char(rng() % 256) : alphabet[rng() % alphabet.size()];
         const ExprResult r = tp::compileExpression(text, anyName);
-        const int errors = int(std::count_if(r.diags.begin(), r.diags.end(), [](auto& d) { return d.error; }));
+        const int errors =
+            int(std::count_if(r.diags.begin(), r.diags.end(), [](auto& d) { return d.error; }));
         for (const auto& d : r.diags) {
             QVERIFY2(d.column >= 1 && d.column <= int(text.size()) + 1, text.c_str());
             QVERIFY2(!d.message.empty(), text.c_str());
