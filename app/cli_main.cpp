@@ -48,7 +48,8 @@ imports). The result loads and runs with the same trace.
   --strict           undeclared variables are errors
 )";
 
-constexpr const char* kRunHelp = R"(Usage: treeplate-cli run FILE [--samples S.yaml] [--ticks N] [--format text|yaml|jsonl] [--states]
+constexpr const char* kRunHelp =
+    R"(Usage: treeplate-cli run FILE [--samples S.yaml] [--ticks N] [--format text|yaml|jsonl] [--states]
 
 Ticks the tree: each tick applies the next input sample, ticks the root once, and prints the tick
 number, the root's state and the variables that changed.
@@ -59,7 +60,8 @@ number, the root's state and the variables that changed.
   --strict           undeclared variables are errors
 )";
 
-constexpr const char* kDotHelp = R"(Usage: treeplate-cli dot FILE [--expanded] [--states-at TICK] [--positions] [-o OUT]
+constexpr const char* kDotHelp =
+    R"(Usage: treeplate-cli dot FILE [--expanded] [--states-at TICK] [--positions] [-o OUT]
 
 Prints Graphviz DOT of the tree as Treeplate shows it: templated nodes hidden (one node with the
 template's name and arguments) unless --expanded.
@@ -110,7 +112,8 @@ std::optional<int> parseArgs(int argc, char** argv, Args& a) {
     }
     a.command = v[0];
     const char* help = helpFor(a.command);
-    if (!help) return usageError("unknown command `" + a.command + "` (expected validate, expand, run or dot)");
+    if (!help)
+        return usageError("unknown command `" + a.command + "` (expected validate, expand, run or dot)");
     for (std::size_t i = 1; i < v.size(); ++i) {
         const std::string& s = v[i];
         auto value = [&](const char* what) -> std::optional<std::string> {
@@ -118,12 +121,19 @@ std::optional<int> parseArgs(int argc, char** argv, Args& a) {
             (void)what;
             return v[++i];
         };
-        auto need = [&](const std::string& opt) { return usageError("option " + opt + " needs a value", a.command); };
-        if (s == "--help" || s == "-h") a.help = true;
-        else if (s == "--strict") a.strict = true;
-        else if (s == "--states" && a.command == "run") a.states = true;
-        else if (s == "--expanded" && a.command == "dot") a.expanded = true;
-        else if (s == "--positions" && a.command == "dot") a.positions = true;
+        auto need = [&](const std::string& opt) {
+            return usageError("option " + opt + " needs a value", a.command);
+        };
+        if (s == "--help" || s == "-h")
+            a.help = true;
+        else if (s == "--strict")
+            a.strict = true;
+        else if (s == "--states" && a.command == "run")
+            a.states = true;
+        else if (s == "--expanded" && a.command == "dot")
+            a.expanded = true;
+        else if (s == "--positions" && a.command == "dot")
+            a.positions = true;
         else if ((s == "-o" || s == "--output") && (a.command == "expand" || a.command == "dot")) {
             auto x = value("file");
             if (!x) return need(s);
@@ -222,8 +232,8 @@ int cmdValidate(const Args& a) {
         std::optional<Value> s = loadSamplesFile(a.file, d);
         printDiagnostics(d, std::cout);
         std::cout << a.file << ": " << d.errorCount() << " errors; an input file with "
-                  << (s && s->isList() ? s->items().size() : 0) << " samples (use it with `run TREE --samples "
-                  << a.file << "`)\n";
+                  << (s && s->isList() ? s->items().size() : 0)
+                  << " samples (use it with `run TREE --samples " << a.file << "`)\n";
         return d.hasErrors() ? 1 : 0;
     }
     printDiagnostics(b->diags, std::cout);
@@ -232,7 +242,8 @@ int cmdValidate(const Args& a) {
     std::cout << a.file << ": " << errors << (errors == 1 ? " error, " : " errors, ") << warnings
               << (warnings == 1 ? " warning" : " warnings");
     if (!errors)
-        std::cout << "; " << b->tree.nodes.size() << " nodes, " << b->tree.instances.size() << " templated nodes";
+        std::cout << "; " << b->tree.nodes.size() << " nodes, " << b->tree.instances.size()
+                  << " templated nodes";
     std::cout << "\n";
     return errors ? 1 : 0;
 }
@@ -247,12 +258,14 @@ int cmdExpand(const Args& a) {
 std::string jsonString(const std::string& s) {
     std::string out = "\"";
     for (unsigned char c : s) {
-        if (c == '"' || c == '\\') out += '\\', out += static_cast<char>(c);
+        if (c == '"' || c == '\\')
+            out += '\\', out += static_cast<char>(c);
         else if (c < 0x20) {
             char buf[8];
             std::snprintf(buf, sizeof buf, "\\u%04x", c);
             out += buf;
-        } else out += static_cast<char>(c);
+        } else
+            out += static_cast<char>(c);
     }
     return out + '"';
 }
@@ -265,13 +278,15 @@ std::string jsonNumber(double v) {
 int cmdRun(const Args& a) {
     auto b = load(a);
     if (isInputFile(*b)) {
-        std::cerr << a.file << ": error: this is an input-samples file, not a tree: use `treeplate-cli run TREE "
+        std::cerr << a.file
+                  << ": error: this is an input-samples file, not a tree: use `treeplate-cli run TREE "
                   << "--samples " << a.file << "`\n";
         return 1;
     }
     printDiagnostics(b->diags, std::cerr);
     if (!b->runnable()) {
-        std::cerr << a.file << ": cannot run: " << (b->diags.hasErrors() ? "the file has errors" : "no root") << "\n";
+        std::cerr << a.file << ": cannot run: " << (b->diags.hasErrors() ? "the file has errors" : "no root")
+                  << "\n";
         return 1;
     }
     const Program& p = b->program;
@@ -297,12 +312,15 @@ int cmdRun(const Args& a) {
             if (a.states) {
                 out += "  states:";
                 for (std::size_t i = 0; i < t.nodes.size(); ++i)
-                    out += std::string(" ") + t.nodes[i].name + "=" + stateLetter(ex.state(static_cast<int>(i)));
+                    out +=
+                        std::string(" ") + t.nodes[i].name + "=" + stateLetter(ex.state(static_cast<int>(i)));
                 out += "\n";
             }
         } else if (a.format == "yaml") {
-            out += "- tick: " + std::to_string(tickNo) + "\n  root: " + std::string(stateName(root)) + "\n  changed:";
-            if (changed.empty()) out += " {}\n";
+            out += "- tick: " + std::to_string(tickNo) + "\n  root: " + std::string(stateName(root)) +
+                   "\n  changed:";
+            if (changed.empty())
+                out += " {}\n";
             else {
                 out += "\n";
                 for (const auto& [n, v] : changed) out += "    " + n + ": " + formatNumber(v) + "\n";
@@ -310,11 +328,12 @@ int cmdRun(const Args& a) {
             if (a.states) {
                 out += "  states:\n";
                 for (std::size_t i = 0; i < t.nodes.size(); ++i)
-                    out += "    " + t.nodes[i].name + ": " + std::string(1, stateLetter(ex.state(static_cast<int>(i)))) + "\n";
+                    out += "    " + t.nodes[i].name + ": " +
+                           std::string(1, stateLetter(ex.state(static_cast<int>(i)))) + "\n";
             }
         } else {
-            out += "{\"tick\":" + std::to_string(tickNo) + ",\"root\":" + jsonString(std::string(stateName(root))) +
-                   ",\"changed\":{";
+            out += "{\"tick\":" + std::to_string(tickNo) +
+                   ",\"root\":" + jsonString(std::string(stateName(root))) + ",\"changed\":{";
             for (std::size_t i = 0; i < changed.size(); ++i)
                 out += (i ? "," : "") + jsonString(changed[i].first) + ":" + jsonNumber(changed[i].second);
             out += "}";

@@ -28,13 +28,15 @@ void finish(Build& b, const BuildOptions& opt) {
 std::unique_ptr<Build> buildFromFile(const std::string& path, const BuildOptions& opt) {
     auto b = std::make_unique<Build>();
     b->document = loadDocumentFile(path, b->diags);
-    if (b->document && !b->document->hasNodes && b->document->templates.empty() && b->document->samples.isNull())
+    if (b->document && !b->document->hasNodes && b->document->templates.empty() &&
+        b->document->samples.isNull())
         b->diags.error({internPath(path), 1, 1}, "no `nodes` section: nothing to run");
     finish(*b, opt);
     return b;
 }
 
-std::unique_ptr<Build> buildFromText(const std::string& text, const std::string& path, const BuildOptions& opt) {
+std::unique_ptr<Build> buildFromText(const std::string& text, const std::string& path,
+                                     const BuildOptions& opt) {
     auto b = std::make_unique<Build>();
     b->document = parseDocument(text, path, b->diags);
     finish(*b, opt);

@@ -16,7 +16,7 @@
 namespace tp {
 
 struct BuildOptions {
-    bool strict = false;     // undeclared variables are errors
+    bool strict = false; // undeclared variables are errors
     ExpandOptions expand;
     std::string samplesFile; // an input file whose samples replace the document's `samples`
 };
@@ -32,7 +32,8 @@ struct Build {
 };
 
 std::unique_ptr<Build> buildFromFile(const std::string& path, const BuildOptions& opt = {});
-std::unique_ptr<Build> buildFromText(const std::string& text, const std::string& path, const BuildOptions& opt = {});
+std::unique_ptr<Build> buildFromText(const std::string& text, const std::string& path,
+                                     const BuildOptions& opt = {});
 
 // A template-free document with the same nodes, variables and samples: it loads and runs with the same
 // trace as the original.

@@ -19,7 +19,7 @@ struct Diagnostic {
 };
 
 class Diagnostics {
-public:
+  public:
     void error(const SourceLoc& loc, std::string message);
     void warning(const SourceLoc& loc, std::string message);
     void add(Diagnostic d);
@@ -32,7 +32,7 @@ public:
     // All diagnostics, one formatted line each.
     std::string formatAll() const;
 
-private:
+  private:
     std::vector<Diagnostic> items_;
     int errorCount_ = 0;
 };

@@ -15,7 +15,9 @@ std::vector<std::string> NodeDecl::children() const {
     return out;
 }
 
-bool NodeDecl::isTemplated() const { return !templateName().empty(); }
+bool NodeDecl::isTemplated() const {
+    return !templateName().empty();
+}
 
 std::string NodeDecl::templateName() const {
     std::string t = type();

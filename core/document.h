@@ -16,10 +16,10 @@ struct NodeDecl {
     SourceLoc loc; // of the name
     Value body;    // a map
 
-    std::string type() const;                 // "" when missing
+    std::string type() const;                  // "" when missing
     std::vector<std::string> children() const; // scalar items of `children`
-    bool isTemplated() const;                 // type is t/NAME or template/NAME
-    std::string templateName() const;         // NAME of t/NAME ("" otherwise)
+    bool isTemplated() const;                  // type is t/NAME or template/NAME
+    std::string templateName() const;          // NAME of t/NAME ("" otherwise)
     bool operator==(const NodeDecl& o) const { return name == o.name && body == o.body; }
 };
 
@@ -27,7 +27,7 @@ struct NodeDecl {
 struct TemplateDecl {
     std::string name;
     SourceLoc loc;
-    Value body; // a map
+    Value body;          // a map
     std::string comment; // what the template does (a leading `# ...` comment block, built-ins only)
     bool builtin = false;
     bool operator==(const TemplateDecl& o) const { return name == o.name && body == o.body; }
@@ -45,8 +45,8 @@ struct Document {
     Value vars;      // ABTM-2 {name: initial}
     std::vector<TemplateDecl> templates;
     std::vector<NodeDecl> nodes;
-    Value samples;                   // list of {variable: value}
-    std::vector<Value::Entry> extra; // other top-level keys, preserved on save
+    Value samples;                         // list of {variable: value}
+    std::vector<Value::Entry> extra;       // other top-level keys, preserved on save
     std::vector<std::string> sectionOrder; // top-level keys in the order they were read
 
     bool hasNodes = false; // a `nodes:` section is present (a template library may have none)

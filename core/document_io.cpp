@@ -8,8 +8,8 @@
 namespace tp {
 namespace {
 
-constexpr std::array kCanonicalOrder = {"import", "common", "root", "variables", "set", "vars",
-                                        "templates", "nodes", "samples"};
+constexpr std::array kCanonicalOrder = {"import", "common",    "root",  "variables", "set",
+                                        "vars",   "templates", "nodes", "samples"};
 
 void readNodes(const Value& v, Document& doc, Diagnostics& diags) {
     doc.hasNodes = true;
@@ -27,7 +27,40 @@ void readNodes(const Value& v, Document& doc, Diagnostics& diags) {
     }
 }
 
-void readTemplates(const Value& v, Document& doc, Diagnostics& diags) {
+// The `# ...` comment block right above a template's name, without the `#`s: what the template does.
+std::string leadingComment(const std::string& text, int line) {
+    std::vector<std::string> lines;
+    std::size_t pos = 0;
+    while (pos <= text.size()) {
+        std::size_t end = text.find('\n', pos);
+        if (end == std::string::npos) end = text.size();
+        lines.push_back(text.substr(pos, end - pos));
+        pos = end + 1;
+    }
+    std::string out;
+    if (line >= 1 && line <= static_cast<int>(lines.size())) {
+        // A trailing comment on the name's own line: `latch:   # remembers ...`
+        const std::string& own = lines[line - 1];
+        std::size_t h = own.find(" #");
+        if (h != std::string::npos && own.find_first_not_of(' ') < h) {
+            std::size_t c = own.find_first_not_of(' ', h + 2);
+            if (c != std::string::npos) out = own.substr(c);
+        }
+    }
+    if (!out.empty()) return out;
+    for (int i = line - 2; i >= 0 && i < static_cast<int>(lines.size()); --i) {
+        std::string l = lines[i];
+        std::size_t h = l.find_first_not_of(' ');
+        if (h == std::string::npos || l[h] != '#') break;
+        l = l.substr(h + 1);
+        if (!l.empty() && l[0] == ' ') l.erase(0, 1);
+        out = l + (out.empty() ? "" : "\n") + out;
+    }
+    return out;
+}
+
+
+void readTemplates(const Value& v, const std::string& text, Document& doc, Diagnostics& diags) {
     if (v.isNull()) return;
     if (!v.isMap()) {
         diags.error(v.loc, "`templates` must be a map from template names to their definitions");
@@ -38,7 +71,7 @@ void readTemplates(const Value& v, Document& doc, Diagnostics& diags) {
             diags.error(e.keyLoc, "template `" + e.key + "` must be a map (args, nodes, children)");
             continue;
         }
-        doc.templates.push_back({e.key, e.keyLoc, e.value, {}, false});
+        doc.templates.push_back({e.key, e.keyLoc, e.value, leadingComment(text, e.keyLoc.line), false});
     }
 }
 
@@ -92,23 +125,34 @@ std::optional<Document> parseDocument(const std::string& text, const std::string
         return doc;
     }
     if (!top->isMap()) {
-        diags.error(top->loc, "the top level must be a map with sections such as `nodes`, `templates`, `vars`");
+        diags.error(top->loc,
+                    "the top level must be a map with sections such as `nodes`, `templates`, `vars`");
         return doc;
     }
     for (const auto& e : top->entries()) {
         doc.sectionOrder.push_back(e.key);
         const Value& v = e.value;
-        if (e.key == "nodes") readNodes(v, doc, diags);
-        else if (e.key == "templates") readTemplates(v, doc, diags);
-        else if (e.key == "import") doc.imports = v;
-        else if (e.key == "common") doc.common = v;
-        else if (e.key == "root") doc.root = v;
-        else if (e.key == "variables") doc.variables = v;
-        else if (e.key == "set") doc.set = v;
-        else if (e.key == "vars") doc.vars = v;
-        else if (e.key == "samples") doc.samples = v;
+        if (e.key == "nodes")
+            readNodes(v, doc, diags);
+        else if (e.key == "templates")
+            readTemplates(v, doc, diags);
+        else if (e.key == "import")
+            doc.imports = v;
+        else if (e.key == "common")
+            doc.common = v;
+        else if (e.key == "root")
+            doc.root = v;
+        else if (e.key == "variables")
+            doc.variables = v;
+        else if (e.key == "set")
+            doc.set = v;
+        else if (e.key == "vars")
+            doc.vars = v;
+        else if (e.key == "samples")
+            doc.samples = v;
         else {
-            diags.warning(e.keyLoc, "unknown top-level section `" + e.key + "`: kept on save, otherwise ignored");
+            diags.warning(e.keyLoc,
+                          "unknown top-level section `" + e.key + "`: kept on save, otherwise ignored");
             doc.extra.push_back(e);
         }
     }
@@ -133,7 +177,9 @@ Value documentToValue(const Document& doc) {
     return top;
 }
 
-std::string saveDocument(const Document& doc) { return emitYaml(documentToValue(doc)); }
+std::string saveDocument(const Document& doc) {
+    return emitYaml(documentToValue(doc));
+}
 
 std::optional<Value> loadSamplesFile(const std::string& path, Diagnostics& diags) {
     std::optional<std::string> text = readTextFile(path, diags);

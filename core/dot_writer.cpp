@@ -24,10 +24,14 @@ std::string quote(const std::string& s) {
 // The Groot colours users know (NOTES.md), and the ABTM viewer's template purple.
 const char* stateColor(State s) {
     switch (s) {
-    case State::Running: return "#dc8c14";
-    case State::Success: return "#33c833";
-    case State::Failure: return "#fa3232";
-    case State::Undefined: break;
+    case State::Running:
+        return "#dc8c14";
+    case State::Success:
+        return "#33c833";
+    case State::Failure:
+        return "#fa3232";
+    case State::Undefined:
+        break;
     }
     return "#9e9e9e";
 }
@@ -102,14 +106,16 @@ std::string writeDot(const Tree& tree, const ViewTree& view, const DotOptions& o
             out << ", color=" << quote(stateColor(s)) << ", penwidth=3";
         }
         if (opt.positions && lay.ok)
-            out << ", pos=" << quote(std::to_string(lay.centers[i].x) + "," + std::to_string(-lay.centers[i].y) + "!");
+            out << ", pos="
+                << quote(std::to_string(lay.centers[i].x) + "," + std::to_string(-lay.centers[i].y) + "!");
         out << "];\n";
     }
     for (std::size_t i = 0; i < view.items.size(); ++i)
         for (int c : view.items[i].children) {
             out << "  n" << i << " -> n" << c;
             if (opt.memory)
-                out << " [color=" << quote(stateColor(stateFromValue((*opt.memory)[view.items[c].node]))) << "]";
+                out << " [color=" << quote(stateColor(stateFromValue((*opt.memory)[view.items[c].node])))
+                    << "]";
             out << ";\n";
         }
     out << "}\n";

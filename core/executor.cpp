@@ -4,7 +4,9 @@
 
 namespace tp {
 
-Executor::Executor(const Program& program) : program_(program) { reset(); }
+Executor::Executor(const Program& program) : program_(program) {
+    reset();
+}
 
 void Executor::reset() {
     memory_ = program_.initial;
@@ -71,7 +73,8 @@ State Executor::tickNode(std::uint32_t i) {
     }
     case NodeType::Action: {
         const Assignment* a = program_.assigns.data() + n.first;
-        for (std::uint32_t k = 0; k < n.count; ++k) write(a[k].slot, program_.exprs[a[k].expr].eval(memory_.data()));
+        for (std::uint32_t k = 0; k < n.count; ++k)
+            write(a[k].slot, program_.exprs[a[k].expr].eval(memory_.data()));
         return finish(i, State::Success);
     }
     case NodeType::Condition: {

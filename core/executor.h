@@ -11,7 +11,7 @@
 namespace tp {
 
 class Executor {
-public:
+  public:
     explicit Executor(const Program& program);
 
     // Back to the initial memory, before tick 1; the trace is cleared.
@@ -35,7 +35,7 @@ public:
         return tickCount_ < program_.samples.size() ? program_.samples.size() - tickCount_ : 0;
     }
 
-private:
+  private:
     State tickNode(std::uint32_t node);
     void write(std::int32_t slot, double value);
     State finish(std::uint32_t node, State s) {
@@ -45,7 +45,7 @@ private:
 
     const Program& program_;
     std::vector<double> memory_;
-    std::vector<double> before_;      // value of a slot at its first write in this tick
+    std::vector<double> before_;       // value of a slot at its first write in this tick
     std::vector<std::uint64_t> stamp_; // tick of a slot's first write
     std::vector<std::int32_t> dirty_;  // slots written in this tick
     std::vector<std::uint64_t> ticked_;

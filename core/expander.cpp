@@ -9,7 +9,8 @@
 namespace tp {
 
 bool isViewField(std::string_view key) {
-    return key == "type" || key == "hide" || key == "color" || key == "class" || key == "view" || key == "parent";
+    return key == "type" || key == "hide" || key == "color" || key == "class" || key == "view" ||
+           key == "parent";
 }
 
 namespace {
@@ -21,7 +22,8 @@ bool isReservedArgName(std::string_view n) {
 
 bool isIdentifier(std::string_view s) {
     if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
-    return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+    return std::all_of(s.begin(), s.end(),
+                       [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
 }
 
 struct ArgSpec {
@@ -46,13 +48,13 @@ struct ArgSpec {
 };
 
 class Expander {
-public:
+  public:
     Expander(const Library& lib, Diagnostics& diags, const ExpandOptions& opt)
         : lib_(lib), diags_(diags), opt_(opt) {}
 
     Tree run(const Document& doc);
 
-private:
+  private:
     void addNode(const std::string& name, const SourceLoc& loc, const Value& body, int instance, int depth);
     void instantiate(const std::string& name, const SourceLoc& loc, const Value& body, int parentInstance,
                      int depth);
@@ -71,7 +73,7 @@ private:
     ExpandOptions opt_;
     Tree tree_;
     std::vector<std::vector<Value>> pendingViewChildren_; // per instance, names before resolution
-    std::unordered_set<std::string> failed_;             // nodes that could not be built (no cascades)
+    std::unordered_set<std::string> failed_;              // nodes that could not be built (no cascades)
     std::set<std::string> usedTemplates_;
     bool tooLarge_ = false;
 };
@@ -87,8 +89,9 @@ void Expander::addNode(const std::string& name, const SourceLoc& loc, const Valu
     if (tooLarge_) return;
     const Value* typeV = body.find("type");
     if (!typeV || !typeV->isScalar() || typeV->text().empty()) {
-        diags_.error(loc, "node `" + name + "` has no `type` (sequence, selector, skipper, parallel, action, "
-                          "condition, or t/TEMPLATE)");
+        diags_.error(loc, "node `" + name +
+                              "` has no `type` (sequence, selector, skipper, parallel, action, "
+                              "condition, or t/TEMPLATE)");
         failed_.insert(name);
         return;
     }
@@ -107,7 +110,8 @@ void Expander::addNode(const std::string& name, const SourceLoc& loc, const Valu
     }
     if (auto it = tree_.byName.find(name); it != tree_.byName.end()) {
         const TreeNode& other = tree_.nodes[it->second];
-        std::string where = other.loc.known() ? " at " + other.loc.fileName() + ":" + std::to_string(other.loc.line) : "";
+        std::string where =
+            other.loc.known() ? " at " + other.loc.fileName() + ":" + std::to_string(other.loc.line) : "";
         diags_.error(loc, "duplicate node name `" + name + "`: made by " + describe(instance) +
                               " and already by " + describe(other.instance) + where);
         return;
@@ -135,17 +139,22 @@ bool Expander::readArgSpec(const TemplateDecl& t, ArgSpec& spec, bool report) {
     if (!args || args->isNull()) return true;
     bool ok = true;
     auto problem = [&](const SourceLoc& l, const std::string& m) {
-        if (report) diags_.error(l, m);
-        else diags_.warning(l, m + " (template `" + t.name + "` is not used)");
+        if (report)
+            diags_.error(l, m);
+        else
+            diags_.warning(l, m + " (template `" + t.name + "` is not used)");
         ok = false;
     };
     if (!args->isMap()) {
-        problem(args->loc, "`args` of template `" + t.name + "` must be a map {required: [...], optional: {...}}");
+        problem(args->loc,
+                "`args` of template `" + t.name + "` must be a map {required: [...], optional: {...}}");
         return false;
     }
     auto checkName = [&](const std::string& n, const SourceLoc& l) {
-        if (isReservedArgName(n)) problem(l, "`" + n + "` cannot be an argument name: it is a field of every node");
-        else if (!isIdentifier(n)) problem(l, "argument name `" + n + "` is not an identifier");
+        if (isReservedArgName(n))
+            problem(l, "`" + n + "` cannot be an argument name: it is a field of every node");
+        else if (!isIdentifier(n))
+            problem(l, "argument name `" + n + "` is not an identifier");
     };
     for (const auto& e : args->entries()) {
         if (e.key == "required") {
@@ -169,7 +178,8 @@ bool Expander::readArgSpec(const TemplateDecl& t, ArgSpec& spec, bool report) {
             }
         } else if (e.key == "construct") {
             if (!e.value.isMap()) {
-                problem(e.value.loc, "`construct` must be a map {new_argument: {from: list_argument, V: pattern}}");
+                problem(e.value.loc,
+                        "`construct` must be a map {new_argument: {from: list_argument, V: pattern}}");
                 continue;
             }
             for (const auto& c : e.value.entries()) {
@@ -177,7 +187,8 @@ bool Expander::readArgSpec(const TemplateDecl& t, ArgSpec& spec, bool report) {
                 spec.construct.push_back(c);
             }
         } else {
-            problem(e.keyLoc, "unknown key `" + e.key + "` in `args` (expected required, optional, construct)");
+            problem(e.keyLoc,
+                    "unknown key `" + e.key + "` in `args` (expected required, optional, construct)");
         }
     }
     return ok;
@@ -190,13 +201,14 @@ bool Expander::bindArguments(const TemplateDecl& t, const ArgSpec& spec, const s
     for (const auto& e : body.entries()) {
         if (isViewField(e.key) && !spec.has(e.key)) continue;
         if (!spec.has(e.key)) {
-            diags_.error(e.keyLoc, "unknown argument `" + e.key + "` for template `" + t.name + "` (it takes " +
-                                       spec.list() + ")");
+            diags_.error(e.keyLoc, "unknown argument `" + e.key + "` for template `" + t.name +
+                                       "` (it takes " + spec.list() + ")");
             ok = false;
             continue;
         }
-        if (e.value.isMap() || (e.value.isList() && std::any_of(e.value.items().begin(), e.value.items().end(),
-                                                                 [](const Value& v) { return !v.isScalar(); }))) {
+        if (e.value.isMap() ||
+            (e.value.isList() && std::any_of(e.value.items().begin(), e.value.items().end(),
+                                             [](const Value& v) { return !v.isScalar(); }))) {
             diags_.error(e.value.loc, "argument `" + e.key + "` must be a text or a list of texts");
             ok = false;
             continue;
@@ -206,8 +218,8 @@ bool Expander::bindArguments(const TemplateDecl& t, const ArgSpec& spec, const s
     }
     for (const auto& [r, rloc] : spec.required)
         if (!given.count(r)) {
-            diags_.error(loc, "instance `" + name + "` of template `" + t.name + "` misses the required argument `" +
-                                  r + "`");
+            diags_.error(loc, "instance `" + name + "` of template `" + t.name +
+                                  "` misses the required argument `" + r + "`");
             ok = false;
         }
     // Defaults may refer to other arguments and to $name: resolve them to a fixed point.
@@ -243,7 +255,8 @@ bool Expander::bindArguments(const TemplateDecl& t, const ArgSpec& spec, const s
         }
         const Value* list = sub.get(from->text());
         if (!list || !list->isList()) {
-            diags_.error(from->loc, "construct `" + c.key + "`: `" + from->text() + "` is not a list argument");
+            diags_.error(from->loc,
+                         "construct `" + c.key + "`: `" + from->text() + "` is not a list argument");
             ok = false;
             continue;
         }
@@ -269,8 +282,8 @@ void Expander::addVars(const Value& vars, const Substitution& sub) {
     for (const auto& e : v.entries()) tree_.variables.push_back({e.key, e.value.text(), e.keyLoc, ""});
 }
 
-void Expander::instantiate(const std::string& name, const SourceLoc& loc, const Value& body, int parentInstance,
-                           int depth) {
+void Expander::instantiate(const std::string& name, const SourceLoc& loc, const Value& body,
+                           int parentInstance, int depth) {
     const Value* typeV = body.find("type");
     std::string tname = typeV->text().substr(typeV->text().find('/') + 1);
     const TemplateDecl* t = lib_.templates.find(tname);
@@ -286,8 +299,10 @@ void Expander::instantiate(const std::string& name, const SourceLoc& loc, const 
     // Same template with the same arguments further up: it would never end.
     for (int p = parentInstance; p >= 0; p = tree_.instances[p].parentInstance) {
         if (tree_.instances[p].templateName == tname && tree_.instances[p].args == args) {
-            diags_.error(loc, "template recursion without end: `" + tname + "` instantiates itself with the same "
-                              "arguments (through " + describe(p) + ")");
+            diags_.error(loc, "template recursion without end: `" + tname +
+                                  "` instantiates itself with the same "
+                                  "arguments (through " +
+                                  describe(p) + ")");
             failed_.insert(name);
             return;
         }
@@ -332,7 +347,8 @@ void Expander::instantiate(const std::string& name, const SourceLoc& loc, const 
         for (const auto& u : unpack->entries()) {
             const Value* list = sub.get(u.key);
             if (!list || !list->isList()) {
-                diags_.error(u.keyLoc, "unpack `" + u.key + "`: not a list argument of template `" + tname + "`");
+                diags_.error(u.keyLoc,
+                             "unpack `" + u.key + "`: not a list argument of template `" + tname + "`");
                 continue;
             }
             for (std::size_t k = 0; k < list->items().size(); ++k) {
@@ -346,26 +362,31 @@ void Expander::instantiate(const std::string& name, const SourceLoc& loc, const 
             }
         }
     }
-    if (std::none_of(generated.begin(), generated.end(), [&](const Value::Entry& e) { return e.key == name; })) {
+    if (std::none_of(generated.begin(), generated.end(),
+                     [&](const Value::Entry& e) { return e.key == name; })) {
         diags_.error(t->loc, "template `" + tname + "` has no `$name` node (the node its parent ticks)");
         failed_.insert(name);
         return;
     }
     if (const Value* vc = t->body.find("children")) {
         Value v = sub.value(*vc, diags_);
-        if (v.isList()) pendingViewChildren_[self] = v.items();
-        else if (v.isScalar()) pendingViewChildren_[self] = {v};
+        if (v.isList())
+            pendingViewChildren_[self] = v.items();
+        else if (v.isScalar())
+            pendingViewChildren_[self] = {v};
     }
     for (const auto& e : generated) {
         if (!e.value.isMap()) {
-            diags_.error(e.keyLoc, "node `" + e.key + "` of template `" + tname + "` must be a map of fields");
+            diags_.error(e.keyLoc,
+                         "node `" + e.key + "` of template `" + tname + "` must be a map of fields");
             continue;
         }
         Value nodeBody = e.value;
         // The instance's own view fields (hide, color, ...) go to its $name node.
         if (e.key == name)
             for (const auto& f : body.entries())
-                if (f.key != "type" && isViewField(f.key) && !spec.has(f.key)) nodeBody.set(f.key, f.value, f.keyLoc);
+                if (f.key != "type" && isViewField(f.key) && !spec.has(f.key))
+                    nodeBody.set(f.key, f.value, f.keyLoc);
         addNode(e.key, e.keyLoc, nodeBody, self, depth + 1);
     }
 }
@@ -381,8 +402,8 @@ void Expander::checkUnusedTemplate(const TemplateDecl& t) {
     if (!nodes->find("$name"))
         diags_.warning(t.loc, "template `" + t.name + "` has no `$name` node (it is not used)");
     for (const auto& e : t.body.entries())
-        if (e.key != "args" && e.key != "nodes" && e.key != "children" && e.key != "vars" && e.key != "unpack" &&
-            e.key != "view_exclude" && e.key != "comment")
+        if (e.key != "args" && e.key != "nodes" && e.key != "children" && e.key != "vars" &&
+            e.key != "unpack" && e.key != "view_exclude" && e.key != "comment")
             diags_.warning(e.keyLoc, "unknown key `" + e.key + "` in template `" + t.name + "`");
 }
 
@@ -400,13 +421,15 @@ void Expander::link(const Document& doc) {
             continue;
         }
         if (!ch || ch->isNull() || (ch->isList() && ch->items().empty())) {
-            diags_.error(ch ? ch->loc : node.loc, "control node `" + node.name + "` has no children (`children` is "
-                                                  "missing or empty)");
+            diags_.error(ch ? ch->loc : node.loc, "control node `" + node.name +
+                                                      "` has no children (`children` is "
+                                                      "missing or empty)");
             continue;
         }
         std::vector<Value> items = ch->isList() ? ch->items() : std::vector<Value>{*ch};
         if (ch->isScalar())
-            diags_.warning(ch->loc, "`children` of `" + node.name + "` should be a list: [" + ch->text() + "]");
+            diags_.warning(ch->loc,
+                           "`children` of `" + node.name + "` should be a list: [" + ch->text() + "]");
         for (const auto& item : items) {
             if (!item.isScalar()) {
                 diags_.error(item.loc, "a child is a node name");
@@ -415,12 +438,13 @@ void Expander::link(const Document& doc) {
             int c = tree_.find(item.text());
             if (c < 0) {
                 if (!failed_.count(item.text()))
-                    diags_.error(item.loc, "child `" + item.text() + "` of `" + node.name + "` does not exist");
+                    diags_.error(item.loc,
+                                 "child `" + item.text() + "` of `" + node.name + "` does not exist");
                 continue;
             }
             if (tree_.nodes[c].parent >= 0) {
-                diags_.error(item.loc, "node `" + item.text() + "` has two parents: `" + parentName[c] + "` and `" +
-                                           node.name + "`");
+                diags_.error(item.loc, "node `" + item.text() + "` has two parents: `" + parentName[c] +
+                                           "` and `" + node.name + "`");
                 continue;
             }
             if (c == i) {
@@ -436,11 +460,13 @@ void Expander::link(const Document& doc) {
     for (std::size_t k = 0; k < tree_.instances.size(); ++k) {
         TemplateInstance& in = tree_.instances[k];
         in.rootNode = tree_.find(in.name);
-        if (in.parentInstance >= 0) tree_.instances[in.parentInstance].childInstances.push_back(static_cast<int>(k));
+        if (in.parentInstance >= 0)
+            tree_.instances[in.parentInstance].childInstances.push_back(static_cast<int>(k));
         for (const auto& vc : pendingViewChildren_[k]) {
             if (!vc.isScalar()) continue;
             int c = tree_.find(vc.text());
-            if (c >= 0) in.viewChildren.push_back(c);
+            if (c >= 0)
+                in.viewChildren.push_back(c);
             else if (!failed_.count(vc.text()))
                 diags_.error(in.loc, "view child `" + vc.text() + "` of " + describe(static_cast<int>(k)) +
                                          " does not exist");
@@ -457,7 +483,8 @@ void Expander::chooseRoot(const Document& doc) {
         int r = tree_.find(v->text());
         if (r < 0) {
             if (!failed_.count(v->text()))
-                diags_.error(v->loc, std::string("the root `") + v->text() + "` (" + how + ") does not exist");
+                diags_.error(v->loc,
+                             std::string("the root `") + v->text() + "` (" + how + ") does not exist");
             return true;
         }
         tree_.root = r;
@@ -487,11 +514,12 @@ void Expander::chooseRoot(const Document& doc) {
         return;
     }
     std::string list;
-    for (std::size_t i = 0; i < orphans.size() && i < 10; ++i) list += (i ? ", " : "") + tree_.nodes[orphans[i]].name;
+    for (std::size_t i = 0; i < orphans.size() && i < 10; ++i)
+        list += (i ? ", " : "") + tree_.nodes[orphans[i]].name;
     if (orphans.size() > 10) list += ", ...";
-    diags_.error(tree_.nodes[orphans[0]].loc, std::to_string(orphans.size()) +
-                                                  " nodes are nobody's child, so the root is ambiguous: " + list +
-                                                  " (name it with `root: NAME` or `common: {root_child: NAME}`)");
+    diags_.error(tree_.nodes[orphans[0]].loc,
+                 std::to_string(orphans.size()) + " nodes are nobody's child, so the root is ambiguous: " +
+                     list + " (name it with `root: NAME` or `common: {root_child: NAME}`)");
 }
 
 void Expander::checkCycles() {
@@ -515,7 +543,8 @@ void Expander::checkCycles() {
             for (int c : chain) tree_.nodes[c].parent = -1; // break it so later passes terminate
             for (int c : chain)
                 for (auto& node : tree_.nodes)
-                    node.children.erase(std::remove(node.children.begin(), node.children.end(), c), node.children.end());
+                    node.children.erase(std::remove(node.children.begin(), node.children.end(), c),
+                                        node.children.end());
         }
         for (int c : chain) mark[c] = 2;
     }
@@ -529,8 +558,8 @@ Tree Expander::run(const Document& doc) {
     checkCycles();
     chooseRoot(doc);
     if (tree_.root >= 0 && tree_.nodes[tree_.root].parent >= 0)
-        diags_.warning(tree_.nodes[tree_.root].loc, "the root `" + tree_.nodes[tree_.root].name +
-                                                        "` has a parent: only its subtree runs");
+        diags_.warning(tree_.nodes[tree_.root].loc,
+                       "the root `" + tree_.nodes[tree_.root].name + "` has a parent: only its subtree runs");
     if (tree_.root >= 0) {
         std::vector<char> reached(tree_.nodes.size(), 0);
         std::vector<int> stack{tree_.root};

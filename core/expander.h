@@ -16,7 +16,8 @@ struct ExpandOptions {
     int maxDepth = 64;                // templates nested deeper than this are "recursion without end"
 };
 
-Tree expandDocument(const Document& doc, const Library& lib, Diagnostics& diags, const ExpandOptions& opt = {});
+Tree expandDocument(const Document& doc, const Library& lib, Diagnostics& diags,
+                    const ExpandOptions& opt = {});
 
 // Fields of a templated node that are not arguments.
 bool isViewField(std::string_view key);

@@ -12,11 +12,22 @@
 namespace tp {
 
 enum class Op : std::uint8_t {
-    Const, Load,          // push value / push mem[slot]
-    Neg, Not,             // unary -x, !x (1 if x == 0 else 0)
-    Add, Sub, Mul, Div,
-    Eq, Ne, Lt, Gt, Le, Ge,
-    And, Or,              // logical on non-zero, result 1/0
+    Const,
+    Load, // push value / push mem[slot]
+    Neg,
+    Not, // unary -x, !x (1 if x == 0 else 0)
+    Add,
+    Sub,
+    Mul,
+    Div,
+    Eq,
+    Ne,
+    Lt,
+    Gt,
+    Le,
+    Ge,
+    And,
+    Or, // logical on non-zero, result 1/0
 };
 
 struct Instr {
@@ -26,14 +37,14 @@ struct Instr {
 };
 
 class CompiledExpr {
-public:
+  public:
     double eval(const double* memory) const;
     const std::vector<Instr>& code() const { return code_; }
     int maxStack() const { return maxStack_; }
     // The constant value when the expression reads no variable.
     std::optional<double> constant() const;
 
-private:
+  private:
     friend class ExprCompiler;
     std::vector<Instr> code_;
     int maxStack_ = 0;

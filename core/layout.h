@@ -18,14 +18,14 @@ struct LayoutInput {
     std::vector<Node> nodes;
     // For each node, its children in order (indices into `nodes`). Must form a forest.
     std::vector<std::vector<int>> children;
-    double rankSep = 40;  // vertical gap between levels, points
-    double nodeSep = 16;  // horizontal gap between siblings, points
+    double rankSep = 40; // vertical gap between levels, points
+    double nodeSep = 16; // horizontal gap between siblings, points
 };
 
 struct LayoutResult {
-    std::vector<LayoutPoint> centers;             // per node, its centre
-    std::vector<std::vector<LayoutPoint>> edges;  // per (parent, child) edge in input order: bezier points
-    double width = 0, height = 0;                 // bounding box
+    std::vector<LayoutPoint> centers;            // per node, its centre
+    std::vector<std::vector<LayoutPoint>> edges; // per (parent, child) edge in input order: bezier points
+    double width = 0, height = 0;                // bounding box
     bool ok = false;
     std::string error;
 };

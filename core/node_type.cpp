@@ -16,23 +16,34 @@ std::optional<NodeType> parseNodeType(std::string_view t) {
 
 std::string_view nodeTypeName(NodeType t) {
     switch (t) {
-    case NodeType::Sequence: return "sequence";
-    case NodeType::Selector: return "selector";
-    case NodeType::Skipper: return "skipper";
-    case NodeType::Parallel: return "parallel";
-    case NodeType::Action: return "action";
-    case NodeType::Condition: break;
+    case NodeType::Sequence:
+        return "sequence";
+    case NodeType::Selector:
+        return "selector";
+    case NodeType::Skipper:
+        return "skipper";
+    case NodeType::Parallel:
+        return "parallel";
+    case NodeType::Action:
+        return "action";
+    case NodeType::Condition:
+        break;
     }
     return "condition";
 }
 
 std::string_view nodeTypeSymbol(NodeType t) {
     switch (t) {
-    case NodeType::Sequence: return "->";
-    case NodeType::Selector: return "?";
-    case NodeType::Skipper: return "=>";
-    case NodeType::Parallel: return "=";
-    default: return "";
+    case NodeType::Sequence:
+        return "->";
+    case NodeType::Selector:
+        return "?";
+    case NodeType::Skipper:
+        return "=>";
+    case NodeType::Parallel:
+        return "=";
+    default:
+        return "";
     }
 }
 

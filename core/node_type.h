@@ -13,6 +13,8 @@ std::optional<NodeType> parseNodeType(std::string_view text);
 std::string_view nodeTypeName(NodeType t);
 // `->`, `?`, `=>`, `=`, and "" for leaves.
 std::string_view nodeTypeSymbol(NodeType t);
-inline bool isControl(NodeType t) { return t != NodeType::Action && t != NodeType::Condition; }
+inline bool isControl(NodeType t) {
+    return t != NodeType::Action && t != NodeType::Condition;
+}
 
 } // namespace tp

@@ -9,7 +9,8 @@ std::optional<double> parseNumber(const std::string& raw) {
     std::string text = raw;
     while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.pop_back();
     std::size_t start = text.find_first_not_of(" \t");
-    if (start == std::string::npos) return text.empty() && raw.empty() ? std::optional<double>(0.0) : std::nullopt;
+    if (start == std::string::npos)
+        return text.empty() && raw.empty() ? std::optional<double>(0.0) : std::nullopt;
     text = text.substr(start);
     char* end = nullptr;
     double v = std::strtod(text.c_str(), &end);
@@ -50,11 +51,12 @@ struct RawAssign {
 };
 
 class Compiler {
-public:
-    Compiler(const Tree& tree, Diagnostics& diags, const CompileOptions& opt) : tree_(tree), diags_(diags), opt_(opt) {}
+  public:
+    Compiler(const Tree& tree, Diagnostics& diags, const CompileOptions& opt)
+        : tree_(tree), diags_(diags), opt_(opt) {}
     Program run();
 
-private:
+  private:
     std::int32_t slotFor(const std::string& name, const std::string& scope = {});
     std::int32_t compile(const Value& v, const std::string& text, int offset);
     void collectAssignments(const TreeNode& n, std::vector<RawAssign>& out);
@@ -100,8 +102,10 @@ std::int32_t Compiler::compile(const Value& v, const std::string& text, int offs
     });
     for (const auto& d : r.diags) {
         SourceLoc at = textLoc(v, offset + d.column - 1);
-        if (d.error) diags_.error(at, d.message + " in `" + text + "`");
-        else diags_.warning(at, d.message);
+        if (d.error)
+            diags_.error(at, d.message + " in `" + text + "`");
+        else
+            diags_.warning(at, d.message);
     }
     if (!r.expr) {
         failed_ = true;
@@ -143,9 +147,11 @@ void Compiler::collectAssignments(const TreeNode& n, std::vector<RawAssign>& out
             if (lead != std::string::npos) {
                 std::size_t eq = part.find('=');
                 bool isCompare = eq != std::string::npos && eq + 1 < part.size() && part[eq + 1] == '=';
-                if (eq == std::string::npos || isCompare || (eq > 0 && std::string("!<>").find(part[eq - 1]) != std::string::npos)) {
+                if (eq == std::string::npos || isCompare ||
+                    (eq > 0 && std::string("!<>").find(part[eq - 1]) != std::string::npos)) {
                     diags_.error(textLoc(*x, static_cast<int>(pos + lead)),
-                                 "expected `variable = expression` in action `" + n.name + "`: `" + trim(part) + "`");
+                                 "expected `variable = expression` in action `" + n.name + "`: `" +
+                                     trim(part) + "`");
                     failed_ = true;
                 } else {
                     out.push_back({trim(part.substr(0, eq)), part.substr(eq + 1),
@@ -182,7 +188,8 @@ void Compiler::buildAction(const TreeNode& n, ExecNode& e, const std::vector<Raw
     }
     e.count = static_cast<std::uint32_t>(p_.assigns.size()) - e.first;
     if (assigns.empty() && !n.fields.find("assign") && !n.fields.find("expr"))
-        diags_.warning(n.loc, "action `" + n.name + "` has no `assign` (or `expr`): it does nothing and returns S");
+        diags_.warning(n.loc,
+                       "action `" + n.name + "` has no `assign` (or `expr`): it does nothing and returns S");
 }
 
 void Compiler::buildCondition(const TreeNode& n, ExecNode& e) {
@@ -199,14 +206,16 @@ void Compiler::buildCondition(const TreeNode& n, ExecNode& e) {
         return dflt;
     };
     if (abtm1) {
-        if (x) diags_.warning(x->loc, "condition `" + n.name + "` has both S/F/R and `expr`: `expr` is ignored");
+        if (x)
+            diags_.warning(x->loc, "condition `" + n.name + "` has both S/F/R and `expr`: `expr` is ignored");
         bool haveDefault = false;
         for (const char* key : {"F", "S", "R"}) {
             const Value* v = n.fields.find(key);
             if (!v) continue;
             State st = *parseState(key);
             if (!v->isScalar()) {
-                diags_.error(v->loc, std::string("`") + key + "` of `" + n.name + "` must be an expression or `default`");
+                diags_.error(v->loc, std::string("`") + key + "` of `" + n.name +
+                                         "` must be an expression or `default`");
                 failed_ = true;
                 continue;
             }
@@ -250,8 +259,11 @@ Program Compiler::run() {
         }
         std::int32_t s = slotFor(v.name, v.scope);
         if (v.initial.empty()) continue;
-        if (std::optional<double> num = parseNumber(v.initial)) p_.initial[s] = *num;
-        else diags_.warning(v.loc, "initial value `" + v.initial + "` of `" + v.name + "` is not a number; 0 is used");
+        if (std::optional<double> num = parseNumber(v.initial))
+            p_.initial[s] = *num;
+        else
+            diags_.warning(v.loc, "initial value `" + v.initial + "` of `" + v.name +
+                                      "` is not a number; 0 is used");
     }
     if (tree_.samples.isList())
         for (const auto& s : tree_.samples.items())

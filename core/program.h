@@ -27,7 +27,7 @@ struct Assignment {
 
 struct ExecNode {
     NodeType type = NodeType::Sequence;
-    std::uint32_t first = 0;  // children: Program::childIndex[first, first + count); rules/assigns likewise
+    std::uint32_t first = 0; // children: Program::childIndex[first, first + count); rules/assigns likewise
     std::uint32_t count = 0;
     std::int32_t stateSlot = 0;
     State fallback = State::Running; // condition: the state when no rule fires
@@ -66,8 +66,8 @@ Program compileProgram(const Tree& tree, Diagnostics& diags, const CompileOption
 
 // Reads a sample list ({variable: value} maps) into (slot, value) pairs; unknown variables get slots
 // only when `program` can still grow (before compile finishes), otherwise they are reported.
-std::vector<std::vector<std::pair<std::int32_t, double>>> compileSamples(const Value& samples, Program& program,
-                                                                         Diagnostics& diags);
+std::vector<std::vector<std::pair<std::int32_t, double>>>
+compileSamples(const Value& samples, Program& program, Diagnostics& diags);
 
 // A number as written in a file: 12, -1.5, 1e3, true/false, a state name, or a constant expression.
 std::optional<double> parseNumber(const std::string& text);

@@ -18,14 +18,20 @@ std::optional<State> parseState(std::string_view text) {
 
 std::string_view stateName(State s) {
     switch (s) {
-    case State::Running: return "RUNNING";
-    case State::Success: return "SUCCESS";
-    case State::Failure: return "FAILURE";
-    case State::Undefined: break;
+    case State::Running:
+        return "RUNNING";
+    case State::Success:
+        return "SUCCESS";
+    case State::Failure:
+        return "FAILURE";
+    case State::Undefined:
+        break;
     }
     return "UNDEFINED";
 }
 
-char stateLetter(State s) { return "RSFU"[static_cast<int>(s)]; }
+char stateLetter(State s) {
+    return "RSFU"[static_cast<int>(s)];
+}
 
 } // namespace tp

@@ -6,7 +6,9 @@
 namespace tp {
 
 namespace {
-bool isIdentChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+bool isIdentChar(char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+}
 } // namespace
 
 Substitution::Substitution(std::string instanceName) : instance_(std::move(instanceName)) {
@@ -71,7 +73,8 @@ const Value* Substitution::wholeList(const Value& v) const {
 
 Value Substitution::value(const Value& v, Diagnostics& diags) const {
     switch (v.kind()) {
-    case Value::Kind::Null: return v;
+    case Value::Kind::Null:
+        return v;
     case Value::Kind::Scalar: {
         if (const Value* list = wholeList(v)) {
             Value copy = *list;

@@ -12,7 +12,7 @@
 namespace tp {
 
 class Substitution {
-public:
+  public:
     explicit Substitution(std::string instanceName);
     // Adds or replaces an argument (scalar or list of scalars).
     void set(const std::string& name, Value value);
@@ -21,7 +21,7 @@ public:
     std::string text(const std::string& s, const SourceLoc& loc, Diagnostics& diags) const;
     Value value(const Value& v, Diagnostics& diags) const;
 
-private:
+  private:
     const Value* wholeList(const Value& v) const; // the list argument a scalar names exactly, if any
     std::string instance_;
     std::vector<std::pair<std::string, Value>> args_; // longest name first

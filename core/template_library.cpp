@@ -40,32 +40,6 @@ std::vector<const TemplateDecl*> TemplateLibrary::all() const {
     return out;
 }
 
-namespace {
-
-// The comment block right above `NAME:` under `templates:` in a built-in file, without the `#`s.
-std::string leadingComment(const std::string& text, int line) {
-    std::vector<std::string> lines;
-    std::size_t pos = 0;
-    while (pos <= text.size()) {
-        std::size_t end = text.find('\n', pos);
-        if (end == std::string::npos) end = text.size();
-        lines.push_back(text.substr(pos, end - pos));
-        pos = end + 1;
-    }
-    std::string out;
-    for (int i = line - 2; i >= 0 && i < static_cast<int>(lines.size()); --i) {
-        std::string l = lines[i];
-        std::size_t h = l.find_first_not_of(' ');
-        if (h == std::string::npos || l[h] != '#') break;
-        l = l.substr(h + 1);
-        if (!l.empty() && l[0] == ' ') l.erase(0, 1);
-        out = l + (out.empty() ? "" : "\n") + out;
-    }
-    return out;
-}
-
-} // namespace
-
 const TemplateLibrary& builtinTemplates() {
     static const TemplateLibrary lib = [] {
         TemplateLibrary l;
@@ -76,7 +50,6 @@ const TemplateLibrary& builtinTemplates() {
             if (!doc) continue;
             for (auto& t : doc->templates) {
                 t.builtin = true;
-                t.comment = leadingComment(f.text, t.loc.line);
                 l.add(t, name);
             }
         }
@@ -103,10 +76,13 @@ std::vector<Value> importEntries(const Document& doc, Diagnostics& diags) {
     if (imp.isMap()) {
         for (const auto& e : imp.entries()) {
             if (e.key == "yaml") {
-                if (e.value.isList()) out.insert(out.end(), e.value.items().begin(), e.value.items().end());
-                else if (e.value.isScalar()) out.push_back(e.value);
+                if (e.value.isList())
+                    out.insert(out.end(), e.value.items().begin(), e.value.items().end());
+                else if (e.value.isScalar())
+                    out.push_back(e.value);
             } else if (e.key == "memory") {
-                diags.warning(e.keyLoc, "`import.memory` (JavaScript scripts) is not supported and is ignored");
+                diags.warning(e.keyLoc,
+                              "`import.memory` (JavaScript scripts) is not supported and is ignored");
             } else {
                 diags.warning(e.keyLoc, "unknown import kind `" + e.key + "` is ignored");
             }
@@ -197,8 +173,10 @@ void addScalarVars(const Value& v, const std::string& scope, std::vector<Variabl
         return;
     }
     for (const auto& item : v.items()) {
-        if (item.isScalar()) out.push_back({item.text(), "", item.loc, scope});
-        else diags.error(item.loc, "a variable name must be plain text");
+        if (item.isScalar())
+            out.push_back({item.text(), "", item.loc, scope});
+        else
+            diags.error(item.loc, "a variable name must be plain text");
     }
 }
 
@@ -224,7 +202,8 @@ std::vector<VariableDecl> declaredVariables(const Document& doc, Diagnostics& di
     if (doc.variables.isMap()) {
         for (const auto& e : doc.variables.entries()) addScalarVars(e.value, e.key, out, diags);
     } else if (!doc.variables.isNull()) {
-        diags.error(doc.variables.loc, "`variables` must be a map of scopes, e.g. {input: [a, b], output: [c]}");
+        diags.error(doc.variables.loc,
+                    "`variables` must be a map of scopes, e.g. {input: [a, b], output: [c]}");
     }
     addValueVars(doc.set, "set", out, diags);
     addValueVars(doc.vars, "vars", out, diags);

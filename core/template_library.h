@@ -14,7 +14,7 @@
 namespace tp {
 
 class TemplateLibrary {
-public:
+  public:
     // Adds or overrides; `origin` names where it came from, for messages.
     void add(TemplateDecl t, std::string origin);
     const TemplateDecl* find(std::string_view name) const;
@@ -23,7 +23,7 @@ public:
     std::vector<const TemplateDecl*> all() const;
     bool empty() const { return index_.empty(); }
 
-private:
+  private:
     std::deque<TemplateDecl> store_;
     std::deque<std::string> origins_;
     std::unordered_map<std::string, std::size_t> index_;

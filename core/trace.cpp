@@ -39,7 +39,8 @@ void Trace::record(const std::vector<Change>& changes, const std::vector<std::ui
         words_.push_back(static_cast<std::uint32_t>(bits >> 32));
     }
     changeOffset_.push_back(words_.size());
-    ticked_.insert(ticked_.end(), tickedBits.begin(), tickedBits.begin() + static_cast<std::ptrdiff_t>(wordsPerTick_));
+    ticked_.insert(ticked_.end(), tickedBits.begin(),
+                   tickedBits.begin() + static_cast<std::ptrdiff_t>(wordsPerTick_));
     if (tickCount() % kCheckpointEvery == 0) checkpoints_.push_back(memoryAfter);
 }
 
@@ -91,7 +92,8 @@ bool Trace::wasTicked(std::size_t tick, std::size_t node) const {
 }
 
 std::size_t Trace::memoryBytes() const {
-    std::size_t bytes = words_.capacity() * sizeof(std::uint32_t) + changeOffset_.capacity() * sizeof(std::uint64_t) +
+    std::size_t bytes = words_.capacity() * sizeof(std::uint32_t) +
+                        changeOffset_.capacity() * sizeof(std::uint64_t) +
                         ticked_.capacity() * sizeof(std::uint64_t);
     for (const auto& c : checkpoints_) bytes += c.capacity() * sizeof(double);
     return bytes;

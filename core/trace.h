@@ -11,7 +11,7 @@
 namespace tp {
 
 class Trace {
-public:
+  public:
     static constexpr std::size_t kCheckpointEvery = 512;
     using Change = std::pair<std::int32_t, double>;
 
@@ -34,14 +34,14 @@ public:
     // Bytes held by the record (the budget: 100,000 ticks of a 1,000-node tree in under 100 MB).
     std::size_t memoryBytes() const;
 
-private:
+  private:
     void applyTick(std::size_t tick, std::vector<double>& memory) const;
 
     std::size_t nodeCount_ = 0;
     std::size_t wordsPerTick_ = 0;
-    std::vector<std::uint32_t> words_;          // packed changes of all ticks
-    std::vector<std::uint64_t> changeOffset_{0}; // tick t's changes are words_[off[t-1], off[t])
-    std::vector<std::uint64_t> ticked_;          // wordsPerTick_ bits per tick
+    std::vector<std::uint32_t> words_;             // packed changes of all ticks
+    std::vector<std::uint64_t> changeOffset_{0};   // tick t's changes are words_[off[t-1], off[t])
+    std::vector<std::uint64_t> ticked_;            // wordsPerTick_ bits per tick
     std::vector<std::vector<double>> checkpoints_; // memory after tick k * kCheckpointEvery
 };
 

@@ -15,23 +15,23 @@ namespace tp {
 struct TreeNode {
     std::string name;
     NodeType type = NodeType::Sequence;
-    SourceLoc loc;       // of the name (inside the template for template members)
-    Value fields;        // the node's fields after substitution (type, children, S/F/R, assign, ...)
+    SourceLoc loc; // of the name (inside the template for template members)
+    Value fields;  // the node's fields after substitution (type, children, S/F/R, assign, ...)
     std::vector<int> children;
     int parent = -1;
-    int instance = -1;   // innermost templated node that generated it, -1 for a node of the file
-    bool hide = false;   // `hide:` view field: starts collapsed
+    int instance = -1; // innermost templated node that generated it, -1 for a node of the file
+    bool hide = false; // `hide:` view field: starts collapsed
 };
 
 struct TemplateInstance {
-    std::string name;         // the templated node's name (= the name of its `$name` node)
+    std::string name; // the templated node's name (= the name of its `$name` node)
     std::string templateName;
     SourceLoc loc;
-    Value args;               // the templated node's fields as written, without `type`
-    int parentInstance = -1;  // the instance whose template wrote this one, -1 for the file's
-    int rootNode = -1;        // the `$name` node (what the parent ticks)
-    std::vector<int> members; // every primary node it generated, nested instances' included
-    std::vector<int> viewChildren;  // nodes shown as its children when hidden
+    Value args;                      // the templated node's fields as written, without `type`
+    int parentInstance = -1;         // the instance whose template wrote this one, -1 for the file's
+    int rootNode = -1;               // the `$name` node (what the parent ticks)
+    std::vector<int> members;        // every primary node it generated, nested instances' included
+    std::vector<int> viewChildren;   // nodes shown as its children when hidden
     std::vector<int> childInstances; // instances nested directly in it
 };
 
@@ -40,14 +40,14 @@ struct VariableDecl {
     std::string name;
     std::string initial; // as written ("" = 0)
     SourceLoc loc;
-    std::string scope;   // input, output, pure_output, output_no_send_zero, or ""
+    std::string scope; // input, output, pure_output, output_no_send_zero, or ""
 };
 
 struct Tree {
     std::vector<TreeNode> nodes;
     std::vector<TemplateInstance> instances;
     std::vector<VariableDecl> variables; // file, imports and template `vars`, in declaration order
-    Value samples;                        // list of {variable: value}
+    Value samples;                       // list of {variable: value}
     int root = -1;
     std::unordered_map<std::string, int> byName; // primary node name -> index
     std::unordered_map<std::string, int> instanceByName;

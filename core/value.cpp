@@ -40,10 +40,14 @@ bool Value::remove(std::string_view key) {
 bool Value::operator==(const Value& o) const {
     if (kind_ != o.kind_) return false;
     switch (kind_) {
-    case Kind::Null: return true;
-    case Kind::Scalar: return text_ == o.text_;
-    case Kind::List: return items_ == o.items_;
-    case Kind::Map: return entries_ == o.entries_;
+    case Kind::Null:
+        return true;
+    case Kind::Scalar:
+        return text_ == o.text_;
+    case Kind::List:
+        return items_ == o.items_;
+    case Kind::Map:
+        return entries_ == o.entries_;
     }
     return false;
 }

@@ -11,17 +11,35 @@
 namespace tp {
 
 class Value {
-public:
+  public:
     enum class Kind { Null, Scalar, List, Map };
     struct Entry;
 
     Value() = default;
-    static Value null(SourceLoc loc = {}) { Value v; v.loc = loc; return v; }
-    static Value scalar(std::string text, SourceLoc loc = {}) {
-        Value v; v.kind_ = Kind::Scalar; v.text_ = std::move(text); v.loc = loc; return v;
+    static Value null(SourceLoc loc = {}) {
+        Value v;
+        v.loc = loc;
+        return v;
     }
-    static Value list(SourceLoc loc = {}) { Value v; v.kind_ = Kind::List; v.loc = loc; return v; }
-    static Value map(SourceLoc loc = {}) { Value v; v.kind_ = Kind::Map; v.loc = loc; return v; }
+    static Value scalar(std::string text, SourceLoc loc = {}) {
+        Value v;
+        v.kind_ = Kind::Scalar;
+        v.text_ = std::move(text);
+        v.loc = loc;
+        return v;
+    }
+    static Value list(SourceLoc loc = {}) {
+        Value v;
+        v.kind_ = Kind::List;
+        v.loc = loc;
+        return v;
+    }
+    static Value map(SourceLoc loc = {}) {
+        Value v;
+        v.kind_ = Kind::Map;
+        v.loc = loc;
+        return v;
+    }
 
     Kind kind() const { return kind_; }
     bool isNull() const { return kind_ == Kind::Null; }
@@ -54,7 +72,7 @@ public:
     SourceLoc loc;
     bool quoted = false; // written quoted ('…' or "…"): a quoted ~ is text, not null
 
-private:
+  private:
     Kind kind_ = Kind::Null;
     std::string text_;
     std::vector<Value> items_;

@@ -13,8 +13,9 @@ ViewOptions ViewOptions::initial(const Tree& tree) {
 namespace {
 
 class Builder {
-public:
-    Builder(const Tree& t, const ViewOptions& o, const std::vector<double>* m) : tree_(t), opt_(o), memory_(m) {}
+  public:
+    Builder(const Tree& t, const ViewOptions& o, const std::vector<double>* m)
+        : tree_(t), opt_(o), memory_(m) {}
 
     int visit(int node, int parent) {
         for (int inst : tree_.instancesRootedAt(node))
@@ -32,7 +33,7 @@ public:
 
     std::vector<ViewItem> take() { return std::move(items_); }
 
-private:
+  private:
     int add(ViewItem::Kind k, int index, int node, int parent) {
         ViewItem it;
         it.kind = k;

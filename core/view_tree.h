@@ -14,15 +14,15 @@ namespace tp {
 struct ViewItem {
     enum class Kind { Node, Instance };
     Kind kind = Kind::Node;
-    int index = -1;      // Tree node index (Node) or instance index (Instance)
-    int node = -1;       // the primary node whose state it shows (the instance's `$name` node)
-    int parent = -1;     // parent item
+    int index = -1;  // Tree node index (Node) or instance index (Instance)
+    int node = -1;   // the primary node whose state it shows (the instance's `$name` node)
+    int parent = -1; // parent item
     std::vector<int> children;
     bool collapsed = false;
-    int hiddenCount = 0;                 // collapsed: nodes below it that are not drawn
-    std::array<int, 4> hiddenStates{};   // ... how many in each state (indexed by State)
-    bool viewChild = false;  // a view child of an expanded instance (the paper's yellow)
-    int frame = -1;          // innermost expanded instance it belongs to (-1: none)
+    int hiddenCount = 0;               // collapsed: nodes below it that are not drawn
+    std::array<int, 4> hiddenStates{}; // ... how many in each state (indexed by State)
+    bool viewChild = false;            // a view child of an expanded instance (the paper's yellow)
+    int frame = -1;                    // innermost expanded instance it belongs to (-1: none)
 };
 
 struct ViewOptions {
@@ -33,7 +33,8 @@ struct ViewOptions {
     // Hidden instances, and the nodes the file marks `hide:` collapsed.
     static ViewOptions initial(const Tree& tree);
     bool isExpanded(int instance) const {
-        return expandAll || (instance >= 0 && instance < static_cast<int>(expanded.size()) && expanded[instance]);
+        return expandAll ||
+               (instance >= 0 && instance < static_cast<int>(expanded.size()) && expanded[instance]);
     }
     bool isCollapsed(int node) const {
         return node >= 0 && node < static_cast<int>(collapsed.size()) && collapsed[node];

@@ -48,7 +48,8 @@ Value convert(const YAML::Node& n, const std::string* file, Diagnostics& diags) 
         return v;
     }
     case YAML::NodeType::Null:
-    case YAML::NodeType::Undefined: break;
+    case YAML::NodeType::Undefined:
+        break;
     }
     return Value::null(loc);
 }

@@ -15,7 +15,9 @@ using namespace tp::test;
 
 namespace {
 
-std::string resource(const std::string& rel) { return std::string(TREEPLATE_RESOURCES) + "/" + rel; }
+std::string resource(const std::string& rel) {
+    return std::string(TREEPLATE_RESOURCES) + "/" + rel;
+}
 
 // A root of `type` over three leaves whose states are given by `kids` (S, F or R each).
 std::string controlTree(const std::string& type, const std::string& kids) {
@@ -35,7 +37,7 @@ void writeFile(const QString& path, const std::string& text) {
 
 class TestEngine : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void controlRules_data();
     void controlRules();
     void conditionRules_data();
@@ -65,27 +67,70 @@ private slots:
     void importCycleIsAnError();
     void viewTreeHiddenAndExpanded();
     void collapsedNodeCountsWhatItHides();
+    void templateCommentsAreKept();
 };
 
 void TestEngine::controlRules_data() {
     QTest::addColumn<QString>("type");
     QTest::addColumn<QString>("kids");
-    QTest::addColumn<QString>("state");   // the root's state
-    QTest::addColumn<QString>("ticked");  // which children were ticked
-    QTest::newRow("sequence all S") << "sequence" << "SSS" << "S" << "111";
-    QTest::newRow("sequence stops at F") << "sequence" << "SFS" << "F" << "110";
-    QTest::newRow("sequence stops at R") << "sequence" << "RSS" << "R" << "100";
-    QTest::newRow("selector all F") << "selector" << "FFF" << "F" << "111";
-    QTest::newRow("selector stops at S") << "selector" << "FSF" << "S" << "110";
-    QTest::newRow("selector stops at R") << "selector" << "FRS" << "R" << "110";
-    QTest::newRow("fallback alias") << "fallback" << "FFS" << "S" << "111";
-    QTest::newRow("skipper all R") << "skipper" << "RRR" << "R" << "111";
-    QTest::newRow("skipper stops at S") << "skipper" << "RSF" << "S" << "110";
-    QTest::newRow("skipper stops at F") << "skipper" << "FSS" << "F" << "100";
-    QTest::newRow("rssequence alias") << "rssequence" << "RRF" << "F" << "111";
-    QTest::newRow("parallel any F") << "parallel" << "SRF" << "F" << "111";
-    QTest::newRow("parallel any R") << "parallel" << "SRS" << "R" << "111";
-    QTest::newRow("parallel all S") << "parallel" << "SSS" << "S" << "111";
+    QTest::addColumn<QString>("state");  // the root's state
+    QTest::addColumn<QString>("ticked"); // which children were ticked
+    QTest::newRow("sequence all S") << "sequence"
+                                    << "SSS"
+                                    << "S"
+                                    << "111";
+    QTest::newRow("sequence stops at F") << "sequence"
+                                         << "SFS"
+                                         << "F"
+                                         << "110";
+    QTest::newRow("sequence stops at R") << "sequence"
+                                         << "RSS"
+                                         << "R"
+                                         << "100";
+    QTest::newRow("selector all F") << "selector"
+                                    << "FFF"
+                                    << "F"
+                                    << "111";
+    QTest::newRow("selector stops at S") << "selector"
+                                         << "FSF"
+                                         << "S"
+                                         << "110";
+    QTest::newRow("selector stops at R") << "selector"
+                                         << "FRS"
+                                         << "R"
+                                         << "110";
+    QTest::newRow("fallback alias") << "fallback"
+                                    << "FFS"
+                                    << "S"
+                                    << "111";
+    QTest::newRow("skipper all R") << "skipper"
+                                   << "RRR"
+                                   << "R"
+                                   << "111";
+    QTest::newRow("skipper stops at S") << "skipper"
+                                        << "RSF"
+                                        << "S"
+                                        << "110";
+    QTest::newRow("skipper stops at F") << "skipper"
+                                        << "FSS"
+                                        << "F"
+                                        << "100";
+    QTest::newRow("rssequence alias") << "rssequence"
+                                      << "RRF"
+                                      << "F"
+                                      << "111";
+    QTest::newRow("parallel any F") << "parallel"
+                                    << "SRF"
+                                    << "F"
+                                    << "111";
+    QTest::newRow("parallel any R") << "parallel"
+                                    << "SRS"
+                                    << "R"
+                                    << "111";
+    QTest::newRow("parallel all S") << "parallel"
+                                    << "SSS"
+                                    << "S"
+                                    << "111";
 }
 
 void TestEngine::controlRules() {
@@ -109,18 +154,30 @@ void TestEngine::controlRules() {
 void TestEngine::conditionRules_data() {
     QTest::addColumn<QString>("fields");
     QTest::addColumn<QString>("state");
-    QTest::newRow("F before S") << "S: 1, F: 1" << "F";
-    QTest::newRow("S before R") << "S: 1, R: 1" << "S";
-    QTest::newRow("zero does not decide") << "S: 0, F: 0, R: 1" << "R";
-    QTest::newRow("first default in F,S,R order") << "S: default, F: default, R: 0" << "F";
-    QTest::newRow("S default") << "S: default, R: default, F: 0" << "S";
-    QTest::newRow("nothing fires, no default") << "S: 0, F: 0" << "R";
-    QTest::newRow("abtm2 true") << "expr: 1 = 1, true_state: FAILURE, false_state: S" << "F";
-    QTest::newRow("abtm2 false") << "expr: 1 = 2, true_state: S, false_state: F" << "F";
-    QTest::newRow("abtm2 missing false_state is R") << "expr: 0, true_state: S" << "R";
-    QTest::newRow("abtm2 expr default") << "expr: default, true_state: F" << "F";
-    QTest::newRow("constants") << "S: SUCCESS = 1 & UNDEFINED = 3" << "S";
-    QTest::newRow("not-equal bang") << "S: 2 ! 3" << "S";
+    QTest::newRow("F before S") << "S: 1, F: 1"
+                                << "F";
+    QTest::newRow("S before R") << "S: 1, R: 1"
+                                << "S";
+    QTest::newRow("zero does not decide") << "S: 0, F: 0, R: 1"
+                                          << "R";
+    QTest::newRow("first default in F,S,R order") << "S: default, F: default, R: 0"
+                                                  << "F";
+    QTest::newRow("S default") << "S: default, R: default, F: 0"
+                               << "S";
+    QTest::newRow("nothing fires, no default") << "S: 0, F: 0"
+                                               << "R";
+    QTest::newRow("abtm2 true") << "expr: 1 = 1, true_state: FAILURE, false_state: S"
+                                << "F";
+    QTest::newRow("abtm2 false") << "expr: 1 = 2, true_state: S, false_state: F"
+                                 << "F";
+    QTest::newRow("abtm2 missing false_state is R") << "expr: 0, true_state: S"
+                                                    << "R";
+    QTest::newRow("abtm2 expr default") << "expr: default, true_state: F"
+                                        << "F";
+    QTest::newRow("constants") << "S: SUCCESS = 1 & UNDEFINED = 3"
+                               << "S";
+    QTest::newRow("not-equal bang") << "S: 2 ! 3"
+                                    << "S";
 }
 
 void TestEngine::conditionRules() {
@@ -368,8 +425,8 @@ void TestEngine::flightExampleWithInputSamples() {
 
 void TestEngine::everyBundledExampleLoads_data() {
     QTest::addColumn<QString>("file");
-    for (const char* f : {"examples/latch.yaml", "examples/sequence_star.yaml", "examples/abtm/flight_test.yaml",
-                          "examples/abtm/test_template_parser.yaml"})
+    for (const char* f : {"examples/latch.yaml", "examples/sequence_star.yaml",
+                          "examples/abtm/flight_test.yaml", "examples/abtm/test_template_parser.yaml"})
         QTest::newRow(f) << QString(f);
 }
 
@@ -383,7 +440,9 @@ void TestEngine::everyBundledExampleLoads() {
     QCOMPARE(ex.tickCount(), std::size_t(20));
 }
 
-void TestEngine::roundTripIsExactAndDeterministic_data() { everyBundledExampleLoads_data(); }
+void TestEngine::roundTripIsExactAndDeterministic_data() {
+    everyBundledExampleLoads_data();
+}
 
 void TestEngine::roundTripIsExactAndDeterministic() {
     QFETCH(QString, file);
@@ -399,7 +458,9 @@ void TestEngine::roundTripIsExactAndDeterministic() {
     QCOMPARE(saveDocument(*again), once);   // and saving it again changes nothing
 }
 
-void TestEngine::expandedExportRunsTheSame_data() { everyBundledExampleLoads_data(); }
+void TestEngine::expandedExportRunsTheSame_data() {
+    everyBundledExampleLoads_data();
+}
 
 void TestEngine::expandedExportRunsTheSame() {
     QFETCH(QString, file);
@@ -449,8 +510,8 @@ nodes:
         ex.tick();
         seen.push_back(ex.memory());
     }
-    for (std::size_t t : {std::size_t(0), std::size_t(1), std::size_t(511), std::size_t(512), std::size_t(513),
-                          std::size_t(1024), std::size_t(1499), std::size_t(1500)})
+    for (std::size_t t : {std::size_t(0), std::size_t(1), std::size_t(511), std::size_t(512),
+                          std::size_t(513), std::size_t(1024), std::size_t(1499), std::size_t(1500)})
         QCOMPARE(ex.trace().memoryAt(t), seen[t]);
     QCOMPARE(ex.trace().tickCount(), std::size_t(1500));
     QVERIFY(ex.trace().wasTicked(1, ok->tree.find("count")));
@@ -520,7 +581,8 @@ nodes:
     QCOMPARE(stateHistory(*b, "n", 1), std::string("F")); // c succeeds, then the template's own ~fail
     QCOMPARE(b->tree.nodes[b->tree.find("s")].type, NodeType::Selector); // own template wins
     bool warned = false;
-    for (const auto& d : b->diags.all()) warned |= d.message.find("overrides the one imported") != std::string::npos;
+    for (const auto& d : b->diags.all())
+        warned |= d.message.find("overrides the one imported") != std::string::npos;
     QVERIFY(warned);
 }
 
@@ -534,7 +596,8 @@ void TestEngine::importCycleIsAnError() {
     QVERIFY2(b->diags.formatAll().find("import cycle") != std::string::npos, b->diags.formatAll().c_str());
     auto c = buildFromFile(dir.filePath("c.yaml").toStdString());
     QVERIFY(c->diags.hasErrors());
-    QVERIFY2(c->diags.formatAll().find("c.yaml:1:10: error: cannot import") != std::string::npos, c->diags.formatAll().c_str());
+    QVERIFY2(c->diags.formatAll().find("c.yaml:1:10: error: cannot import") != std::string::npos,
+             c->diags.formatAll().c_str());
 }
 
 void TestEngine::viewTreeHiddenAndExpanded() {
@@ -574,6 +637,17 @@ void TestEngine::collapsedNodeCountsWhatItHides() {
     QCOMPARE(ms->hiddenCount, 16);
     QCOMPARE(ms->hiddenStates[static_cast<int>(State::Running)], 1); // on_start_tree
     QCOMPARE(ms->hiddenStates[static_cast<int>(State::Undefined)], 15);
+}
+
+void TestEngine::templateCommentsAreKept() {
+    const TemplateDecl* builtin = builtinTemplates().find("sequence_star");
+    QVERIFY(builtin);
+    QVERIFY(builtin->builtin);
+    QVERIFY2(builtin->comment.find("does not tick again a child") != std::string::npos, builtin->comment.c_str());
+    Diagnostics d;
+    auto doc = loadDocumentFile(resource("examples/latch.yaml"), d);
+    QVERIFY(doc);
+    QCOMPARE(doc->templates.at(0).comment, std::string("remembers the first S or F of its child"));
 }
 
 QTEST_APPLESS_MAIN(TestEngine)
