@@ -135,7 +135,7 @@ std::optional<Document> parseDocument(const std::string& text, const std::string
         if (e.key == "nodes")
             readNodes(v, doc, diags);
         else if (e.key == "templates")
-            readTemplates(v, doc, diags);
+            readTemplates(v, text, doc, diags);
         else if (e.key == "import")
             doc.imports = v;
         else if (e.key == "common")
