@@ -74,6 +74,8 @@ class Expander {
     Tree tree_;
     std::vector<std::vector<Value>> pendingViewChildren_; // per instance, names before resolution
     std::unordered_set<std::string> failed_;              // nodes that could not be built (no cascades)
+    std::unordered_set<std::string> duplicated_;          // names made twice (the first one is kept)
+    std::set<int> inCycle_;                               // nodes of a reported cycle (not root candidates)
     std::set<std::string> usedTemplates_;
     bool tooLarge_ = false;
 };
@@ -114,11 +116,17 @@ void Expander::addNode(const std::string& name, const SourceLoc& loc, const Valu
             other.loc.known() ? " at " + other.loc.fileName() + ":" + std::to_string(other.loc.line) : "";
         diags_.error(loc, "duplicate node name `" + name + "`: made by " + describe(instance) +
                               " and already by " + describe(other.instance) + where);
+        duplicated_.insert(name);
         return;
     }
     if (tree_.nodes.size() >= opt_.maxNodes) {
-        diags_.error(loc, "the expanded tree exceeds the limit of " + std::to_string(opt_.maxNodes) +
-                              " nodes (while expanding " + describe(instance) + ")");
+        // Report it where the user wrote it: the outermost instance being expanded.
+        int outer = instance;
+        while (outer >= 0 && tree_.instances[outer].parentInstance >= 0)
+            outer = tree_.instances[outer].parentInstance;
+        diags_.error(outer >= 0 ? tree_.instances[outer].loc : loc,
+                     "the expanded tree exceeds the limit of " + std::to_string(opt_.maxNodes) +
+                         " nodes (while expanding " + describe(outer) + ")");
         tooLarge_ = true;
         return;
     }
@@ -437,12 +445,13 @@ void Expander::link(const Document& doc) {
             }
             int c = tree_.find(item.text());
             if (c < 0) {
-                if (!failed_.count(item.text()))
+                if (!failed_.count(item.text()) && !tooLarge_)
                     diags_.error(item.loc,
                                  "child `" + item.text() + "` of `" + node.name + "` does not exist");
                 continue;
             }
             if (tree_.nodes[c].parent >= 0) {
+                if (duplicated_.count(item.text())) continue; // already reported as a duplicate
                 diags_.error(item.loc, "node `" + item.text() + "` has two parents: `" + parentName[c] +
                                            "` and `" + node.name + "`");
                 continue;
@@ -467,7 +476,7 @@ void Expander::link(const Document& doc) {
             int c = tree_.find(vc.text());
             if (c >= 0)
                 in.viewChildren.push_back(c);
-            else if (!failed_.count(vc.text()))
+            else if (!failed_.count(vc.text()) && !tooLarge_)
                 diags_.error(in.loc, "view child `" + vc.text() + "` of " + describe(static_cast<int>(k)) +
                                          " does not exist");
         }
@@ -502,7 +511,7 @@ void Expander::chooseRoot(const Document& doc) {
     if (pick(doc.root.isScalar() ? &doc.root : nullptr, "root:")) return;
     std::vector<int> orphans;
     for (int i = 0; i < static_cast<int>(tree_.nodes.size()); ++i)
-        if (tree_.nodes[i].parent < 0) orphans.push_back(i);
+        if (tree_.nodes[i].parent < 0 && !inCycle_.count(i)) orphans.push_back(i);
     if (orphans.size() == 1) {
         tree_.root = orphans[0];
         return;
@@ -535,16 +544,18 @@ void Expander::checkCycles() {
             j = tree_.nodes[j].parent;
         }
         if (j >= 0 && mark[j] == 1) {
-            std::string text;
+            // chain[k + 1] is the parent of chain[k]: print the cycle parent -> child, from j back to j.
+            std::string text = tree_.nodes[j].name;
             auto start = std::find(chain.begin(), chain.end(), j);
-            for (auto it = chain.end(); it != start;) text += tree_.nodes[*--it].name + " -> ";
-            text += tree_.nodes[j].name;
+            for (auto it = chain.end(); --it != start;) text += " -> " + tree_.nodes[*it].name;
+            text += " -> " + tree_.nodes[j].name;
             diags_.error(tree_.nodes[j].loc, "cycle in the tree: " + text);
-            for (int c : chain) tree_.nodes[c].parent = -1; // break it so later passes terminate
-            for (int c : chain)
-                for (auto& node : tree_.nodes)
-                    node.children.erase(std::remove(node.children.begin(), node.children.end(), c),
-                                        node.children.end());
+            inCycle_.insert(start, chain.end());
+            // Break the edge j -> chain.back() so that later passes terminate.
+            int last = chain.back();
+            tree_.nodes[last].parent = -1;
+            auto& kids = tree_.nodes[j].children;
+            kids.erase(std::remove(kids.begin(), kids.end(), last), kids.end());
         }
         for (int c : chain) mark[c] = 2;
     }
@@ -570,7 +581,7 @@ Tree Expander::run(const Document& doc) {
             for (int c : tree_.nodes[k].children) stack.push_back(c);
         }
         for (std::size_t i = 0; i < reached.size(); ++i)
-            if (!reached[i] && tree_.nodes[i].parent < 0)
+            if (!reached[i] && tree_.nodes[i].parent < 0 && !inCycle_.count(static_cast<int>(i)))
                 diags_.warning(tree_.nodes[i].loc, "node `" + tree_.nodes[i].name +
                                                        "` is not reachable from the root and never runs");
     }

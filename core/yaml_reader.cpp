@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <unordered_map>
@@ -68,6 +69,11 @@ std::optional<Value> readYaml(const std::string& text, const std::string& fileNa
 }
 
 std::optional<std::string> readTextFile(const std::string& path, Diagnostics& diags) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) {
+        diags.error({internPath(path), 0, 0}, "is a directory, not a file");
+        return std::nullopt;
+    }
     std::ifstream in(path, std::ios::binary);
     if (!in) {
         diags.error({internPath(path), 0, 0}, "cannot open the file");

@@ -1,0 +1,584 @@
+// treeplate-cli as a user runs it: help texts, run in its three formats, validate, expand (whose output
+// runs like the original), dot, and the exit codes and messages of bad command lines.
+#include <QtTest>
+#include <yaml-cpp/yaml.h>
+
+#include <QDir>
+#include <QDirIterator>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+
+namespace {
+
+struct Result {
+    int code = -1;
+    QByteArray out;
+    QByteArray err;
+    bool finished = false;
+};
+
+Result cli(const QStringList& args) {
+    QProcess p;
+    p.setProgram(QStringLiteral(TREEPLATE_CLI));
+    p.setArguments(args);
+    p.start();
+    Result r;
+    if (!p.waitForStarted(30'000)) return r;
+    r.finished = p.waitForFinished(120'000);
+    if (!r.finished) {
+        p.kill();
+        p.waitForFinished(5'000);
+    }
+    r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+    r.out = p.readAllStandardOutput();
+    r.err = p.readAllStandardError();
+    return r;
+}
+
+QString resource(const QString& relative) {
+    return QStringLiteral(TREEPLATE_RESOURCES) + QLatin1Char('/') + relative;
+}
+
+QString latch() {
+    return resource(QStringLiteral("examples/latch.yaml"));
+}
+
+QString describe(const Result& r) {
+    return QStringLiteral("exit %1\n--- stdout\n%2\n--- stderr\n%3")
+        .arg(r.code)
+        .arg(QString::fromUtf8(r.out), QString::fromUtf8(r.err));
+}
+
+QStringList outLines(const Result& r) {
+    return QString::fromUtf8(r.out).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+}
+
+bool writeFile(const QString& path, const QByteArray& data) {
+    QFile f(path);
+    if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate)) return false;
+    return f.write(data) == data.size();
+}
+
+QByteArray readFile(const QString& path) {
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) return {};
+    return f.readAll();
+}
+
+// The `tick N: ROOT = STATE` lines of text output, as N -> STATE.
+QList<QPair<int, QString>> rootStates(const Result& r) {
+    static const QRegularExpression re(
+        QStringLiteral(R"(^tick (\d+): (\S+) = (RUNNING|SUCCESS|FAILURE|UNDEFINED)\b)"));
+    QList<QPair<int, QString>> out;
+    for (const QString& l : outLines(r)) {
+        QRegularExpressionMatch m = re.match(l);
+        if (m.hasMatch()) out.append({m.captured(1).toInt(), m.captured(3)});
+    }
+    return out;
+}
+
+int countDotNodes(const QByteArray& dot) {
+    static const QRegularExpression re(QStringLiteral(R"(^\s*n\d+ \[label=)"),
+                                       QRegularExpression::MultilineOption);
+    int n = 0;
+    for (auto it = re.globalMatch(QString::fromUtf8(dot)); it.hasNext(); it.next()) ++n;
+    return n;
+}
+
+} // namespace
+
+#define RUN_OK(var, ...)                                                                                     \
+    const Result var = cli(__VA_ARGS__);                                                                     \
+    QVERIFY2(var.finished&& var.code == 0, qPrintable(describe(var)))
+
+class TestCli : public QObject {
+    Q_OBJECT
+
+  private slots:
+    void initTestCase();
+    void help_data();
+    void help();
+    void commandHelp_data();
+    void commandHelp();
+    void runLatchText();
+    void runStates();
+    void runTicks();
+    void runJsonl();
+    void runYaml();
+    void runWithSamplesFile();
+    void runRejectsInputFile();
+    void validateExamples_data();
+    void validateExamples();
+    void validateBrokenFile();
+    void validateStrict();
+    void validateDirectory();
+    void expandRoundTrip_data();
+    void expandRoundTrip();
+    void expandToFile();
+    void dot();
+    void dotStatesAt();
+    void badArguments_data();
+    void badArguments();
+};
+
+void TestCli::initTestCase() {
+    QVERIFY2(QFileInfo(QStringLiteral(TREEPLATE_CLI)).isExecutable(), TREEPLATE_CLI);
+    QVERIFY(QFileInfo::exists(latch()));
+}
+
+void TestCli::help_data() {
+    QTest::addColumn<QString>("arg");
+    QTest::newRow("--help") << "--help";
+    QTest::newRow("-h") << "-h";
+    QTest::newRow("help") << "help";
+}
+
+void TestCli::help() {
+    QFETCH(QString, arg);
+    RUN_OK(r, {arg});
+    const QString out = QString::fromUtf8(r.out);
+    QVERIFY2(out.startsWith(QStringLiteral("Usage: treeplate-cli COMMAND FILE")), qPrintable(out));
+    for (const char* cmd : {"validate FILE", "expand FILE", "run FILE", "dot FILE"})
+        QVERIFY2(out.contains(QLatin1String(cmd)), cmd);
+    QVERIFY(out.contains(QStringLiteral("--help")));
+    QVERIFY(r.err.isEmpty());
+}
+
+void TestCli::commandHelp_data() {
+    QTest::addColumn<QString>("command");
+    QTest::addColumn<QStringList>("options");
+    QTest::newRow("validate") << "validate" << QStringList{"--strict"};
+    QTest::newRow("expand") << "expand" << QStringList{"-o", "--output", "--strict"};
+    QTest::newRow("run") << "run" << QStringList{"--samples", "--ticks", "--format", "text",
+                                                 "yaml",      "jsonl",   "--states", "--strict"};
+    QTest::newRow("dot") << "dot"
+                         << QStringList{"--expanded", "--states-at", "--positions", "-o", "--output"};
+}
+
+void TestCli::commandHelp() {
+    QFETCH(QString, command);
+    QFETCH(QStringList, options);
+    // `COMMAND --help`, and --help after a FILE: both print the command's help, and nothing runs.
+    for (const QStringList& args : {QStringList{command, "--help"}, QStringList{command, latch(), "-h"}}) {
+        RUN_OK(r, args);
+        const QString out = QString::fromUtf8(r.out);
+        QVERIFY2(out.startsWith(QStringLiteral("Usage: treeplate-cli ") + command + " FILE"),
+                 qPrintable(out));
+        for (const QString& o : options) QVERIFY2(out.contains(o), qPrintable(command + ": " + o));
+        QVERIFY(!out.contains(QStringLiteral("tick 1:")));
+        QVERIFY(r.err.isEmpty());
+    }
+}
+
+// SPEC §8: the latch's root is R, R, S, S, S over the five samples.
+void TestCli::runLatchText() {
+    RUN_OK(r, {"run", latch()});
+    const auto states = rootStates(r);
+    QCOMPARE(states.size(), 5);
+    const QStringList expected{"RUNNING", "RUNNING", "SUCCESS", "SUCCESS", "SUCCESS"};
+    for (int i = 0; i < 5; ++i) {
+        QCOMPARE(states[i].first, i + 1);
+        QCOMPARE(states[i].second, expected[i]);
+    }
+    const QStringList lines = outLines(r);
+    QCOMPARE(lines.size(), 5);
+    QVERIFY2(lines[0].startsWith(QStringLiteral("tick 1: example = RUNNING")), qPrintable(lines[0]));
+    // Changed variables: x is 0 at the start, so the samples change it in ticks 3, 4 and 5 only.
+    QVERIFY(!lines[0].contains(QLatin1Char('|')));
+    QVERIFY(!lines[1].contains(QLatin1Char('|')));
+    QVERIFY2(lines[2].endsWith(QStringLiteral("| x=1")), qPrintable(lines[2]));
+    QVERIFY2(lines[3].endsWith(QStringLiteral("| x=2")), qPrintable(lines[3]));
+    QVERIFY2(lines[4].endsWith(QStringLiteral("| x=0")), qPrintable(lines[4]));
+}
+
+void TestCli::runStates() {
+    RUN_OK(r, {"run", latch(), "--states"});
+    const QStringList lines = outLines(r);
+    QCOMPARE(lines.size(), 10);
+    // Per tick: (example, _example_mask, c). Tick 4: the mask returns S and c is not ticked, so it stays S.
+    const QStringList expected{"example=R _example_mask=R c=R", "example=R _example_mask=R c=R",
+                               "example=S _example_mask=R c=S", "example=S _example_mask=S c=S",
+                               "example=S _example_mask=S c=S"};
+    for (int i = 0; i < 5; ++i) {
+        QVERIFY2(lines[2 * i].startsWith(QStringLiteral("tick %1: ").arg(i + 1)), qPrintable(lines[2 * i]));
+        QCOMPARE(lines[2 * i + 1], QStringLiteral("  states: ") + expected[i]);
+    }
+}
+
+void TestCli::runTicks() {
+    {
+        RUN_OK(r, {"run", latch(), "--ticks", "2"});
+        const auto states = rootStates(r);
+        QCOMPARE(states.size(), 2);
+        QCOMPARE(outLines(r).size(), 2);
+        QCOMPARE(states[1].first, 2);
+        QCOMPARE(states[1].second, QStringLiteral("RUNNING"));
+    }
+    {
+        // Past the samples the tree keeps ticking; the latch stays S.
+        RUN_OK(r, {"run", latch(), "--ticks", "8"});
+        const auto states = rootStates(r);
+        QCOMPARE(states.size(), 8);
+        QCOMPARE(states[7].first, 8);
+        QCOMPARE(states[7].second, QStringLiteral("SUCCESS"));
+        QVERIFY(!outLines(r)[7].contains(QLatin1Char('|'))); // no sample, nothing changes
+    }
+    {
+        RUN_OK(r, {"run", latch(), "--ticks", "0"});
+        QVERIFY(r.out.isEmpty());
+    }
+}
+
+void TestCli::runJsonl() {
+    RUN_OK(r, {"run", latch(), "--format", "jsonl"});
+    const QList<QByteArray> lines = r.out.trimmed().split('\n');
+    QCOMPARE(lines.size(), 5);
+    const QStringList roots{"RUNNING", "RUNNING", "SUCCESS", "SUCCESS", "SUCCESS"};
+    for (int i = 0; i < 5; ++i) {
+        QJsonParseError err;
+        const QJsonDocument doc = QJsonDocument::fromJson(lines[i], &err);
+        QVERIFY2(err.error == QJsonParseError::NoError, qPrintable(err.errorString() + ": " + lines[i]));
+        QVERIFY(doc.isObject());
+        const QJsonObject o = doc.object();
+        QVERIFY(o.contains("tick") && o.contains("root") && o.contains("changed"));
+        QCOMPARE(o.value("tick").toInt(), i + 1);
+        QCOMPARE(o.value("root").toString(), roots[i]);
+        QVERIFY(o.value("changed").isObject());
+        QVERIFY(!o.contains("states"));
+    }
+    QVERIFY(QJsonDocument::fromJson(lines[0]).object().value("changed").toObject().isEmpty());
+    QCOMPARE(QJsonDocument::fromJson(lines[3]).object().value("changed").toObject().value("x").toDouble(),
+             2.0);
+
+    RUN_OK(s, {"run", latch(), "--format", "jsonl", "--states"});
+    const QList<QByteArray> withStates = s.out.trimmed().split('\n');
+    QCOMPARE(withStates.size(), 5);
+    const QJsonObject tick4 = QJsonDocument::fromJson(withStates[3]).object();
+    const QJsonObject states = tick4.value("states").toObject();
+    QCOMPARE(states.size(), 3);
+    QCOMPARE(states.value("example").toString(), QStringLiteral("S"));
+    QCOMPARE(states.value("_example_mask").toString(), QStringLiteral("S"));
+    QCOMPARE(states.value("c").toString(), QStringLiteral("S"));
+}
+
+void TestCli::runYaml() {
+    RUN_OK(r, {"run", latch(), "--format", "yaml", "--states"});
+    YAML::Node doc;
+    try {
+        doc = YAML::Load(r.out.toStdString());
+    } catch (const YAML::Exception& e) {
+        QFAIL(qPrintable(QString::fromStdString(e.what()) + "\n" + describe(r)));
+    }
+    QVERIFY(doc.IsSequence());
+    QCOMPARE(doc.size(), std::size_t(5));
+    const char* roots[] = {"RUNNING", "RUNNING", "SUCCESS", "SUCCESS", "SUCCESS"};
+    for (std::size_t i = 0; i < 5; ++i) {
+        const YAML::Node t = doc[i];
+        QVERIFY(t.IsMap());
+        QCOMPARE(t["tick"].as<int>(), int(i + 1));
+        QCOMPARE(QString::fromStdString(t["root"].as<std::string>()), QString(roots[i]));
+        QVERIFY(t["changed"].IsMap());
+        QVERIFY(t["states"].IsMap());
+        QCOMPARE(t["states"].size(), std::size_t(3));
+    }
+    QCOMPARE(doc[0]["changed"].size(), std::size_t(0));
+    QCOMPARE(doc[2]["changed"]["x"].as<double>(), 1.0);
+    QCOMPARE(QString::fromStdString(doc[3]["states"]["_example_mask"].as<std::string>()),
+             QStringLiteral("S"));
+    QCOMPARE(QString::fromStdString(doc[2]["states"]["_example_mask"].as<std::string>()),
+             QStringLiteral("R"));
+
+    // Without --states there is no `states` key.
+    RUN_OK(plain, {"run", latch(), "--format", "yaml"});
+    const YAML::Node p = YAML::Load(plain.out.toStdString());
+    QVERIFY(p.IsSequence());
+    QCOMPARE(p.size(), std::size_t(5));
+    QVERIFY(!p[0]["states"]);
+}
+
+// ABTM-1's flight test with its separate input file: tick 1 start_tree=1 (nothing yet), tick 2 start_tree=-1
+// makes on_start_tree fail, and with it the sequence and the parallel root.
+void TestCli::runWithSamplesFile() {
+    const QString tree = resource(QStringLiteral("examples/abtm/flight_test.yaml"));
+    const QString input = resource(QStringLiteral("examples/abtm/flight_input.yaml"));
+    RUN_OK(r, {"run", tree, "--samples", input, "--states"});
+    const auto states = rootStates(r);
+    QCOMPARE(states.size(), 2);
+    QCOMPARE(states[0].second, QStringLiteral("RUNNING"));
+    QCOMPARE(states[1].second, QStringLiteral("FAILURE"));
+    const QStringList lines = outLines(r);
+    QCOMPARE(lines.size(), 4);
+    QVERIFY2(lines[0].startsWith(QStringLiteral("tick 1: main = RUNNING  |")), qPrintable(lines[0]));
+    QVERIFY2(lines[0].contains(QStringLiteral("start_tree=1")), qPrintable(lines[0]));
+    QVERIFY2(lines[2].contains(QStringLiteral("start_tree=-1")), qPrintable(lines[2]));
+    QVERIFY2(lines[3].contains(QStringLiteral(" on_start_tree=F ")), qPrintable(lines[3]));
+    QVERIFY2(lines[3].contains(QStringLiteral(" main_sequence=F ")), qPrintable(lines[3]));
+
+    // Without the input file: no samples, one tick.
+    RUN_OK(one, {"run", tree});
+    QCOMPARE(rootStates(one).size(), 1);
+}
+
+void TestCli::runRejectsInputFile() {
+    const Result r = cli({"run", resource(QStringLiteral("examples/abtm/flight_input.yaml"))});
+    QVERIFY(r.finished);
+    QCOMPARE(r.code, 1);
+    QVERIFY(r.out.isEmpty());
+    QVERIFY2(r.err.contains("--samples"), qPrintable(describe(r)));
+}
+
+void TestCli::validateExamples_data() {
+    QTest::addColumn<QString>("file");
+    QDirIterator it(resource(QStringLiteral("examples")), {"*.yaml"}, QDir::Files,
+                    QDirIterator::Subdirectories);
+    QStringList files;
+    while (it.hasNext()) files << it.next();
+    files.sort();
+    for (const QString& f : files)
+        QTest::newRow(qPrintable(QDir(resource("examples")).relativeFilePath(f))) << f;
+}
+
+void TestCli::validateExamples() {
+    QFETCH(QString, file);
+    RUN_OK(r, {"validate", file});
+    const QString out = QString::fromUtf8(r.out);
+    QVERIFY2(!out.contains(QStringLiteral(": error: ")), qPrintable(out));
+    QVERIFY2(out.contains(file + QStringLiteral(": 0 errors")), qPrintable(out));
+    QVERIFY(out.endsWith(QLatin1Char('\n')));
+}
+
+void TestCli::validateBrokenFile() {
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString file = dir.filePath(QStringLiteral("broken.yaml"));
+    // (contents, the first line printed after the file name)
+    const QList<QPair<QByteArray, QString>> broken = {
+        {"nodes:\n  r: {type: sequence, children: [a, ghost]}\n  a: {type: action, assign: {v: 1}}\n",
+         ":2:37: error: child `ghost` of `r` does not exist"},
+        {"nodes:\n  r: {type: sequence, children: [a]}\n  a: {type: condition, S: x = = 1, R: default}\n",
+         ":3:31: error: expected an operand after `=`, found `=` in `x = = 1`"},
+        {"nodes:\n  a: {type: action\n  b: 1\n", ":3:4: error: YAML syntax error"},
+        {"- just\n- a list\n", ":1:1: error: the top level must be a map"},
+    };
+    static const QRegularExpression shape(QStringLiteral(R"(^.+:\d+:\d+: (error|warning): .+$)"));
+    for (const auto& [contents, first] : broken) {
+        QVERIFY(writeFile(file, contents));
+        const Result r = cli({"validate", file});
+        QVERIFY(r.finished);
+        QVERIFY2(r.code == 1, qPrintable(describe(r)));
+        const QStringList lines = outLines(r);
+        QVERIFY2(lines.size() >= 2, qPrintable(describe(r)));
+        QVERIFY2(lines[0].startsWith(file + first), qPrintable(describe(r)));
+        // Every line but the summary is `file:line:col: severity: message`; the summary counts the errors.
+        for (qsizetype i = 0; i + 1 < lines.size(); ++i)
+            QVERIFY2(shape.match(lines[i]).hasMatch(), qPrintable(lines[i]));
+        QVERIFY2(lines.last().startsWith(file + QStringLiteral(": %1 error").arg(lines.size() - 1)),
+                 qPrintable(describe(r)));
+    }
+}
+
+void TestCli::validateStrict() {
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString file = dir.filePath(QStringLiteral("undeclared.yaml"));
+    QVERIFY(writeFile(file, "nodes:\n  c: {type: condition, S: zz > 1, R: default}\n"));
+    const QString where = file + QStringLiteral(":2:27: ");
+    RUN_OK(loose, {"validate", file});
+    QVERIFY2(loose.out.startsWith((where + "warning: variable `zz`").toUtf8()), qPrintable(describe(loose)));
+    const Result strict = cli({"validate", file, "--strict"});
+    QCOMPARE(strict.code, 1);
+    QVERIFY2(strict.out.startsWith((where + "error: variable `zz`").toUtf8()), qPrintable(describe(strict)));
+    // run refuses the strict build and says why.
+    const Result run = cli({"run", "--strict", file});
+    QCOMPARE(run.code, 1);
+    QVERIFY(run.out.isEmpty());
+    QVERIFY2(run.err.contains((where + "error: variable `zz`").toUtf8()), qPrintable(describe(run)));
+}
+
+// A directory is not a tree file: validate fails, and should say so rather than call it empty.
+void TestCli::validateDirectory() {
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const Result r = cli({"validate", dir.path()});
+    QVERIFY(r.finished);
+    QCOMPARE(r.code, 1);
+    QVERIFY2(!r.out.contains("the file is empty") && !r.err.contains("the file is empty"),
+             qPrintable(describe(r)));
+}
+
+void TestCli::expandRoundTrip_data() {
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<int>("templated");
+    QTest::newRow("latch") << resource(QStringLiteral("examples/latch.yaml")) << 1;
+    QTest::newRow("sequence_star") << resource(QStringLiteral("examples/sequence_star.yaml")) << 4;
+    QTest::newRow("test_template_parser")
+        << resource(QStringLiteral("examples/abtm/test_template_parser.yaml")) << 3;
+    QTest::newRow("flight_test") << resource(QStringLiteral("examples/abtm/flight_test.yaml")) << 0;
+}
+
+void TestCli::expandRoundTrip() {
+    QFETCH(QString, file);
+    QFETCH(int, templated);
+    RUN_OK(exp, {"expand", file});
+    QVERIFY(!exp.out.isEmpty());
+    QVERIFY2(!exp.out.contains("templates:") && !exp.out.contains("type: t/"), exp.out.constData());
+
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString expanded = dir.filePath(QStringLiteral("expanded.yaml"));
+    QVERIFY(writeFile(expanded, exp.out));
+
+    // It loads again: no errors, the same number of nodes, no templated nodes.
+    RUN_OK(orig, {"validate", file});
+    RUN_OK(again, {"validate", expanded});
+    static const QRegularExpression counts(QStringLiteral(R"((\d+) nodes, (\d+) templated nodes)"));
+    const QRegularExpressionMatch a = counts.match(QString::fromUtf8(orig.out));
+    const QRegularExpressionMatch b = counts.match(QString::fromUtf8(again.out));
+    QVERIFY2(a.hasMatch() && b.hasMatch(), qPrintable(describe(orig) + describe(again)));
+    QCOMPARE(a.captured(2).toInt(), templated);
+    QCOMPARE(b.captured(1), a.captured(1));
+    QCOMPARE(b.captured(2).toInt(), 0);
+
+    // It runs the same, node for node, in every format.
+    for (const QStringList& extra : {QStringList{"--states"}, QStringList{"--states", "--ticks", "12"},
+                                     QStringList{"--format", "jsonl", "--states"}}) {
+        RUN_OK(r1, QStringList{"run", file} + extra);
+        RUN_OK(r2, QStringList{"run", expanded} + extra);
+        QVERIFY(!r1.out.isEmpty());
+        QCOMPARE(r2.out, r1.out);
+    }
+
+    // Expanding the expanded file changes nothing.
+    RUN_OK(twice, {"expand", expanded});
+    QCOMPARE(twice.out, exp.out);
+}
+
+void TestCli::expandToFile() {
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString file = resource(QStringLiteral("examples/sequence_star.yaml"));
+    RUN_OK(plain, {"expand", file});
+    for (const QString& opt : {QStringLiteral("-o"), QStringLiteral("--output")}) {
+        const QString out = dir.filePath(QStringLiteral("out") + opt + ".yaml");
+        QVERIFY(!QFileInfo::exists(out));
+        RUN_OK(r, {"expand", file, opt, out});
+        QVERIFY(r.out.isEmpty());
+        QVERIFY(QFileInfo::exists(out));
+        QCOMPARE(readFile(out), plain.out);
+    }
+    // Overwrites an existing file, leaving no temporary next to it.
+    const QString out = dir.filePath(QStringLiteral("existing.yaml"));
+    QVERIFY(writeFile(out, "old contents\n"));
+    RUN_OK(r, {"expand", "-o", out, file});
+    QCOMPARE(readFile(out), plain.out);
+    QCOMPARE(QDir(dir.path()).entryList(QDir::Files).size(), 3);
+
+    // A place that cannot be written: exit 1, a message, nothing on stdout.
+    const Result bad = cli({"expand", file, "-o", dir.filePath(QStringLiteral("no/such/dir/x.yaml"))});
+    QCOMPARE(bad.code, 1);
+    QVERIFY(bad.out.isEmpty());
+    QVERIFY(bad.err.contains("cannot write"));
+}
+
+void TestCli::dot() {
+    for (const QString& name : {QStringLiteral("latch"), QStringLiteral("sequence_star")}) {
+        const QString file = resource(QStringLiteral("examples/") + name + ".yaml");
+        RUN_OK(hidden, {"dot", file});
+        RUN_OK(expanded, {"dot", file, "--expanded"});
+        QVERIFY2(hidden.out.startsWith("digraph"), hidden.out.constData());
+        QVERIFY2(expanded.out.startsWith("digraph"), expanded.out.constData());
+        QVERIFY(hidden.out.trimmed().endsWith('}'));
+        const int h = countDotNodes(hidden.out);
+        const int e = countDotNodes(expanded.out);
+        QVERIFY2(h > 0 && e > h,
+                 qPrintable(QStringLiteral("%1: hidden %2, expanded %3").arg(name).arg(h).arg(e)));
+        QVERIFY(!hidden.out.contains("pos="));
+    }
+    // Hidden, the latch is one node `<latch>` above `c`; expanded, its members are drawn in place.
+    RUN_OK(hidden, {"dot", latch()});
+    QCOMPARE(countDotNodes(hidden.out), 2);
+    QVERIFY(hidden.out.contains("<latch>"));
+    RUN_OK(expanded, {"dot", latch(), "--expanded"});
+    QCOMPARE(countDotNodes(expanded.out), 3);
+    QVERIFY(expanded.out.contains("_example_mask"));
+
+    RUN_OK(pos, {"dot", latch(), "--positions"});
+    QVERIFY(pos.out.contains("pos=\""));
+
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString out = dir.filePath(QStringLiteral("tree.dot"));
+    RUN_OK(toFile, {"dot", latch(), "-o", out});
+    QVERIFY(toFile.out.isEmpty());
+    QCOMPARE(readFile(out), hidden.out);
+}
+
+void TestCli::dotStatesAt() {
+    const QByteArray success = "#33c833";
+    RUN_OK(plain, {"dot", latch()});
+    QVERIFY(!plain.out.contains(success));
+    // After tick 3 the latch and c are S.
+    RUN_OK(at3, {"dot", latch(), "--states-at", "3"});
+    QVERIFY2(at3.out.startsWith("digraph"), at3.out.constData());
+    QVERIFY2(at3.out.contains(success), at3.out.constData());
+    // After tick 2 everything is still R: no success colour.
+    RUN_OK(at2, {"dot", latch(), "--states-at", "2"});
+    QVERIFY2(!at2.out.contains(success), at2.out.constData());
+    QVERIFY(at2.out != plain.out);
+    // Expanded after tick 4: the mask is S too, so more nodes are green than hidden.
+    RUN_OK(exp4, {"dot", latch(), "--expanded", "--states-at", "4"});
+    QVERIFY(exp4.out.count(success) > at3.out.count(success));
+}
+
+void TestCli::badArguments_data() {
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<int>("code");
+    QTest::addColumn<QString>("message");
+    const QString l = latch();
+    QTest::newRow("no arguments") << QStringList{} << 2 << "no command given";
+    QTest::newRow("unknown command") << QStringList{"frobnicate", l} << 2 << "unknown command `frobnicate`";
+    QTest::newRow("unknown option") << QStringList{"run", l, "--bogus"} << 2 << "unknown option `--bogus`";
+    QTest::newRow("option of another command")
+        << QStringList{"validate", "--states", l} << 2 << "unknown option `--states` for validate";
+    QTest::newRow("missing FILE") << QStringList{"run"} << 2 << "run needs a FILE";
+    QTest::newRow("missing FILE after options")
+        << QStringList{"dot", "--expanded"} << 2 << "dot needs a FILE";
+    QTest::newRow("two FILEs") << QStringList{"run", l, l} << 2 << "more than one FILE";
+    QTest::newRow("--ticks x") << QStringList{"run", l, "--ticks", "x"} << 2
+                               << "--ticks needs a whole number";
+    QTest::newRow("--ticks -1") << QStringList{"run", l, "--ticks", "-1"} << 2
+                                << "--ticks needs a whole number";
+    QTest::newRow("--ticks without value")
+        << QStringList{"run", l, "--ticks"} << 2 << "--ticks needs a value";
+    QTest::newRow("--format foo") << QStringList{"run", l, "--format", "foo"} << 2
+                                  << "--format must be text, yaml or jsonl, not `foo`";
+    QTest::newRow("--states-at x") << QStringList{"dot", l, "--states-at", "x"} << 2
+                                   << "--states-at needs a tick";
+    QTest::newRow("-o without value") << QStringList{"expand", l, "-o"} << 2 << "-o needs a value";
+    QTest::newRow("missing file") << QStringList{"run", "/no/such/file.yaml"} << 1
+                                  << "/no/such/file.yaml: error: no such file";
+    QTest::newRow("missing file (validate)")
+        << QStringList{"validate", "/no/such/file.yaml"} << 1 << "no such file";
+    QTest::newRow("missing samples file")
+        << QStringList{"run", l, "--samples", "/no/such/samples.yaml"} << 1 << "/no/such/samples.yaml";
+}
+
+void TestCli::badArguments() {
+    QFETCH(QStringList, args);
+    QFETCH(int, code);
+    QFETCH(QString, message);
+    const Result r = cli(args);
+    QVERIFY2(r.finished, "treeplate-cli did not finish");
+    QVERIFY2(r.code == code, qPrintable(describe(r)));
+    QVERIFY2(r.out.isEmpty(), qPrintable(describe(r)));
+    QVERIFY2(QString::fromUtf8(r.err).contains(message), qPrintable(describe(r)));
+    // Usage errors point to the help.
+    if (code == 2) QVERIFY2(r.err.contains("--help"), qPrintable(describe(r)));
+}
+
+QTEST_GUILESS_MAIN(TestCli)
+#include "test_cli.moc"
