@@ -11,19 +11,19 @@ namespace {
 constexpr std::array kCanonicalOrder = {"import", "common",    "root",  "variables", "set",
                                         "vars",   "templates", "nodes", "samples"};
 
-void readNodes(const Value& v, Document& doc, Diagnostics& diags) {
+void readNodes(Value& v, Document& doc, Diagnostics& diags) {
     doc.hasNodes = true;
     if (v.isNull()) return;
     if (!v.isMap()) {
         diags.error(v.loc, "`nodes` must be a map from node names to their fields");
         return;
     }
-    for (const auto& e : v.entries()) {
+    for (auto& e : v.entries()) {
         if (!e.value.isMap()) {
             diags.error(e.keyLoc, "node `" + e.key + "` must be a map of fields (type, children, ...)");
             continue;
         }
-        doc.nodes.push_back({e.key, e.keyLoc, e.value});
+        doc.nodes.push_back({e.key, e.keyLoc, std::move(e.value)});
     }
 }
 
@@ -58,7 +58,6 @@ std::string leadingComment(const std::string& text, int line) {
     }
     return out;
 }
-
 
 void readTemplates(const Value& v, const std::string& text, Document& doc, Diagnostics& diags) {
     if (v.isNull()) return;
@@ -129,27 +128,27 @@ std::optional<Document> parseDocument(const std::string& text, const std::string
                     "the top level must be a map with sections such as `nodes`, `templates`, `vars`");
         return doc;
     }
-    for (const auto& e : top->entries()) {
+    for (auto& e : top->entries()) {
         doc.sectionOrder.push_back(e.key);
-        const Value& v = e.value;
+        Value& v = e.value; // moved out below: the parsed tree is not needed afterwards
         if (e.key == "nodes")
             readNodes(v, doc, diags);
         else if (e.key == "templates")
             readTemplates(v, text, doc, diags);
         else if (e.key == "import")
-            doc.imports = v;
+            doc.imports = std::move(v);
         else if (e.key == "common")
-            doc.common = v;
+            doc.common = std::move(v);
         else if (e.key == "root")
-            doc.root = v;
+            doc.root = std::move(v);
         else if (e.key == "variables")
-            doc.variables = v;
+            doc.variables = std::move(v);
         else if (e.key == "set")
-            doc.set = v;
+            doc.set = std::move(v);
         else if (e.key == "vars")
-            doc.vars = v;
+            doc.vars = std::move(v);
         else if (e.key == "samples")
-            doc.samples = v;
+            doc.samples = std::move(v);
         else {
             diags.warning(e.keyLoc,
                           "unknown top-level section `" + e.key + "`: kept on save, otherwise ignored");

@@ -151,7 +151,10 @@ constexpr Punctuation kOperators[] = {
 };
 
 std::string quoted(std::string_view s) {
-    return "`" + std::string(s) + "`";
+    std::string out(1, '`'); // appended, not "literal" + string: GCC 12 -O3 warns falsely (-Wrestrict)
+    out.append(s);
+    out += '`';
+    return out;
 }
 
 std::string hexByte(unsigned char c) {

@@ -196,7 +196,8 @@ std::vector<Agnode_t*> addNodes(Agraph_t* g, const LayoutInput& in) {
     std::vector<Agnode_t*> nodes;
     nodes.reserve(in.nodes.size());
     for (size_t i = 0; i < in.nodes.size(); ++i) {
-        const std::string name = "n" + std::to_string(i);
+        std::string name(1, 'n');
+        name += std::to_string(i);
         Agnode_t* n = agnode(g, gvStr(name.c_str()), 1);
         agxset(n, width, gvStr(inches(in.nodes[i].width).c_str()));
         agxset(n, height, gvStr(inches(in.nodes[i].height).c_str()));
