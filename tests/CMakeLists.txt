@@ -3,12 +3,21 @@ file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(src ${TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE treeplate_core Qt6::Test)
+  target_link_libraries(${name} PRIVATE treeplate_ui Qt6::Test)
   target_compile_definitions(${name} PRIVATE
     TREEPLATE_RESOURCES="${TREEPLATE_RESOURCES_DIR}"
     TREEPLATE_CLI="$<TARGET_FILE:treeplate-cli>")
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 600)
+endforeach()
+
+# GUI benchmarks (QBENCHMARK on the real widgets, offscreen): built, never run by ctest.
+file(GLOB GUI_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/guibench_*.cpp)
+foreach(src ${GUI_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE treeplate_ui Qt6::Test)
+  target_compile_definitions(${name} PRIVATE TREEPLATE_RESOURCES="${TREEPLATE_RESOURCES_DIR}")
 endforeach()
 
 # Benchmarks (Google Benchmark): built, never run by ctest. tests/run_benchmarks.sh prints the table.
