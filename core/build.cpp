@@ -17,8 +17,11 @@ void finish(Build& b, const BuildOptions& opt) {
     if (!opt.samplesFile.empty()) {
         if (std::optional<Value> s = loadSamplesFile(opt.samplesFile, b.diags)) b.tree.samples = *s;
     }
-    if (b.diags.hasErrors()) return; // don't compile a broken tree: its errors would only repeat
+    // Compiled even when expansion failed, so that every expression error shows at once; any error
+    // leaves the program not runnable.
+    const bool expandErrors = b.diags.hasErrors();
     b.program = compileProgram(b.tree, b.diags, {opt.strict});
+    if (expandErrors) b.program.root = -1;
     if (b.tree.root < 0 && !b.diags.hasErrors() && b.document->hasNodes)
         b.diags.error({internPath(b.document->path), 1, 1}, "the tree has no nodes");
 }

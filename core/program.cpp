@@ -44,10 +44,22 @@ std::string trim(std::string s) {
     return s.substr(a, b - a + 1);
 }
 
-// One `target = expression` of an ABTM-2 `expr:` action, with its offset in the whole text.
+// The text on one line, for a message: a block or multi-line scalar's line breaks become spaces.
+std::string oneLine(const std::string& s) {
+    if (s.find_first_of("\r\n") == std::string::npos) return s;
+    std::string out = trim(s);
+    for (char& c : out)
+        if (c == '\n' || c == '\r') c = ' ';
+    return out;
+}
+
+// One `target = expression` of an action: an `assign` entry, or a part of an ABTM-2 `expr:`. The
+// expression is the text of `source` from `exprOffset` on (for locations).
 struct RawAssign {
     std::string target, expr;
-    SourceLoc targetLoc, exprLoc;
+    SourceLoc targetLoc;
+    const Value* source = nullptr;
+    int exprOffset = 0;
 };
 
 class Compiler {
@@ -62,9 +74,9 @@ class Compiler {
     void collectAssignments(const TreeNode& n, std::vector<RawAssign>& out);
     void buildCondition(const TreeNode& n, ExecNode& e);
     void buildAction(const TreeNode& n, ExecNode& e, const std::vector<RawAssign>& assigns);
-    static SourceLoc textLoc(const Value& v, int offset) {
-        return v.loc.shifted(offset + (v.quoted ? 1 : 0));
-    }
+    // Where the character at `offset` of the scalar's text was written: through escapes, block and
+    // multi-line scalars and template substitutions (a character of an argument: its `$arg`).
+    static SourceLoc locate(const Value& v, int offset) { return v.locate(offset); }
 
     const Tree& tree_;
     Diagnostics& diags_;
@@ -90,7 +102,7 @@ std::int32_t Compiler::compile(const Value& v, const std::string& text, int offs
         std::string n(name);
         auto it = p_.slotByName.find(n);
         if (it != p_.slotByName.end()) return it->second;
-        SourceLoc at = textLoc(v, offset + column - 1);
+        SourceLoc at = locate(v, offset + column - 1);
         std::string msg = "variable `" + n + "` is read but declared nowhere (it starts at 0)";
         if (opt_.strict) {
             diags_.error(at, msg);
@@ -101,9 +113,9 @@ std::int32_t Compiler::compile(const Value& v, const std::string& text, int offs
         return slotFor(n);
     });
     for (const auto& d : r.diags) {
-        SourceLoc at = textLoc(v, offset + d.column - 1);
+        SourceLoc at = locate(v, offset + d.column - 1);
         if (d.error)
-            diags_.error(at, d.message + " in `" + text + "`");
+            diags_.error(at, d.message + " in `" + oneLine(text) + "`");
         else
             diags_.warning(at, d.message);
     }
@@ -127,7 +139,7 @@ void Compiler::collectAssignments(const TreeNode& n, std::vector<RawAssign>& out
                     failed_ = true;
                     continue;
                 }
-                out.push_back({e.key, e.value.text(), e.keyLoc, textLoc(e.value, 0)});
+                out.push_back({e.key, e.value.text(), e.keyLoc, &e.value, 0});
             }
         }
     }
@@ -149,14 +161,14 @@ void Compiler::collectAssignments(const TreeNode& n, std::vector<RawAssign>& out
                 bool isCompare = eq != std::string::npos && eq + 1 < part.size() && part[eq + 1] == '=';
                 if (eq == std::string::npos || isCompare ||
                     (eq > 0 && std::string("!<>").find(part[eq - 1]) != std::string::npos)) {
-                    diags_.error(textLoc(*x, static_cast<int>(pos + lead)),
+                    diags_.error(locate(*x, static_cast<int>(pos + lead)),
                                  "expected `variable = expression` in action `" + n.name + "`: `" +
                                      trim(part) + "`");
                     failed_ = true;
                 } else {
                     out.push_back({trim(part.substr(0, eq)), part.substr(eq + 1),
-                                   textLoc(*x, static_cast<int>(pos + lead)),
-                                   textLoc(*x, static_cast<int>(pos + eq + 1))});
+                                   locate(*x, static_cast<int>(pos + lead)), x,
+                                   static_cast<int>(pos + eq + 1)});
                 }
             }
             pos = end + 1;
@@ -180,9 +192,8 @@ void Compiler::buildAction(const TreeNode& n, ExecNode& e, const std::vector<Raw
             p_.exprs.push_back(one);
             expr = static_cast<std::int32_t>(p_.exprs.size() - 1);
         } else {
-            Value where = Value::scalar(a.expr, a.exprLoc);
-            int lead = static_cast<int>(a.expr.find_first_not_of(" \t"));
-            expr = compile(where, rhs, lead < 0 ? 0 : lead);
+            int lead = static_cast<int>(a.expr.find_first_not_of(" \t\r\n")); // as trim() does
+            expr = compile(*a.source, rhs, a.exprOffset + (lead < 0 ? 0 : lead));
         }
         if (expr >= 0) p_.assigns.push_back({slot, expr});
     }

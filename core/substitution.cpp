@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <memory>
+#include <string_view>
 
 namespace tp {
 
@@ -11,7 +13,8 @@ bool isIdentChar(char c) {
 }
 } // namespace
 
-Substitution::Substitution(std::string instanceName) : instance_(std::move(instanceName)) {
+Substitution::Substitution(std::string instanceName)
+    : instance_(std::move(instanceName)), prefix_("_" + instance_ + "_") {
     set("name", Value::scalar(instance_));
 }
 
@@ -33,15 +36,34 @@ const Value* Substitution::get(const std::string& name) const {
 }
 
 std::string Substitution::text(const std::string& s, const SourceLoc& loc, Diagnostics& diags) const {
-    if (s.find_first_of("~$") == std::string::npos) return s;
     std::string out;
+    return apply(s, loc, diags, out, nullptr, nullptr) ? out : s;
+}
+
+bool Substitution::apply(const std::string& s, const SourceLoc& loc, Diagnostics& diags, std::string& out,
+                         const Value* src, TextMap* map) const {
+    if (s.find_first_of("~$") == std::string::npos) return false;
+    bool changed = false;
+    out.clear();
     out.reserve(s.size() + 16);
+    std::size_t copyFrom = 0; // start of the run of `s` copied since the last substitution
+    // Before output offset `out.size()`: the copied run, then `replaced` (from `s[at]`), its own place.
+    auto replace = [&](std::size_t at, std::string_view replaced) {
+        if (map) {
+            const auto outAt = static_cast<std::uint32_t>(out.size() - (at - copyFrom));
+            appendSpans(*map, outAt, *src, static_cast<std::uint32_t>(copyFrom),
+                        static_cast<std::uint32_t>(at - copyFrom));
+            SourceLoc l = src->locate(static_cast<int>(at));
+            appendSpan(*map, {static_cast<std::uint32_t>(out.size()), l.line, l.column, true});
+        }
+        out += replaced;
+        changed = true;
+    };
     for (std::size_t i = 0; i < s.size(); ++i) {
         char c = s[i];
         if (c == '~' && i + 1 < s.size() && isIdentChar(s[i + 1])) {
-            out += '_';
-            out += instance_;
-            out += '_';
+            replace(i, prefix_);
+            copyFrom = i + 1;
             continue;
         }
         if (c == '$') {
@@ -51,10 +73,12 @@ std::string Substitution::text(const std::string& s, const SourceLoc& loc, Diagn
                 if (val.isList()) {
                     diags.error(loc, "list argument `$" + name + "` is used inside a text (`" + s +
                                          "`); a list can only stand alone, as in `children: $" + name + "`");
+                    replace(i, {});
                 } else {
-                    out += val.text();
+                    replace(i, val.text());
                 }
                 i += name.size();
+                copyFrom = i + 1;
                 matched = true;
                 break;
             }
@@ -62,7 +86,10 @@ std::string Substitution::text(const std::string& s, const SourceLoc& loc, Diagn
         }
         out += c;
     }
-    return out;
+    if (map && changed)
+        appendSpans(*map, static_cast<std::uint32_t>(out.size() - (s.size() - copyFrom)), *src,
+                    static_cast<std::uint32_t>(copyFrom), static_cast<std::uint32_t>(s.size() - copyFrom));
+    return changed;
 }
 
 const Value* Substitution::wholeList(const Value& v) const {
@@ -81,8 +108,18 @@ Value Substitution::value(const Value& v, Diagnostics& diags) const {
             copy.loc = v.loc;
             return copy;
         }
+        std::string t;
+        if (!v.loc.known()) {
+            if (!apply(v.text(), v.loc, diags, t, nullptr, nullptr)) return v;
+            Value out = v;
+            out.setText(std::move(t));
+            return out;
+        }
+        TextMap map;
+        map.reserve(4);
+        if (!apply(v.text(), v.loc, diags, t, &v, &map)) return v;
         Value out = v;
-        out.setText(text(v.text(), v.loc, diags));
+        out.setText(std::move(t), std::make_shared<const TextMap>(std::move(map)));
         return out;
     }
     case Value::Kind::List: {

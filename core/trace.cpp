@@ -1,100 +1,321 @@
 #include "trace.h"
 
+#include <bit>
 #include <cmath>
 #include <cstring>
 
 namespace tp {
 namespace {
 
-// A change is one word: slot in the low 28 bits, a code in the high 4. Codes 0-3 are the values 0-3
-// (node states), code 4 means the double value follows in two words.
+// A change is a varint key, slot << 3 | code, then the value for codes that need one. Codes 0-3 are the
+// values 0-3 themselves (node states: most changes), kInteger is an integral value as a zigzag varint
+// (counters), kRaw the double's 8 bytes (anything else, bit for bit: -0.0 and NaN payloads survive).
 constexpr std::uint32_t kSlotMask = (1u << 28) - 1;
-constexpr std::uint32_t kDoubleFollows = 4;
+constexpr std::uint64_t kRaw = 4;
+constexpr std::uint64_t kInteger = 5;
+constexpr double kMaxExactInteger = 9007199254740992.0; // 2^53: every integer up to it is a double
+// Key: slot < 2^28 so slot << 3 fits 5 varint bytes; value: 8 raw bytes, or up to 8 varint bytes for a
+// zigzag of |i| <= 2^53.
+constexpr std::size_t kMaxChangeBytes = 13;
+
+// Ticked sets: TickEntry::ticked is the set's first unit in its low bits and, above them, the length of
+// the index list or kBitset.
+constexpr unsigned kPosBits = 40;
+constexpr std::uint64_t kPosMask = (std::uint64_t(1) << kPosBits) - 1;
+constexpr std::uint64_t kBitset = (std::uint64_t(1) << 24) - 1;
+
+std::uint8_t* putVarint(std::uint8_t* p, std::uint64_t v) {
+    while (v >= 0x80) {
+        *p++ = static_cast<std::uint8_t>(v | 0x80);
+        v >>= 7;
+    }
+    *p++ = static_cast<std::uint8_t>(v);
+    return p;
+}
+
+const std::uint8_t* getVarint(const std::uint8_t* p, std::uint64_t& v) {
+    std::uint64_t r = 0;
+    unsigned shift = 0;
+    while (*p & 0x80) {
+        r |= static_cast<std::uint64_t>(*p++ & 0x7f) << shift;
+        shift += 7;
+    }
+    v = r | static_cast<std::uint64_t>(*p++) << shift;
+    return p;
+}
+
+std::uint8_t* encodeChange(std::uint8_t* p, std::uint32_t slot, double v) {
+    const std::uint64_t key = static_cast<std::uint64_t>(slot & kSlotMask) << 3;
+    // -0.0 compares equal to 0.0 and is integral, but only the raw form keeps its sign. NaN and the
+    // infinities fail the first two tests.
+    if (v == std::trunc(v) && std::fabs(v) <= kMaxExactInteger && !(v == 0.0 && std::signbit(v))) {
+        if (v >= 0.0 && v <= 3.0) return putVarint(p, key | static_cast<std::uint64_t>(v));
+        const auto i = static_cast<std::int64_t>(v);
+        p = putVarint(p, key | kInteger);
+        return putVarint(p, (static_cast<std::uint64_t>(i) << 1) ^ static_cast<std::uint64_t>(i >> 63));
+    }
+    p = putVarint(p, key | kRaw);
+    // Little-endian bytes, so that a record reads back the same on any machine.
+    if constexpr (std::endian::native == std::endian::little) {
+        std::memcpy(p, &v, sizeof v);
+    } else {
+        std::uint64_t bits;
+        std::memcpy(&bits, &v, sizeof bits);
+        for (unsigned b = 0; b < 8; ++b) p[b] = static_cast<std::uint8_t>(bits >> (8 * b));
+    }
+    return p + 8;
+}
+
+// Inline: step back runs this once per change replayed.
+inline const std::uint8_t* decodeChange(const std::uint8_t* p, std::int32_t& slot, double& v) {
+    std::uint64_t key = p[0];
+    if (key < 0x80) {
+        ++p;
+    } else if (p[1] < 0x80) { // a slot under 2,048: the usual key
+        key = (key & 0x7f) | static_cast<std::uint64_t>(p[1]) << 7;
+        p += 2;
+    } else {
+        p = getVarint(p, key);
+    }
+    slot = static_cast<std::int32_t>(key >> 3);
+    const std::uint64_t code = key & 7;
+    if (code < 4) {
+        v = static_cast<double>(code);
+    } else if (code == kRaw) {
+        if constexpr (std::endian::native == std::endian::little) {
+            std::memcpy(&v, p, sizeof v);
+        } else {
+            std::uint64_t bits = 0;
+            for (unsigned b = 0; b < 8; ++b) bits |= static_cast<std::uint64_t>(p[b]) << (8 * b);
+            std::memcpy(&v, &bits, sizeof v);
+        }
+        p += 8;
+    } else {
+        std::uint64_t z;
+        p = getVarint(p, z);
+        v = static_cast<double>(static_cast<std::int64_t>((z >> 1) ^ (0 - (z & 1))));
+    }
+    return p;
+}
 
 } // namespace
 
 void Trace::begin(const std::vector<double>& initial, std::size_t nodeCount) {
     nodeCount_ = nodeCount;
-    wordsPerTick_ = (nodeCount + 63) / 64;
-    words_.clear();
-    changeOffset_.assign(1, 0);
-    ticked_.clear();
+    bitsetUnits_ = (nodeCount + 15) / 16;
+    wideIndices_ = nodeCount > 65536;
+    changes_.clear();
+    units_.clear();
+    ticks_.clear();
     checkpoints_.assign(1, initial);
+    checkpointTick_.assign(1, 0);
+    haveLastSet_ = false;
 }
 
-void Trace::record(const std::vector<Change>& changes, const std::vector<std::uint64_t>& tickedBits,
-                   const std::vector<double>& memoryAfter) {
-    for (const auto& [slot, value] : changes) {
-        std::uint32_t s = static_cast<std::uint32_t>(slot) & kSlotMask;
-        if (value == 0.0 || value == 1.0 || value == 2.0 || value == 3.0) {
-            if (!(value == 0.0 && std::signbit(value))) {
-                words_.push_back(s | (static_cast<std::uint32_t>(value) << 28));
-                continue;
+void Trace::record(const std::vector<Change>& changes, std::span<const std::uint32_t> tickedNodes,
+                   std::span<const std::uint64_t> tickedBits, const std::vector<double>& memoryAfter) {
+    if (encoded_.size() < changes.size() * kMaxChangeBytes) encoded_.resize(changes.size() * kMaxChangeBytes);
+    std::uint8_t* p = encoded_.data();
+    for (const auto& [slot, value] : changes) p = encodeChange(p, static_cast<std::uint32_t>(slot), value);
+    changes_.append(encoded_.data(), static_cast<std::size_t>(p - encoded_.data()));
+
+    // The smaller of a sorted index list (binary-searched by wasTicked) and a bitset. Over 65,536 nodes
+    // the list is in groups sharing the high 16 bits of their indices: [high, length, low...]; a tree has
+    // few groups, so an index costs about one unit either way.
+    const std::size_t k = tickedNodes.size();
+    bool listed = false;
+    set_.clear();
+    if (k < bitsetUnits_) {
+        std::size_t group = 0;
+        auto put = [&](std::uint32_t n) {
+            if (wideIndices_) {
+                const auto high = static_cast<std::uint16_t>(n >> 16);
+                if (set_.empty() || set_[group] != high || set_[group + 1] == 0xffff) {
+                    group = set_.size();
+                    set_.push_back(high);
+                    set_.push_back(0);
+                }
+                ++set_[group + 1];
             }
-        }
-        words_.push_back(s | (kDoubleFollows << 28));
-        std::uint64_t bits;
-        std::memcpy(&bits, &value, sizeof bits);
-        words_.push_back(static_cast<std::uint32_t>(bits));
-        words_.push_back(static_cast<std::uint32_t>(bits >> 32));
+            set_.push_back(static_cast<std::uint16_t>(n));
+        };
+        // The executor lists nodes in visiting order, which is index order only when the file lists
+        // parents before children. Otherwise reading the bits in order beats sorting: k < n / 16, and the
+        // bitset has n / 64 words.
+        if (std::is_sorted(tickedNodes.begin(), tickedNodes.end()))
+            for (std::uint32_t n : tickedNodes) put(n);
+        else
+            for (std::size_t w = 0; w < tickedBits.size(); ++w)
+                for (std::uint64_t bits = tickedBits[w]; bits != 0; bits &= bits - 1)
+                    put(static_cast<std::uint32_t>(w * 64 + static_cast<unsigned>(std::countr_zero(bits))));
+        listed = set_.size() < bitsetUnits_ && set_.size() < kBitset;
     }
-    changeOffset_.push_back(words_.size());
-    ticked_.insert(ticked_.end(), tickedBits.begin(),
-                   tickedBits.begin() + static_cast<std::ptrdiff_t>(wordsPerTick_));
-    if (tickCount() % kCheckpointEvery == 0) checkpoints_.push_back(memoryAfter);
+    if (!listed) {
+        set_.resize(bitsetUnits_);
+        for (std::size_t u = 0; u < bitsetUnits_; ++u)
+            set_[u] = static_cast<std::uint16_t>(tickedBits[u / 4] >> (16 * (u % 4)));
+    }
+    const std::uint64_t count = listed ? set_.size() : kBitset;
+    // A settled tree ticks the same nodes tick after tick: point at the previous tick's set instead. Only
+    // the previous tick's is compared, so the last tick always refers to the last set stored.
+    std::uint64_t pos;
+    if (haveLastSet_ && set_ == lastSet_) {
+        pos = ticks_[ticks_.size() - 1].ticked & kPosMask;
+    } else {
+        pos = units_.size();
+        units_.append(set_.data(), set_.size());
+        lastSet_.swap(set_);
+        haveLastSet_ = true;
+    }
+    ticks_.push_back({changes_.size(), pos | count << kPosBits});
+    if (tickCount() % kCheckpointEvery == 0 &&
+        (changes_.size() - changeBegin(checkpointTick_.back() + 1)) * 2 >=
+            memoryAfter.size() * sizeof(double)) {
+        checkpoints_.push_back(memoryAfter);
+        checkpointTick_.push_back(tickCount());
+    }
 }
 
 void Trace::truncate(std::size_t tick) {
     if (tick >= tickCount()) return;
-    words_.resize(changeOffset_[tick]);
-    changeOffset_.resize(tick + 1);
-    ticked_.resize(tick * wordsPerTick_);
-    checkpoints_.resize(tick / kCheckpointEvery + 1);
+    ticks_.truncate(tick);
+    changes_.truncate(changeBegin(tick + 1));
+    const auto kept = std::upper_bound(checkpointTick_.begin(), checkpointTick_.end(), tick);
+    checkpoints_.resize(static_cast<std::size_t>(kept - checkpointTick_.begin()));
+    checkpointTick_.erase(kept, checkpointTick_.end());
+    haveLastSet_ = tick > 0;
+    if (tick == 0) {
+        units_.clear();
+        return;
+    }
+    // The kept ticks' sets end with the last kept tick's (see record), which the next tick compares to.
+    const std::uint64_t e = ticks_[tick - 1].ticked;
+    const std::uint64_t pos = e & kPosMask;
+    const std::size_t n = tickedUnits(e >> kPosBits);
+    units_.truncate(pos + n);
+    lastSet_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) lastSet_[i] = units_[pos + i];
+}
+
+std::size_t Trace::tickedUnits(std::uint64_t count) const {
+    return count == kBitset ? bitsetUnits_ : static_cast<std::size_t>(count);
+}
+
+bool Trace::listHas(std::uint64_t from, std::size_t length, std::uint16_t low) const {
+    std::size_t lo = 0, hi = length;
+    while (lo < hi) {
+        const std::size_t mid = lo + (hi - lo) / 2;
+        if (units_[from + mid] < low)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    return lo < length && units_[from + lo] == low;
+}
+
+// Calls f(slot, value) for each change stored in changes_[from, to), which holds whole changes.
+template <class F> void Trace::forEachChange(std::uint64_t from, std::uint64_t to, F&& f) const {
+    std::int32_t slot;
+    double v;
+    while (from < to) {
+        std::size_t run;
+        const std::uint8_t* p = changes_.run(from, run);
+        if (run > to - from) run = static_cast<std::size_t>(to - from);
+        if (run >= kMaxChangeBytes) {
+            // While a change cannot reach past the run, decode straight from the block.
+            const std::uint8_t* const start = p;
+            const std::uint8_t* const last = p + (run - kMaxChangeBytes);
+            while (p <= last) {
+                p = decodeChange(p, slot, v);
+                f(slot, v);
+            }
+            from += static_cast<std::uint64_t>(p - start);
+        } else {
+            // Near the end of a block (the change may go on in the next one) or of the range: copy it out.
+            std::uint8_t buf[kMaxChangeBytes];
+            const std::size_t n =
+                static_cast<std::size_t>(std::min<std::uint64_t>(kMaxChangeBytes, to - from));
+            for (std::size_t i = 0; i < n; ++i) buf[i] = changes_[from + i];
+            from += static_cast<std::uint64_t>(decodeChange(buf, slot, v) - buf);
+            f(slot, v);
+        }
+    }
 }
 
 std::vector<Trace::Change> Trace::changesAt(std::size_t tick) const {
     std::vector<Change> out;
     if (tick == 0 || tick > tickCount()) return out;
-    for (std::uint64_t i = changeOffset_[tick - 1]; i < changeOffset_[tick]; ++i) {
-        std::uint32_t w = words_[i];
-        std::uint32_t code = w >> 28;
-        double v;
-        if (code == kDoubleFollows) {
-            std::uint64_t bits = words_[i + 1] | (static_cast<std::uint64_t>(words_[i + 2]) << 32);
-            std::memcpy(&v, &bits, sizeof v);
-            i += 2;
-        } else {
-            v = static_cast<double>(code);
-        }
-        out.emplace_back(static_cast<std::int32_t>(w & kSlotMask), v);
-    }
+    forEachChange(changeBegin(tick), ticks_[tick - 1].changeEnd,
+                  [&](std::int32_t slot, double v) { out.emplace_back(slot, v); });
     return out;
 }
 
-void Trace::applyTick(std::size_t tick, std::vector<double>& memory) const {
-    for (const auto& [slot, v] : changesAt(tick)) {
-        if (static_cast<std::size_t>(slot) >= memory.size()) memory.resize(slot + 1, 0.0);
-        memory[slot] = v;
-    }
-}
-
 std::vector<double> Trace::memoryAt(std::size_t tick) const {
+    if (checkpoints_.empty()) return {};
     if (tick > tickCount()) tick = tickCount();
-    std::size_t cp = tick / kCheckpointEvery;
+    const auto cp = static_cast<std::size_t>(
+        std::upper_bound(checkpointTick_.begin(), checkpointTick_.end(), tick) - checkpointTick_.begin() - 1);
     std::vector<double> memory = checkpoints_[cp];
-    for (std::size_t t = cp * kCheckpointEvery + 1; t <= tick; ++t) applyTick(t, memory);
+    // The ticks since the checkpoint are one contiguous stretch of changes: replay it in one pass.
+    if (tick > checkpointTick_[cp])
+        forEachChange(changeBegin(checkpointTick_[cp] + 1), ticks_[tick - 1].changeEnd,
+                      [&](std::int32_t slot, double v) {
+                          const auto s = static_cast<std::size_t>(slot);
+                          if (s >= memory.size()) memory.resize(s + 1, 0.0);
+                          memory[s] = v;
+                      });
     return memory;
 }
 
 bool Trace::wasTicked(std::size_t tick, std::size_t node) const {
     if (tick == 0 || tick > tickCount() || node >= nodeCount_) return false;
-    return (ticked_[(tick - 1) * wordsPerTick_ + node / 64] >> (node % 64)) & 1u;
+    const std::uint64_t e = ticks_[tick - 1].ticked, pos = e & kPosMask, count = e >> kPosBits;
+    if (count == kBitset) return (units_[pos + node / 16] >> (node % 16)) & 1u;
+    const auto low = static_cast<std::uint16_t>(node);
+    if (!wideIndices_) return listHas(pos, static_cast<std::size_t>(count), low);
+    const auto high = static_cast<std::uint16_t>(node >> 16);
+    for (std::uint64_t g = pos; g < pos + count; g += 2 + units_[g + 1]) {
+        if (units_[g] > high) break;
+        if (units_[g] == high && listHas(g + 2, units_[g + 1], low)) return true;
+    }
+    return false;
+}
+
+// Calls f(node) for each node ticked in tick `tick`, in ascending order.
+template <class F> void Trace::forEachTicked(std::size_t tick, F&& f) const {
+    if (tick == 0 || tick > tickCount()) return;
+    const std::uint64_t e = ticks_[tick - 1].ticked, pos = e & kPosMask, count = e >> kPosBits;
+    if (count == kBitset) {
+        for (std::size_t u = 0; u < bitsetUnits_; ++u)
+            for (unsigned bits = units_[pos + u]; bits != 0; bits &= bits - 1)
+                f(static_cast<std::uint32_t>(u * 16 + static_cast<unsigned>(std::countr_zero(bits))));
+    } else if (!wideIndices_) {
+        for (std::uint64_t i = pos; i < pos + count; ++i) f(static_cast<std::uint32_t>(units_[i]));
+    } else {
+        for (std::uint64_t g = pos; g < pos + count; g += 2 + units_[g + 1]) {
+            const std::uint32_t high = static_cast<std::uint32_t>(units_[g]) << 16;
+            for (std::uint64_t i = g + 2; i < g + 2 + units_[g + 1]; ++i) f(high | units_[i]);
+        }
+    }
+}
+
+std::vector<int> Trace::tickedNodesAt(std::size_t tick) const {
+    std::vector<int> out;
+    forEachTicked(tick, [&](std::uint32_t n) { out.push_back(static_cast<int>(n)); });
+    return out;
+}
+
+std::vector<char> Trace::tickedAt(std::size_t tick) const {
+    std::vector<char> out(nodeCount_, 0);
+    forEachTicked(tick, [&](std::uint32_t n) { out[n] = 1; });
+    return out;
 }
 
 std::size_t Trace::memoryBytes() const {
-    std::size_t bytes = words_.capacity() * sizeof(std::uint32_t) +
-                        changeOffset_.capacity() * sizeof(std::uint64_t) +
-                        ticked_.capacity() * sizeof(std::uint64_t);
+    std::size_t bytes = changes_.bytes() + units_.bytes() + ticks_.bytes() +
+                        checkpoints_.capacity() * sizeof(checkpoints_[0]) +
+                        checkpointTick_.capacity() * sizeof(std::size_t) + encoded_.capacity() +
+                        (set_.capacity() + lastSet_.capacity()) * sizeof(std::uint16_t);
     for (const auto& c : checkpoints_) bytes += c.capacity() * sizeof(double);
     return bytes;
 }

@@ -1,10 +1,21 @@
 // The record of a run: per tick, which nodes were ticked and which memory slots changed (node states are
-// slots too). Changes are packed (a state change costs 4 bytes); a full memory checkpoint every
-// kCheckpointEvery ticks makes any past tick's memory quick to rebuild (the debugger's step back).
+// slots too). Full memory checkpoints make any past tick's memory quick to rebuild (the debugger's step
+// back): one every kCheckpointEvery ticks, except that one is skipped while the changes since the last
+// are under half the memory's size; a large tree that changes little would otherwise be mostly checkpoints,
+// and replaying that little costs about what copying the memory does.
+//
+// Storage is sized by what a tick did, not by the tree: a tick's ticked set is kept as a sorted list of
+// node indices when that is smaller than a bitset over all nodes (most ticks of a large tree visit a few
+// branches), and is not kept again when it equals the previous tick's (a settled tree). Changes are
+// byte-packed (a state change is one to three bytes). Everything lives in fixed 64 KiB blocks, so a long
+// record never copies itself to grow and step back reads it in place.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -17,32 +28,102 @@ class Trace {
 
     // Starts a new record from the memory before tick 1.
     void begin(const std::vector<double>& initial, std::size_t nodeCount);
-    // Appends one tick: its changes (slot, new value), its ticked-node bitset, and memory after it.
-    void record(const std::vector<Change>& changes, const std::vector<std::uint64_t>& tickedBits,
-                const std::vector<double>& memoryAfter);
+    // Appends one tick: its changes (slot, new value), the nodes it ticked twice over (a list, each once and
+    // in any order, and the same set as bits: node n is bit n % 64 of word n / 64, at least
+    // (nodeCount + 63) / 64 words), and memory after it.
+    void record(const std::vector<Change>& changes, std::span<const std::uint32_t> tickedNodes,
+                std::span<const std::uint64_t> tickedBits, const std::vector<double>& memoryAfter);
     // Forgets every tick after `tick` (a new history starts from there).
     void truncate(std::size_t tick);
 
-    std::size_t tickCount() const { return changeOffset_.size() - 1; }
+    std::size_t tickCount() const { return ticks_.size(); }
     // Memory after `tick` (0 = the initial memory).
     std::vector<double> memoryAt(std::size_t tick) const;
     // The slots that tick `tick` (>= 1) changed, with their new values, in slot order of recording.
     std::vector<Change> changesAt(std::size_t tick) const;
     // Whether `node` was ticked in tick `tick` (>= 1).
     bool wasTicked(std::size_t tick, std::size_t node) const;
+    // One flag per node: whether it was ticked in tick `tick` (all 0 for tick 0 or past the end).
+    std::vector<char> tickedAt(std::size_t tick) const;
+    // The nodes ticked in tick `tick`, in ascending order.
+    std::vector<int> tickedNodesAt(std::size_t tick) const;
     std::size_t nodeCount() const { return nodeCount_; }
     // Bytes held by the record (the budget: 100,000 ticks of a 1,000-node tree in under 100 MB).
     std::size_t memoryBytes() const;
 
   private:
-    void applyTick(std::size_t tick, std::vector<double>& memory) const;
+    // An append-only array in 64 KiB blocks: growing never moves what is stored, and blocks are only
+    // touched (page-faulted) as they fill.
+    template <class T> class Blocks {
+      public:
+        static constexpr std::size_t kPerBlock = (std::size_t(64) << 10) / sizeof(T);
+        static_assert((kPerBlock & (kPerBlock - 1)) == 0, "block index math uses shifts");
+
+        std::size_t size() const { return size_; }
+        const T& operator[](std::size_t i) const { return blocks_[i / kPerBlock][i % kPerBlock]; }
+        // The element at `i` and how many follow it contiguously in its block (itself included).
+        const T* run(std::size_t i, std::size_t& count) const {
+            count = kPerBlock - i % kPerBlock;
+            return &blocks_[i / kPerBlock][i % kPerBlock];
+        }
+        void push_back(const T& v) {
+            if (size_ == blocks_.size() * kPerBlock) addBlock();
+            blocks_[size_ / kPerBlock][size_ % kPerBlock] = v;
+            ++size_;
+        }
+        void append(const T* p, std::size_t n) {
+            while (n > 0) {
+                if (size_ == blocks_.size() * kPerBlock) addBlock();
+                const std::size_t room = kPerBlock - size_ % kPerBlock, m = n < room ? n : room;
+                std::copy(p, p + m, &blocks_[size_ / kPerBlock][size_ % kPerBlock]);
+                size_ += m;
+                p += m;
+                n -= m;
+            }
+        }
+        // Shrinks to `n` elements, freeing the blocks no longer used.
+        void truncate(std::size_t n) {
+            if (n >= size_) return;
+            size_ = n;
+            blocks_.resize((n + kPerBlock - 1) / kPerBlock);
+        }
+        void clear() { truncate(0); }
+        std::size_t bytes() const {
+            return blocks_.size() * kPerBlock * sizeof(T) + blocks_.capacity() * sizeof(blocks_[0]);
+        }
+
+      private:
+        // Default-initialised (not zeroed): a block's pages are first touched when they are written.
+        void addBlock() { blocks_.emplace_back(new T[kPerBlock]); }
+
+        std::vector<std::unique_ptr<T[]>> blocks_;
+        std::size_t size_ = 0;
+    };
+
+    // Where tick t's data is (ticks_[t - 1]). A trivial type so that a new block is not written to.
+    struct TickEntry {
+        std::uint64_t changeEnd; // its changes are changes_[previous tick's changeEnd, changeEnd)
+        std::uint64_t ticked;    // low 40 bits: first unit in units_; high 24: list's units or kBitset
+    };
+
+    std::uint64_t changeBegin(std::size_t tick) const { return tick <= 1 ? 0 : ticks_[tick - 2].changeEnd; }
+    bool listHas(std::uint64_t from, std::size_t length, std::uint16_t low) const;
+    std::size_t tickedUnits(std::uint64_t count) const;
+    template <class F> void forEachChange(std::uint64_t from, std::uint64_t to, F&& f) const;
+    template <class F> void forEachTicked(std::size_t tick, F&& f) const;
 
     std::size_t nodeCount_ = 0;
-    std::size_t wordsPerTick_ = 0;
-    std::vector<std::uint32_t> words_;             // packed changes of all ticks
-    std::vector<std::uint64_t> changeOffset_{0};   // tick t's changes are words_[off[t-1], off[t])
-    std::vector<std::uint64_t> ticked_;            // wordsPerTick_ bits per tick
-    std::vector<std::vector<double>> checkpoints_; // memory after tick k * kCheckpointEvery
+    std::size_t bitsetUnits_ = 0; // 16-bit units of a bitset over all nodes
+    bool wideIndices_ = false;    // over 65,536 nodes listed indices are grouped by their high bits
+    Blocks<std::uint8_t> changes_;
+    Blocks<std::uint16_t> units_; // ticked sets: sorted index lists or bitsets
+    Blocks<TickEntry> ticks_;
+    std::vector<std::vector<double>> checkpoints_; // memory after tick checkpointTick_[i]
+    std::vector<std::size_t> checkpointTick_;      // ascending, [0] = 0 (the initial memory)
+    // Scratch reused by record(): the encoded changes, and this tick's and the previous tick's ticked set.
+    std::vector<std::uint8_t> encoded_;
+    std::vector<std::uint16_t> set_, lastSet_;
+    bool haveLastSet_ = false;
 };
 
 } // namespace tp

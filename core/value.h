@@ -4,11 +4,31 @@
 
 #include "source_loc.h"
 
+#include <cstdint>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace tp {
+
+// Where the characters of a scalar's text were written, when they do not simply follow one another from
+// the scalar's first character: escapes (`\t`, `''`), block (`|`, `>`) and multi-line scalars, and the text
+// a template substitution made. A span covers the text from `offset` up to the next span's offset.
+struct TextSpan {
+    std::uint32_t offset = 0;
+    std::int32_t line = 0;   // 1-based, in the file of the scalar's `loc`
+    std::int32_t column = 0; // of the character at `offset`; the next ones follow it on the line
+    bool fixed = false;      // every character of the span is at (line, column) (a `$arg` it replaced)
+};
+using TextMap = std::vector<TextSpan>; // offsets nondecreasing; an empty map is never stored
+
+class Value;
+// Adds `s` to `m`, merged into the last span when it only continues it.
+void appendSpan(TextMap& m, TextSpan s);
+// Adds where the `length` characters of `src`'s text from offset `from` were written, as the characters
+// from offset `at` of the text `m` describes.
+void appendSpans(TextMap& m, std::uint32_t at, const Value& src, std::uint32_t from, std::uint32_t length);
 
 class Value {
   public:
@@ -49,7 +69,21 @@ class Value {
 
     // Scalar text ("" for other kinds).
     const std::string& text() const { return text_; }
-    void setText(std::string t) { text_ = std::move(t); }
+    // Replaces the text; the old text's position map no longer applies and is dropped.
+    void setText(std::string t) {
+        text_ = std::move(t);
+        textMap_.reset();
+    }
+    // Replaces the text and says where its characters were written (null: the plain rule, see locate).
+    void setText(std::string t, std::shared_ptr<const TextMap> map) {
+        text_ = std::move(t);
+        textMap_ = std::move(map);
+    }
+    const TextMap* textMap() const { return textMap_.get(); }
+    const std::shared_ptr<const TextMap>& sharedTextMap() const { return textMap_; }
+    // Where the character at `offset` of the text was written (offset == size: just after the last one).
+    // Without a map: `offset` columns after the scalar's first character (after the quote if quoted).
+    SourceLoc locate(int offset) const;
 
     // List items.
     const std::vector<Value>& items() const { return items_; }
@@ -66,7 +100,7 @@ class Value {
     void set(std::string key, Value v, SourceLoc keyLoc = {});
     bool remove(std::string_view key);
 
-    // Structural equality; locations are ignored.
+    // Structural equality; locations (and position maps) are ignored.
     bool operator==(const Value& other) const;
 
     SourceLoc loc;
@@ -77,6 +111,7 @@ class Value {
     std::string text_;
     std::vector<Value> items_;
     std::vector<Entry> entries_;
+    std::shared_ptr<const TextMap> textMap_;
 };
 
 struct Value::Entry {

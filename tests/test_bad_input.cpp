@@ -44,6 +44,18 @@ std::string bigSequenceStar() {
 
 const std::string kBigSequenceStar = bigSequenceStar();
 
+// 20 actions under a sequence, then `n3` again: the duplicate check of a large map.
+std::string manyNodes() {
+    std::string s = "nodes:\n  r: {type: sequence, children: [";
+    for (int i = 0; i < 20; ++i) s += (i ? ", n" : "n") + std::to_string(i);
+    s += "]}\n";
+    for (int i = 0; i < 20; ++i) s += "  n" + std::to_string(i) + ": {type: action, assign: {v: 1}}\n";
+    s += "  n3: {type: action, assign: {v: 2}}\n";
+    return s;
+}
+
+const std::string kManyNodes = manyNodes();
+
 // A template `four` with four members, nested three deep: 85 nodes once expanded.
 constexpr const char* kNestedTemplates = R"(templates:
   four:
@@ -67,16 +79,6 @@ nodes:
   r: {type: t/four, c: l3}
 )";
 
-// Known core limitations, referred to by the rows that show them (QEXPECT_FAIL until fixed).
-constexpr const char* kBugBlockScalar =
-    "core bug: expression columns are added to the location of the YAML scalar's first character, which "
-    "is wrong for block and multi-line scalars";
-constexpr const char* kBugEscapes =
-    "core bug: expression columns ignore escape sequences in double-quoted scalars";
-constexpr const char* kBugTemplateColumns =
-    "core bug: the column inside a template expression is computed on the substituted text, not on the "
-    "text written in the template";
-
 const std::vector<Case>& cases() {
     static const std::vector<Case> all = [] {
         std::vector<Case> v;
@@ -95,6 +97,9 @@ const std::vector<Case>& cases() {
         add("yaml: tab indentation", "nodes:\n\ta: 1\n", "error", 2, 3,
             "YAML syntax error: illegal map value", {.errors = 1});
 
+        add("yaml: recursive alias", "nodes:\n  a: &x {type: sequence, children: [*x]}\n", "error", 2, 37,
+            "an alias cannot refer to a node that contains it", {});
+
         // --- the file's shape
         add("file: a list, not a map", "- a\n- b\n", "error", 1, 1, "the top level must be a map",
             {.errors = 1});
@@ -111,6 +116,8 @@ const std::vector<Case>& cases() {
         add("node: duplicate name",
             "nodes:\n  a: {type: action, assign: {x: 1}}\n  a: {type: action, assign: {x: 2}}\n", "error", 3,
             3, "duplicate key `a` (first written at line 2)", {.errors = 1});
+        add("node: duplicate name in a large map", kManyNodes, "error", 23, 3,
+            "duplicate key `n3` (first written at line 6)", {.errors = 1});
         add("node: no type", "nodes:\n  a: {children: [b]}\n  b: {type: action, assign: {v: 1}}\n", "error",
             2, 3, "node `a` has no `type`", {.errors = 1});
         add("node: unknown type",
@@ -361,13 +368,13 @@ nodes:
             3, 33, "`&` and `|` mixed without parentheses", {.errors = 0});
         add("expr: folded block scalar",
             "nodes:\n  c:\n    type: condition\n    S: >-\n      x = = 1\n    R: default\n", "error", 5, 11,
-            "expected an operand after `=`, found `=`", {.errors = 1, .locationBug = kBugBlockScalar});
+            "expected an operand after `=`, found `=`", {.errors = 1});
         add("expr: multi-line plain scalar",
             "nodes:\n  c:\n    type: condition\n    S: x = 1 &\n      y = = 1\n    R: default\n", "error", 5,
-            11, "expected an operand after `=`, found `=`", {.errors = 1, .locationBug = kBugBlockScalar});
+            11, "expected an operand after `=`, found `=`", {.errors = 1});
         add("expr: after an escape in double quotes",
             "nodes:\n  c: {type: condition, S: \"\\ty = = 1\", R: default}\n", "error", 2, 34,
-            "expected an operand after `=`, found `=`", {.errors = 1, .locationBug = kBugEscapes});
+            "expected an operand after `=`, found `=`", {.errors = 1});
         add("expr: inside a template",
             R"(templates:
   t:
@@ -379,8 +386,115 @@ nodes:
   r: {type: t/t, child: averyveryverylongname}
   averyveryverylongname: {type: action, assign: {v: 1}}
 )",
-            "error", 6, 50, "expected an operand after `=`, found `=`",
-            {.errors = 1, .locationBug = kBugTemplateColumns});
+            "error", 6, 50, "expected an operand after `=`, found `=`", {.errors = 1});
+
+        // The column is the character's own, wherever the YAML scalar puts it: block and multi-line scalars,
+        // escapes (`\t` is two characters, `''` two), tags.
+        add("expr: literal block scalar, second line",
+            "nodes:\n  c:\n    type: condition\n    S: |\n      x = 1 &\n      y = = 1\n    R: default\n",
+            "error", 6, 11, "expected an operand after `=`, found `=`", {.errors = 1});
+        add("expr: folded block scalar with a header comment",
+            "nodes:\n  c:\n    type: condition\n    S: >-  # the rule\n      x = 1 &\n\n      y = = 1\n    "
+            "R: default\n",
+            "error", 7, 11, "expected an operand after `=`, found `=`", {.errors = 1});
+        add("expr: multi-line plain scalar in a flow map",
+            "nodes:\n  c: {type: condition, S: x = 1 &\n      y = = 1, R: default}\n", "error", 3, 11,
+            "expected an operand after `=`, found `=`", {.errors = 1});
+        add("expr: multi-line double-quoted scalar",
+            "nodes:\n  c: {type: condition, S: \"x = 1 &\n      y = = 1\", R: default}\n", "error", 3, 11,
+            "expected an operand after `=`, found `=`", {.errors = 1});
+        add("expr: tagged scalar", "nodes:\n  c: {type: condition, S: !!str x = = 1, R: default}\n", "error",
+            2, 37, "expected an operand after `=`, found `=`", {.errors = 1});
+        add("expr: ABTM-2 expr in a literal block",
+            "nodes:\n  c:\n    type: action\n    expr: |\n      a = 1;\n      b = = 2\n", "error", 6, 11,
+            "expected an operand, found `=`", {.errors = 1});
+        add("expr: after a hex escape in double quotes",
+            "nodes:\n  c: {type: condition, S: \"x\\x20= = 1\", R: default}\n", "error", 2, 35,
+            "expected an operand after `=`, found `=`", {.errors = 1});
+        add("expr: an escape is where its backslash is",
+            "nodes:\n  c: {type: condition, S: \"x\\t= \\x40\", R: default}\n", "error", 2, 33,
+            "unexpected character `@`", {.errors = 1});
+        add("expr: after an escaped line break",
+            "nodes:\n  c: {type: condition, S: \"x = 1 \\\n      & y = = 1\", R: default}\n", "error", 3, 13,
+            "expected an operand after `=`, found `=`", {.errors = 1});
+        add("expr: after '' in single quotes", "nodes:\n  c: {type: action, expr: 'a = ''; b = = 2'}\n",
+            "error", 2, 40, "expected an operand, found `=`", {.errors = 2});
+        add("expr: after \\\" in double quotes", "nodes:\n  c: {type: action, expr: \"a = \\\"; b = = 2\"}\n",
+            "error", 2, 40, "expected an operand, found `=`", {.errors = 2});
+        // Inside a template, the column is in the text as written there; a character that an argument's
+        // text put there is at its `$arg`.
+        add("expr: inside a template, after ~",
+            R"(templates:
+  t:
+    nodes:
+      $name: {type: sequence, children: [~c]}
+      ~c: {type: condition, S: ~flag = = 1, R: default}
+nodes:
+  averyveryverylongname: {type: t/t}
+)",
+            "error", 5, 40, "expected an operand after `=`, found `=`", {.errors = 1});
+        add("expr: in an argument's text",
+            R"(templates:
+  t:
+    args: {required: [cond]}
+    nodes:
+      $name: {type: condition, S: x = 1 & $cond, R: default}
+nodes:
+  r: {type: t/t, cond: y = = 2}
+)",
+            "error", 5, 43, "expected an operand after `=`, found `=`", {.errors = 1});
+        add("expr: in a template's assign",
+            R"(templates:
+  t:
+    args: {required: [child]}
+    nodes:
+      $name: {type: action, assign: {v: __STATE__$child + * 1}}
+nodes:
+  r: {type: t/t, child: averyveryverylongname}
+)",
+            "error", 5, 59, "expected an operand after `+`, found `*`", {.errors = 1});
+        add("expr: in a template's ABTM-2 expr",
+            R"(templates:
+  t:
+    nodes:
+      $name: {type: action, expr: "~a = 1; ~b = = 2"}
+nodes:
+  averyveryverylongname: {type: t/t}
+)",
+            "error", 4, 49, "expected an operand, found `=`", {.errors = 1});
+        add("expr: in a template's block scalar",
+            R"(templates:
+  t:
+    args: {required: [child]}
+    nodes:
+      $name: {type: skipper, children: [~m, $child]}
+      ~m:
+        type: condition
+        S: >-
+          __STATE__$child = 1 &
+          __STATE__$child = = 2
+        R: default
+nodes:
+  r: {type: t/t, child: averyveryverylongname}
+  averyveryverylongname: {type: action, assign: {v: 1}}
+)",
+            "error", 10, 29, "expected an operand after `=`, found `=`", {.errors = 1});
+        add("expr: through a nested template's argument",
+            R"(templates:
+  outer:
+    args: {required: [child]}
+    nodes:
+      $name: {type: t/inner, c: __STATE__$child = = 1, child: $child}
+  inner:
+    args: {required: [c, child]}
+    nodes:
+      $name: {type: skipper, children: [~m, $child]}
+      ~m: {type: condition, S: x = 1 & $c, R: default}
+nodes:
+  r: {type: t/outer, child: averyveryverylongname}
+  averyveryverylongname: {type: action, assign: {v: 1}}
+)",
+            "error", 10, 40, "expected an operand after `=`, found `=`", {.errors = 1});
 
         // --- undeclared variables: a warning, an error under strict
         add("undeclared: warning", "nodes:\n  c: {type: condition, S: zz > 1, R: default}\n", "warning", 2,
@@ -400,8 +514,17 @@ nodes:
   r: {type: t/t, child: averyveryverylongname}
   averyveryverylongname: {type: action, assign: {v: 1}}
 )",
-            "warning", 6, 54, "variable `zz` is read but declared nowhere",
-            {.errors = 0, .locationBug = kBugTemplateColumns});
+            "warning", 6, 54, "variable `zz` is read but declared nowhere", {.errors = 0});
+        add("undeclared: after ~ in a template",
+            R"(templates:
+  t:
+    nodes:
+      $name: {type: sequence, children: [~c]}
+      ~c: {type: condition, S: ~flag = 1 & zz, R: default}
+nodes:
+  averyveryverylongname: {type: t/t}
+)",
+            "warning", 5, 44, "variable `zz` is read but declared nowhere", {.errors = 0});
         return v;
     }();
     return all;

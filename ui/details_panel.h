@@ -1,0 +1,38 @@
+// The Details dock: everything about the selected node at the shown tick: type, state and whether this
+// tick reached it, the last 20 states as a row of coloured letters, its fields, children, the variables
+// it uses with their values, where it was written, and its templates. The `$name` node of a templated
+// node (what the canvas selects for a hidden templated node) also shows the templated node: template,
+// arguments as written, member count, view children; a member shows which templated node generated it.
+#pragma once
+
+#include <QString>
+#include <QWidget>
+
+class QTextBrowser;
+
+namespace tp::ui {
+
+class DocumentSession;
+
+class DetailsPanel : public QWidget {
+    Q_OBJECT
+  public:
+    static constexpr int kHistoryLength = 20;
+
+    explicit DetailsPanel(DocumentSession* session, QWidget* parent = nullptr);
+
+    // The details as plain text (what the panel shows, without colours), for tests and copying.
+    QString text() const;
+    QString html() const { return html_; }
+    QTextBrowser* browser() const { return browser_; }
+
+  private:
+    void refresh();
+
+    DocumentSession* session_;
+    QTextBrowser* browser_;
+    QString html_;
+    int shownNode_ = -1;
+};
+
+} // namespace tp::ui

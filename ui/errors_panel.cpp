@@ -1,0 +1,163 @@
+#include "errors_panel.h"
+
+#include "document_session.h"
+
+#include <QFileInfo>
+#include <QHeaderView>
+#include <QLabel>
+#include <QStyle>
+#include <QTreeWidget>
+#include <QVBoxLayout>
+
+#include <algorithm>
+
+namespace tp::ui {
+
+namespace {
+
+constexpr int kPathRole = Qt::UserRole + 1; // the full path; the column shows the file name only
+
+QString qs(const std::string& s) {
+    return QString::fromStdString(s);
+}
+
+} // namespace
+
+ErrorsPanel::ErrorsPanel(DocumentSession* session, QWidget* parent)
+    : QWidget(parent), session_(session), header_(new QLabel(this)), list_(new QTreeWidget(this)) {
+    header_->setWordWrap(true);
+    header_->setMargin(4);
+    header_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+
+    list_->setColumnCount(5);
+    list_->setHeaderLabels({tr("Severity"), tr("File"), tr("Line"), tr("Col"), tr("Message")});
+    list_->setRootIsDecorated(false);
+    list_->setUniformRowHeights(true); // thousands of warnings must not slow the dock down
+    list_->setAlternatingRowColors(true);
+    list_->setWordWrap(false);
+    list_->header()->setStretchLastSection(true);
+    list_->header()->setSectionResizeMode(SeverityColumn, QHeaderView::ResizeToContents);
+    list_->header()->setSectionResizeMode(LineColumn, QHeaderView::ResizeToContents);
+    list_->header()->setSectionResizeMode(ColumnColumn, QHeaderView::ResizeToContents);
+
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(2);
+    layout->addWidget(header_);
+    layout->addWidget(list_);
+
+    connect(list_, &QTreeWidget::itemActivated, this, [this](QTreeWidgetItem* it) { activate(it); });
+    connect(session_, &DocumentSession::documentChanged, this, &ErrorsPanel::rebuild);
+    rebuild();
+}
+
+int ErrorsPanel::rowCount() const {
+    return list_->topLevelItemCount();
+}
+
+QString ErrorsPanel::headerText() const {
+    return header_->text();
+}
+
+void ErrorsPanel::rebuild() {
+    list_->clear();
+    if (!session_->hasDocument()) {
+        header_->setText(tr("No document"));
+        header_->setStyleSheet({});
+        return;
+    }
+    const auto& all = session_->diagnostics().all();
+    // In the order they are written (file, line, column), which is how one fixes them; the stages of
+    // the build report them in another order. Unplaced ones go last.
+    std::vector<std::size_t> order(all.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        const SourceLoc &la = all[a].loc, &lb = all[b].loc;
+        if (la.known() != lb.known()) return la.known();
+        const std::string fa = la.fileName(), fb = lb.fileName();
+        if (fa != fb) return fa < fb;
+        return std::pair(la.line, la.column) < std::pair(lb.line, lb.column);
+    });
+    int errors = 0, warnings = 0;
+    QList<QTreeWidgetItem*> items;
+    items.reserve(static_cast<qsizetype>(all.size()));
+    const QIcon errorIcon = style()->standardIcon(QStyle::SP_MessageBoxCritical);
+    const QIcon warningIcon = style()->standardIcon(QStyle::SP_MessageBoxWarning);
+    for (std::size_t i : order) {
+        const Diagnostic& d = all[i];
+        const bool isError = d.severity == Severity::Error;
+        (isError ? errors : warnings)++;
+        auto* it = new QTreeWidgetItem;
+        it->setIcon(SeverityColumn, isError ? errorIcon : warningIcon);
+        it->setText(SeverityColumn, isError ? tr("error") : tr("warning"));
+        const QString path = qs(d.loc.fileName());
+        it->setText(FileColumn, QFileInfo(path).fileName());
+        it->setToolTip(FileColumn, path);
+        it->setData(FileColumn, kPathRole, path);
+        // Numbers as ints so that they read (and would sort) as numbers; 0 means "unknown": left blank.
+        if (d.loc.line > 0) it->setData(LineColumn, Qt::DisplayRole, d.loc.line);
+        if (d.loc.column > 0) it->setData(ColumnColumn, Qt::DisplayRole, d.loc.column);
+        it->setData(LineColumn, Qt::UserRole, d.loc.line);
+        it->setData(ColumnColumn, Qt::UserRole, d.loc.column);
+        it->setTextAlignment(LineColumn, Qt::AlignRight | Qt::AlignVCenter);
+        it->setTextAlignment(ColumnColumn, Qt::AlignRight | Qt::AlignVCenter);
+        it->setText(MessageColumn, qs(d.message));
+        it->setData(SeverityColumn, DiagnosticIndexRole, static_cast<int>(i));
+        it->setToolTip(MessageColumn, qs(d.format()));
+        items.append(it);
+    }
+    list_->addTopLevelItems(items);
+    list_->resizeColumnToContents(FileColumn);
+
+    const QString counts = (errors == 1 ? tr("1 error") : tr("%1 errors").arg(errors)) +
+                           QStringLiteral(", ") +
+                           (warnings == 1 ? tr("1 warning") : tr("%1 warnings").arg(warnings));
+    if (session_->runnable()) {
+        header_->setText(QStringLiteral("\u2714 ") + tr("Ready to run") + QStringLiteral(" \u2014 ") +
+                         counts);
+        header_->setStyleSheet(QStringLiteral("QLabel { background: #e3f5e3; color: #1b5e20; }"));
+    } else {
+        // The session's sentence already says "It cannot run: …"; a bare reason gets the prefix.
+        QString reason = session_->notRunnableReason();
+        if (reason.isEmpty())
+            reason = tr("It cannot run: the document has errors.");
+        else if (!reason.contains(QStringLiteral("cannot run"), Qt::CaseInsensitive))
+            reason = tr("It cannot run: %1").arg(reason);
+        // The reason already counts the errors; the warnings are news.
+        if (warnings > 0)
+            reason +=
+                QStringLiteral(" ") + (warnings == 1 ? tr("(1 warning)") : tr("(%1 warnings)").arg(warnings));
+        header_->setText(QStringLiteral("\u2716 ") + reason);
+        header_->setStyleSheet(QStringLiteral("QLabel { background: #fde4e4; color: #8b1a1a; }"));
+    }
+}
+
+int ErrorsPanel::nodeAt(const QString& file, int line, int column) const {
+    if (!session_->hasDocument() || line <= 0) return -1;
+    const Tree& tree = session_->tree();
+    const std::string path = file.toStdString();
+    int sameLine = -1;
+    auto consider = [&](const SourceLoc& loc, int node) {
+        if (node < 0 || loc.line != line || loc.fileName() != path) return false;
+        if (loc.column == column) return true;
+        if (sameLine < 0) sameLine = node;
+        return false;
+    };
+    // Templated nodes first: their place is where the file wrote them, which is what a user clicked.
+    for (const TemplateInstance& in : tree.instances)
+        if (consider(in.loc, in.rootNode)) return in.rootNode;
+    for (std::size_t i = 0; i < tree.nodes.size(); ++i)
+        if (consider(tree.nodes[i].loc, static_cast<int>(i))) return static_cast<int>(i);
+    return sameLine;
+}
+
+void ErrorsPanel::activate(QTreeWidgetItem* item) {
+    if (!item) return;
+    const QString path = item->data(FileColumn, kPathRole).toString();
+    const int line = item->data(LineColumn, Qt::UserRole).toInt();
+    const int column = item->data(ColumnColumn, Qt::UserRole).toInt();
+    emit locationActivated(path, line, column);
+    if (int node = nodeAt(path, line, column); node >= 0) session_->select(node);
+}
+
+} // namespace tp::ui

@@ -1,0 +1,137 @@
+// One drawn node of the canvas: a primary node, or a hidden templated node (SPEC §7). A painted box with
+// precomputed text, fill by kind and a 3 px border in the state colour; a node not ticked in the shown tick
+// keeps its colour but is drawn dimmed with a dashed border. The item only draws: TreeScene owns the
+// behaviour (clicks, toggles) and tells it its state.
+#pragma once
+
+#include "node_type.h"
+#include "state.h"
+
+#include <QFont>
+#include <QFontMetricsF>
+#include <QGraphicsItem>
+#include <QPen>
+#include <QStringList>
+
+#include <array>
+
+namespace tp::ui {
+
+// A font with a fast width: text is measured for every node of every rebuild (20,000 nodes), and shaping
+// costs microseconds per string. With kerning off, the sum of the ASCII advances is exact or, with
+// ligatures, a little wider: a safe size for a box.
+struct NodeFont {
+    explicit NodeFont(const QFont& f);
+    double width(const QString& text) const;
+    // `text`, elided to `maxWidth` when wider.
+    QString fit(const QString& text, Qt::TextElideMode mode, double maxWidth) const;
+
+    QFont font;
+    QFontMetricsF metrics;
+    std::array<double, 128> ascii{};
+};
+
+// Fonts, pens and sizes shared by every item of a scene (no per-item or per-paint copies).
+struct NodeStyle {
+    explicit NodeStyle(const QFont& base);
+
+    NodeFont name, detail, templ;
+    QPen namePen, detailPen, templatePen, highlightPen, badgePen;
+    // The border in a state colour, solid or (not ticked in the shown tick) dashed; shared by the items.
+    const QPen& borderPen(State s, bool dimmed) const { return borderPens[static_cast<int>(s) * 2 + dimmed]; }
+    std::array<QPen, 8> borderPens;
+    double padX = 9, padY = 5, lineGap = 1;
+    double radius = 6, border = 3;
+    double maxTextWidth = 230; // longer lines are elided or wrapped
+    double minWidth = 56;
+    double badgeSize = 14;
+    double highlightGap = 4; // between the box and the selection outline
+};
+
+class NodeItem : public QGraphicsItem {
+  public:
+    enum class Kind { Node, Instance };
+    enum { Type = UserType + 1 };
+
+    // What the scene decided the item shows.
+    struct Content {
+        Kind kind = Kind::Node;
+        int viewIndex = -1;
+        int treeNode = -1; // the node whose state it shows (an instance's `$name` node)
+        int instance = -1; // Instance: the templated node; Node: -1
+        NodeType type = NodeType::Sequence;
+        bool viewChild = false; // a view child of an expanded instance (yellow)
+        bool collapsed = false; // nothing below it is drawn
+        int hiddenCount = 0;
+        QString name;
+        QString templateName; // Instance only
+        QStringList details;  // leaf expressions or instance arguments, one entry each
+    };
+
+    NodeItem(const NodeStyle* style, Content content);
+
+    int type() const override { return Type; }
+    QRectF boundingRect() const override;
+    void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
+
+    // The box, centred on pos().
+    QRectF rect() const { return rect_; }
+    Kind kind() const { return c_.kind; }
+    int viewIndex() const { return c_.viewIndex; }
+    int treeNode() const { return c_.treeNode; }
+    int instance() const { return c_.instance; }
+    NodeType nodeType() const { return c_.type; }
+    bool isViewChild() const { return c_.viewChild; }
+    bool isCollapsed() const { return c_.collapsed; }
+    int hiddenCount() const { return c_.hiddenCount; }
+    const std::array<int, 4>& hiddenStates() const { return hiddenStates_; }
+    // The text lines as drawn, top to bottom (the counts line of a collapsed node included).
+    QStringList label() const;
+
+    State state() const { return state_; }
+    bool isDimmed() const { return dimmed_; }
+    QColor borderColor() const { return pen_.color(); }
+    QColor fillColor() const { return fill_; }
+    bool isHighlighted() const { return highlighted_; }
+
+    // The `+` badge of a hidden templated node, in item coordinates (empty when there is none).
+    QRectF badgeRect() const;
+
+    // Returns whether anything changed; then schedules a repaint of the item unless `repaint` is false
+    // (the caller repaints many at once).
+    bool setState(State s, bool dimmed, bool repaint = true);
+    void setHiddenStates(const std::array<int, 4>& counts);
+    void setHighlighted(bool on);
+
+  private:
+    enum class LineStyle { Name, Detail, Template };
+    struct Line {
+        QString text;
+        LineStyle style;
+        QPointF baseline; // left end, item coordinates
+    };
+    const NodeFont& font(LineStyle s) const;
+    void buildLines();
+    void paintBadge(QPainter* p) const;
+    void paintCounts(QPainter* p) const;
+    void updateCountsText();
+
+    const NodeStyle* style_;
+    Content c_;
+    std::vector<Line> lines_;
+    QRectF rect_;
+    double countsBaseline_ = 0;
+    QString countsText_;                // "+16"
+    std::array<QString, 4> countTexts_; // per state, "" when zero
+    std::array<int, 4> hiddenStates_{};
+    QColor fill_;
+    QPen pen_;
+    State state_ = State::Undefined;
+    bool dimmed_ = false;
+    bool highlighted_ = false;
+};
+
+// Joins parts into at most `maxLines` lines no wider than `width`; the last line is elided.
+QStringList wrapParts(const QStringList& parts, const NodeFont& font, double width, int maxLines);
+
+} // namespace tp::ui

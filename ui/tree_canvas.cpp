@@ -1,0 +1,408 @@
+#include "tree_canvas.h"
+
+#include "colors.h"
+#include "document_session.h"
+#include "node_item.h"
+#include "tree_scene.h"
+
+#include <QKeyEvent>
+#include <QMenu>
+#include <QPainter>
+#include <QScrollBar>
+#include <QWheelEvent>
+
+#include <algorithm>
+#include <cmath>
+
+namespace tp::ui {
+namespace {
+
+// The legend in a corner of the canvas. A child of the view, not of the viewport: the viewport scrolls its
+// children along with the scene.
+class Legend : public QWidget {
+  public:
+    explicit Legend(QWidget* parent) : QWidget(parent) {
+        setAttribute(Qt::WA_TransparentForMouseEvents);
+        QFont f = font();
+        f.setPointSizeF(f.pointSizeF() > 0 ? f.pointSizeF() * 0.85 : 8);
+        setFont(f);
+        resize(sizeHint());
+    }
+
+    QSize sizeHint() const override {
+        const QFontMetrics fm(font());
+        auto widest = [&](const auto& rows) {
+            int w = 0;
+            for (const Row& r : rows) w = std::max(w, fm.horizontalAdvance(r.text));
+            return w;
+        };
+        const int w =
+            kPad + kSwatchW + kGap + widest(states()) + 3 * kGap + kSwatchW + kGap + widest(kinds()) + kPad;
+        const int rows = static_cast<int>(std::max(states().size(), kinds().size())) + 1;
+        return {w, 2 * kPad + rows * rowHeight(fm)};
+    }
+
+  protected:
+    void paintEvent(QPaintEvent*) override {
+        QPainter p(this);
+        p.setRenderHint(QPainter::Antialiasing);
+        p.setPen(QPen(QColor(0, 0, 0, 60), 1));
+        p.setBrush(QColor(255, 255, 255, 225));
+        p.drawRoundedRect(QRectF(rect()).adjusted(0.5, 0.5, -0.5, -0.5), 5, 5);
+        const QFontMetrics fm(font());
+        int colA = kPad, colB = kPad;
+        int w = 0;
+        for (const Row& r : states()) w = std::max(w, fm.horizontalAdvance(r.text));
+        colB = kPad + kSwatchW + kGap + w + 3 * kGap;
+        drawColumn(p, fm, colA, tr("State (border)"), states());
+        drawColumn(p, fm, colB, tr("Kind (fill)"), kinds());
+    }
+
+  private:
+    static constexpr int kPad = 7, kGap = 6, kSwatchW = 22, kSwatchH = 11;
+    enum class Swatch { Border, DimmedBorder, Fill, Frame };
+    struct Row {
+        Swatch swatch;
+        QColor color;
+        QString text;
+    };
+
+    static int rowHeight(const QFontMetrics& fm) { return std::max(fm.height(), kSwatchH) + 3; }
+
+    static std::vector<Row> states() {
+        return {{Swatch::Border, colors::state(State::Running), tr("R  running")},
+                {Swatch::Border, colors::state(State::Success), tr("S  success")},
+                {Swatch::Border, colors::state(State::Failure), tr("F  failure")},
+                {Swatch::Border, colors::state(State::Undefined), tr("\u2205  not run yet")},
+                {Swatch::DimmedBorder, colors::state(State::Success), tr("not ticked in this tick")}};
+    }
+    static std::vector<Row> kinds() {
+        return {{Swatch::Fill, colors::actionFill(), tr("action")},
+                {Swatch::Fill, colors::conditionFill(), tr("condition")},
+                {Swatch::Fill, colors::controlFill(), tr("control  -> ? => =")},
+                {Swatch::Fill, colors::templateFill(), tr("<template> hidden")},
+                {Swatch::Fill, colors::viewChildFill(), tr("its child (expanded)")},
+                {Swatch::Frame, colors::frameBorder(), tr("expanded template")}};
+    }
+
+    void drawColumn(QPainter& p, const QFontMetrics& fm, int x, const QString& title,
+                    const std::vector<Row>& rows) const {
+        const int rh = rowHeight(fm);
+        int y = kPad;
+        QFont bold = font();
+        bold.setBold(true);
+        p.setFont(bold);
+        p.setPen(colors::text());
+        p.drawText(QRect(x, y, width() - x, rh), Qt::AlignLeft | Qt::AlignVCenter, title);
+        p.setFont(font());
+        for (const Row& r : rows) {
+            y += rh;
+            const QRectF sw(x + 1.5, y + (rh - kSwatchH) / 2.0, kSwatchW - 3, kSwatchH);
+            QPen pen(r.color, 2.5);
+            QBrush brush(Qt::white);
+            p.setOpacity(1.0);
+            switch (r.swatch) {
+            case Swatch::DimmedBorder:
+                pen.setDashPattern({2.0, 1.5});
+                p.setOpacity(colors::kDimmedOpacity);
+                break;
+            case Swatch::Fill:
+                pen = QPen(QColor(120, 120, 120), 1);
+                brush = r.color;
+                break;
+            case Swatch::Frame:
+                pen = QPen(colors::frameBorder(), 1.5);
+                brush = colors::frameFill();
+                break;
+            case Swatch::Border:
+                break;
+            }
+            p.setPen(pen);
+            p.setBrush(brush);
+            p.drawRoundedRect(sw, 3, 3);
+            p.setOpacity(1.0);
+            p.setPen(colors::text());
+            p.drawText(QRect(x + kSwatchW + kGap, y, width() - x, rh), Qt::AlignLeft | Qt::AlignVCenter,
+                       r.text);
+        }
+    }
+};
+
+// Where a node is pinned across a relayout: its top centre (its box may change size when toggled).
+QPointF anchorPoint(const NodeItem* item) {
+    return item->mapToScene(QPointF(0, item->rect().top()));
+}
+
+} // namespace
+
+TreeCanvas::TreeCanvas(DocumentSession* session, QWidget* parent)
+    : QGraphicsView(parent), session_(session), scene_(new TreeScene(session, this)),
+      legend_(new Legend(this)) {
+    setScene(scene_);
+    setRenderHints(QPainter::Antialiasing | QPainter::TextAntialiasing);
+    setBackgroundBrush(colors::background());
+    setDragMode(QGraphicsView::ScrollHandDrag);
+    // Zooming keeps its own anchor (setZoom), exact under offscreen tests too.
+    setTransformationAnchor(QGraphicsView::NoAnchor);
+    setResizeAnchor(QGraphicsView::AnchorViewCenter);
+    setViewportUpdateMode(QGraphicsView::MinimalViewportUpdate);
+    // Every item sets the pen, brush and font it paints with.
+    setOptimizationFlags(QGraphicsView::DontSavePainterState | QGraphicsView::DontAdjustForAntialiasing);
+    setFocusPolicy(Qt::StrongFocus);
+    connect(scene_, &TreeScene::aboutToRelayout, this, &TreeCanvas::rememberAnchor);
+    connect(scene_, &TreeScene::relayouted, this, &TreeCanvas::restoreAnchor);
+    legend_->raise();
+    if (scene_->contentRect().isValid()) setSceneRect(scene_->contentRect());
+}
+
+TreeCanvas::~TreeCanvas() = default;
+
+double TreeCanvas::zoom() const {
+    return transform().m11();
+}
+
+void TreeCanvas::setZoom(double z, QPointF viewportAnchor) {
+    z = std::clamp(z, kMinZoom, kMaxZoom);
+    if (std::abs(z - zoom()) < 1e-9) return;
+    const QPointF scenePoint = viewportTransform().inverted().map(viewportAnchor);
+    setTransform(QTransform::fromScale(z, z));
+    const QPointF moved = viewportTransform().map(scenePoint) - viewportAnchor;
+    horizontalScrollBar()->setValue(horizontalScrollBar()->value() + qRound(moved.x()));
+    verticalScrollBar()->setValue(verticalScrollBar()->value() + qRound(moved.y()));
+    emit zoomChanged(z);
+}
+
+void TreeCanvas::zoomIn() {
+    autoFit_ = false;
+    setZoom(zoom() * kZoomStep, QRectF(viewport()->rect()).center());
+}
+
+void TreeCanvas::zoomOut() {
+    autoFit_ = false;
+    setZoom(zoom() / kZoomStep, QRectF(viewport()->rect()).center());
+}
+
+void TreeCanvas::resetZoom() {
+    autoFit_ = false;
+    setZoom(1.0, QRectF(viewport()->rect()).center());
+}
+
+void TreeCanvas::fitToWindow() {
+    const QRectF r = scene_->contentRect();
+    setSceneRect(r);
+    if (r.isEmpty()) return;
+    const QSizeF vp = viewport()->size();
+    const double z =
+        std::clamp(std::min({vp.width() / r.width(), vp.height() / r.height(), 1.0}), kMinZoom, kMaxZoom);
+    setTransform(QTransform::fromScale(z, z));
+    centerOn(r.center());
+    emit zoomChanged(z);
+}
+
+void TreeCanvas::centerOnNode(int treeNode) {
+    if (const NodeItem* item = scene_->visibleItemFor(treeNode)) {
+        autoFit_ = false;
+        centerOn(item);
+    }
+}
+
+NodeItem* TreeCanvas::nodeItemAt(QPoint viewportPos) const {
+    return scene_->nodeItemAt(mapToScene(viewportPos));
+}
+
+void TreeCanvas::toggleSelectedTemplate() {
+    scene_->toggleTemplate(session_->selectedNode());
+}
+
+void TreeCanvas::toggleSelectedCollapsed() {
+    scene_->toggleCollapsed(session_->selectedNode());
+}
+
+void TreeCanvas::setLegendVisible(bool visible) {
+    legend_->setVisible(visible);
+}
+
+// Before the scene replaces its items: which node to keep in place, and where it is on screen. The node just
+// toggled here; else (a change from elsewhere) the selected node if it is on screen; else the node nearest to
+// the middle of the viewport.
+void TreeCanvas::rememberAnchor() {
+    const int toggled = scene_->takeAnchorNode();
+    const QRectF vp = viewport()->rect();
+    const QTransform t = viewportTransform();
+    const NodeItem* item = scene_->visibleItemFor(toggled);
+    if (!item) {
+        const NodeItem* sel = scene_->visibleItemFor(session_->selectedNode());
+        if (sel && vp.contains(t.map(anchorPoint(sel)))) item = sel;
+    }
+    if (!item) {
+        const QPointF middle = t.inverted().map(vp.center());
+        double best = 0;
+        for (const NodeItem* n : scene_->nodeItems()) {
+            const QPointF d = n->pos() - middle;
+            const double dist = d.x() * d.x() + d.y() * d.y();
+            if (!item || dist < best) item = n, best = dist;
+        }
+    }
+    anchorNode_ = item ? item->treeNode() : -1;
+    anchorViewPos_ = item ? t.map(anchorPoint(item)) : QPointF();
+}
+
+// After the relayout: scroll so that the anchor node is where it was. The view's scene rect grows to allow
+// it (the scene may now be smaller than the part of it that was on screen).
+void TreeCanvas::restoreAnchor(bool newDocument) {
+    if (newDocument) {
+        autoFit_ = true;
+        fitToWindow();
+        return;
+    }
+    const NodeItem* item = anchorNode_ >= 0 ? scene_->visibleItemFor(anchorNode_) : nullptr;
+    if (!item) {
+        setSceneRect(scene_->contentRect());
+        return;
+    }
+    autoFit_ = false;
+    const double z = zoom();
+    const QPointF p = anchorPoint(item);
+    const QRectF wanted(p - anchorViewPos_ / z, QSizeF(viewport()->size()) / z);
+    setSceneRect(scene_->contentRect() | wanted.adjusted(-2, -2, 2, 2));
+    const QPointF moved = viewportTransform().map(p) - anchorViewPos_;
+    horizontalScrollBar()->setValue(horizontalScrollBar()->value() + qRound(moved.x()));
+    verticalScrollBar()->setValue(verticalScrollBar()->value() + qRound(moved.y()));
+}
+
+void TreeCanvas::placeLegend() {
+    const QRect vp = viewport()->geometry();
+    legend_->move(vp.left() + 8, vp.bottom() - legend_->height() - 7);
+}
+
+QMenu* TreeCanvas::createContextMenu(NodeItem* item, QWidget* parent) {
+    auto* menu = new QMenu(parent);
+    auto add = [menu](const QString& text, const char* name, auto slot) {
+        QAction* a = menu->addAction(text);
+        a->setObjectName(QString::fromLatin1(name));
+        connect(a, &QAction::triggered, menu, slot);
+        return a;
+    };
+    const int node = item ? item->treeNode() : -1;
+    if (item) {
+        if (const int inst = scene_->templateToToggle(node); inst >= 0) {
+            const QString name = QString::fromStdString(session_->tree().instances[inst].name);
+            if (session_->isInstanceExpanded(inst))
+                add(tr("Hide Template %1\tE").arg(name), "hideTemplate",
+                    [this, node] { scene_->toggleTemplate(node); });
+            else
+                add(tr("Expand Template %1\tE").arg(name), "expandTemplate",
+                    [this, node] { scene_->toggleTemplate(node); });
+        }
+        if (scene_->isCollapsible(node)) {
+            if (session_->isCollapsed(node))
+                add(tr("Expand Subtree\tC"), "expandSubtree",
+                    [this, node] { scene_->toggleCollapsed(node); });
+            else
+                add(tr("Collapse Subtree\tC"), "collapseSubtree",
+                    [this, node] { scene_->toggleCollapsed(node); });
+        }
+        menu->addSeparator();
+    }
+    const bool templates = !session_->tree().instances.empty();
+    add(tr("Expand All Templates"), "expandAll", [this, node] {
+        scene_->setAnchorNode(node);
+        session_->expandAll();
+    })->setEnabled(templates);
+    add(tr("Hide All Templates"), "collapseAll", [this, node] {
+        scene_->setAnchorNode(node);
+        session_->collapseAll();
+    })->setEnabled(templates);
+    menu->addSeparator();
+    add(tr("Fit to Window\tF"), "fitToWindow", [this] { fitToWindow(); });
+    return menu;
+}
+
+bool TreeCanvas::event(QEvent* e) {
+    // The canvas's keys win over window shortcuts while it has the focus.
+    if (e->type() == QEvent::ShortcutOverride) {
+        auto* k = static_cast<QKeyEvent*>(e);
+        const auto mods = k->modifiers() & ~Qt::KeypadModifier;
+        const bool plain = mods == Qt::NoModifier &&
+                           (k->key() == Qt::Key_F || k->key() == Qt::Key_E || k->key() == Qt::Key_C);
+        const bool ctrl = (mods & Qt::ControlModifier) && !(mods & Qt::AltModifier) &&
+                          (k->key() == Qt::Key_Plus || k->key() == Qt::Key_Equal ||
+                           k->key() == Qt::Key_Minus || k->key() == Qt::Key_0);
+        if (plain || ctrl) {
+            e->accept();
+            return true;
+        }
+    }
+    return QGraphicsView::event(e);
+}
+
+void TreeCanvas::keyPressEvent(QKeyEvent* e) {
+    const auto mods = e->modifiers() & ~Qt::KeypadModifier;
+    if (mods == Qt::NoModifier) {
+        switch (e->key()) {
+        case Qt::Key_F:
+            autoFit_ = true;
+            fitToWindow();
+            return;
+        case Qt::Key_E:
+            toggleSelectedTemplate();
+            return;
+        case Qt::Key_C:
+            toggleSelectedCollapsed();
+            return;
+        default:
+            break;
+        }
+    }
+    if ((mods & Qt::ControlModifier) && !(mods & Qt::AltModifier)) {
+        switch (e->key()) {
+        case Qt::Key_Plus:
+        case Qt::Key_Equal:
+            zoomIn();
+            return;
+        case Qt::Key_Minus:
+            zoomOut();
+            return;
+        case Qt::Key_0:
+            autoFit_ = true;
+            fitToWindow();
+            return;
+        default:
+            break;
+        }
+    }
+    QGraphicsView::keyPressEvent(e);
+}
+
+void TreeCanvas::wheelEvent(QWheelEvent* e) {
+    const int dy = e->angleDelta().y();
+    if ((e->modifiers() & Qt::ShiftModifier) || dy == 0) { // Shift+wheel scrolls
+        QGraphicsView::wheelEvent(e);
+        return;
+    }
+    autoFit_ = false;
+    setZoom(zoom() * std::pow(kZoomStep, dy / 120.0), e->position());
+    e->accept();
+}
+
+void TreeCanvas::contextMenuEvent(QContextMenuEvent* e) {
+    NodeItem* item = nodeItemAt(e->pos());
+    if (item) session_->select(item->treeNode());
+    QMenu* menu = createContextMenu(item, this);
+    menu->exec(e->globalPos());
+    delete menu;
+}
+
+void TreeCanvas::mousePressEvent(QMouseEvent* e) {
+    autoFit_ = false;
+    QGraphicsView::mousePressEvent(e);
+}
+
+void TreeCanvas::resizeEvent(QResizeEvent* e) {
+    QGraphicsView::resizeEvent(e);
+    placeLegend();
+    // Until the user has moved the view, the whole tree stays in sight as the window settles.
+    if (autoFit_) fitToWindow();
+}
+
+} // namespace tp::ui

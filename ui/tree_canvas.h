@@ -1,0 +1,75 @@
+// The tree canvas: a QGraphicsView of a TreeScene. Wheel zoom about the cursor, Ctrl++/Ctrl+- and fit to
+// window (F, Ctrl+0), panning by dragging the background, keys E (toggle the selected node's templated node)
+// and C (collapse/expand the selected subtree), a context menu, and an always-visible legend. When the view
+// changes (a toggle here or anywhere else) the layout is redone without the view jumping: the toggled node
+// (or the selected one) stays where it was on screen.
+#pragma once
+
+#include <QGraphicsView>
+
+class QMenu;
+
+namespace tp::ui {
+
+class DocumentSession;
+class NodeItem;
+class TreeScene;
+
+class TreeCanvas : public QGraphicsView {
+    Q_OBJECT
+  public:
+    static constexpr double kMinZoom = 0.002, kMaxZoom = 4.0, kZoomStep = 1.25;
+
+    explicit TreeCanvas(DocumentSession* session, QWidget* parent = nullptr);
+    ~TreeCanvas() override;
+
+    TreeScene* treeScene() const { return scene_; }
+    DocumentSession* session() const { return session_; }
+
+    double zoom() const;
+    // Zooms about a point of the viewport, which stays where it is (clamped to kMinZoom..kMaxZoom).
+    void setZoom(double zoom, QPointF viewportAnchor);
+    void centerOnNode(int treeNode);
+    NodeItem* nodeItemAt(QPoint viewportPos) const;
+
+    // The context menu for a node (nullptr: the background). The caller owns it; its actions carry object
+    // names (expandTemplate, hideTemplate, collapseSubtree, expandSubtree, expandAll, collapseAll,
+    // fitToWindow).
+    QMenu* createContextMenu(NodeItem* item, QWidget* parent = nullptr);
+
+    QWidget* legend() const { return legend_; }
+    void setLegendVisible(bool visible);
+
+  public slots:
+    void zoomIn();
+    void zoomOut();
+    void fitToWindow(); // shows the whole tree, never magnified beyond 100 %
+    void resetZoom();   // 100 %
+    void toggleSelectedTemplate();
+    void toggleSelectedCollapsed();
+
+  signals:
+    void zoomChanged(double zoom);
+
+  protected:
+    bool event(QEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+    void contextMenuEvent(QContextMenuEvent* event) override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
+
+  private:
+    void rememberAnchor();
+    void restoreAnchor(bool newDocument);
+    void placeLegend();
+
+    DocumentSession* session_;
+    TreeScene* scene_;
+    QWidget* legend_;
+    int anchorNode_ = -1;
+    QPointF anchorViewPos_;
+    bool autoFit_ = true; // until the user zooms or pans, a resize fits the tree again
+};
+
+} // namespace tp::ui

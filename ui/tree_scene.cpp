@@ -1,0 +1,533 @@
+#include "tree_scene.h"
+
+#include "document_session.h"
+#include "dot_writer.h"
+#include "edge_item.h"
+#include "frame_item.h"
+#include "layout.h"
+
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QGraphicsSceneHelpEvent>
+#include <QGraphicsSceneMouseEvent>
+#include <QToolTip>
+
+#include <algorithm>
+
+namespace tp::ui {
+namespace {
+
+constexpr double kFramePad = 8; // a frame's margin per nesting level
+constexpr double kContentMargin = 24;
+constexpr double kRankSep = 40, kNodeSep = 18;
+
+QString qs(const std::string& s) {
+    return QString::fromStdString(s);
+}
+
+QString valueText(const Value& v) {
+    if (v.isScalar()) return qs(v.text());
+    if (v.isList()) {
+        QStringList items;
+        for (const Value& i : v.items()) items << valueText(i);
+        return QLatin1Char('[') + items.join(QStringLiteral(", ")) + QLatin1Char(']');
+    }
+    if (v.isMap()) {
+        QStringList entries;
+        for (const auto& e : v.entries()) entries << qs(e.key) + QStringLiteral(": ") + valueText(e.value);
+        return QLatin1Char('{') + entries.join(QStringLiteral(", ")) + QLatin1Char('}');
+    }
+    return QStringLiteral("~");
+}
+
+QStringList argumentLines(const Value& args) {
+    QStringList out;
+    for (const auto& e : args.entries()) out << qs(e.key) + QStringLiteral(": ") + valueText(e.value);
+    return out;
+}
+
+QString frameLabel(const TemplateInstance& in) {
+    return QLatin1Char('<') + qs(in.templateName) + QStringLiteral(">  ") + qs(in.name);
+}
+
+NodeItem::Content contentOf(const Tree& tree, const ViewItem& v, int viewIndex) {
+    NodeItem::Content c;
+    c.viewIndex = viewIndex;
+    c.treeNode = v.node;
+    c.viewChild = v.viewChild;
+    c.collapsed = v.collapsed;
+    c.hiddenCount = v.hiddenCount;
+    const TreeNode& n = tree.nodes[v.node];
+    c.type = n.type;
+    if (v.kind == ViewItem::Kind::Instance) {
+        const TemplateInstance& in = tree.instances[v.index];
+        c.kind = NodeItem::Kind::Instance;
+        c.instance = v.index;
+        c.name = qs(in.name);
+        c.templateName = qs(in.templateName);
+        c.details = argumentLines(in.args);
+    } else {
+        c.name = qs(n.name);
+        const QString summary = qs(leafSummary(n));
+        if (!summary.isEmpty()) c.details = summary.split(QStringLiteral(" | "));
+    }
+    return c;
+}
+
+// The expanded instances drawn, as a forest of frames, and which items each one holds: its members (nested
+// instances' included) and its view children, the nodes of the file plugged into it.
+struct FramePlan {
+    struct Frame {
+        int instance = -1;
+        int parent = -1; // index into frames
+        int height = 1;  // nesting levels at and below it (1: no frame inside)
+        QString label;
+        double labelWidth = 0;
+        std::vector<QRectF> rects;
+    };
+    std::vector<Frame> frames;
+    std::vector<int> byInstance; // instance -> frame index, -1
+    std::vector<int> memberOf;   // view item -> innermost frame it is a member of, -1
+    std::vector<int> childOf;    // view item -> innermost frame it is a view child of, -1
+    int maxHeight = 0;
+
+    FramePlan(const Tree& tree, const ViewOptions& opt, const ViewTree& view, const NodeStyle& style) {
+        byInstance.assign(tree.instances.size(), -1);
+        memberOf.assign(view.items.size(), -1);
+        childOf.assign(view.items.size(), -1);
+        for (std::size_t i = 0; i < view.items.size(); ++i)
+            memberOf[i] = frameOf(tree, opt, view.items[i].frame);
+        std::vector<int> itemOfNode(tree.nodes.size(), -1);
+        for (std::size_t i = 0; i < view.items.size(); ++i)
+            itemOfNode[view.items[i].node] = static_cast<int>(i);
+        for (std::size_t f = 0; f < frames.size(); ++f) {
+            frames[f].labelWidth = FrameItem::labelWidth(style, frames[f].label);
+            for (int vc : tree.instances[frames[f].instance].viewChildren)
+                if (const int i = itemOfNode[vc]; i >= 0 && (childOf[i] < 0 || depth(childOf[i]) < depth(f)))
+                    childOf[i] = static_cast<int>(f);
+            int h = 1;
+            for (int p = frames[f].parent; p >= 0; p = frames[p].parent)
+                frames[p].height = std::max(frames[p].height, ++h);
+        }
+        for (const Frame& f : frames) maxHeight = std::max(maxHeight, f.height);
+    }
+
+    double side(int f) const { return kFramePad * frames[f].height; }
+
+    // Every frame holding item `i`, each once.
+    template <typename Fn> void forEachFrameOf(int i, Fn fn) const {
+        for (int f = memberOf[i]; f >= 0; f = frames[f].parent) fn(f);
+        for (int f = childOf[i]; f >= 0 && !holds(memberOf[i], f); f = frames[f].parent) fn(f);
+    }
+
+    // The widest margin around item `i`: what the layout must leave free beside it.
+    double outerSide(int i) const {
+        double s = 0;
+        forEachFrameOf(i, [&](int f) { s = std::max(s, side(f)); });
+        return s;
+    }
+
+  private:
+    int frameOf(const Tree& tree, const ViewOptions& opt, int instance) {
+        if (instance < 0) return -1;
+        if (byInstance[instance] >= 0) return byInstance[instance];
+        int parentInstance = tree.instances[instance].parentInstance;
+        while (parentInstance >= 0 && !opt.isExpanded(parentInstance))
+            parentInstance = tree.instances[parentInstance].parentInstance;
+        const int parent = frameOf(tree, opt, parentInstance);
+        frames.push_back({instance, parent, 1, frameLabel(tree.instances[instance]), 0, {}});
+        byInstance[instance] = static_cast<int>(frames.size() - 1);
+        return byInstance[instance];
+    }
+    int depth(int f) const {
+        int d = 0;
+        for (; f >= 0; f = frames[f].parent) ++d;
+        return d;
+    }
+    // Whether the chain from `inner` outwards reaches `f`.
+    bool holds(int inner, int f) const {
+        for (; inner >= 0; inner = frames[inner].parent)
+            if (inner == f) return true;
+        return false;
+    }
+};
+
+bool isRootOf(const Tree& tree, const FramePlan& plan, int frame, int node) {
+    return tree.instances[plan.frames[frame].instance].rootNode == node;
+}
+
+// The layout's boxes: the items' sizes, widened where frames need room the layout does not know about (the
+// margin of the outermost frame around an item, a frame's label above its root).
+LayoutInput layoutInputFor(const std::vector<NodeItem*>& items, const ViewTree& view, const Tree& tree,
+                           const FramePlan& plan, double labelHeight) {
+    const int n = static_cast<int>(items.size());
+    LayoutInput in;
+    in.nodes.resize(n);
+    in.children.resize(n);
+    for (int i = 0; i < n; ++i) {
+        const QRectF r = items[i]->rect();
+        double w = r.width();
+        plan.forEachFrameOf(i, [&](int f) {
+            if (isRootOf(tree, plan, f, view.items[i].node)) w = std::max(w, plan.frames[f].labelWidth);
+        });
+        in.nodes[i] = {w + 2 * plan.outerSide(i), r.height()};
+        in.children[i] = view.items[i].children;
+    }
+    in.nodeSep = kNodeSep;
+    in.rankSep = kRankSep + plan.maxHeight * (labelHeight + kFramePad);
+    return in;
+}
+
+// Gives every frame the scene rects of what it holds. A root counts as wide as the labels of the frames
+// rooted at it, so that the frames around those enclose the labels too.
+void collectFrameRects(FramePlan& plan, const std::vector<NodeItem*>& items, const ViewTree& view,
+                       const Tree& tree) {
+    for (int i = 0; i < static_cast<int>(items.size()); ++i) {
+        QRectF r = items[i]->mapRectToScene(items[i]->rect());
+        plan.forEachFrameOf(i, [&](int f) {
+            const double lw = plan.frames[f].labelWidth;
+            if (isRootOf(tree, plan, f, view.items[i].node) && lw > r.width())
+                r = QRectF(r.center().x() - lw / 2, r.top(), lw, r.height());
+        });
+        plan.forEachFrameOf(i, [&](int f) { plan.frames[f].rects.push_back(r); });
+    }
+}
+
+} // namespace
+
+TreeScene::TreeScene(DocumentSession* session, QObject* parent)
+    : QGraphicsScene(parent), session_(session), style_(std::make_unique<NodeStyle>(font())) {
+    // Items never move between rebuilds and a tick only repaints, so the BSP index is built once per
+    // rebuild; it finds the exposed items 2-4x faster than NoIndex on 20,000 nodes (measured).
+    setItemIndexMethod(QGraphicsScene::BspTreeIndex);
+    connect(session_, &DocumentSession::documentChanged, this, [this] { rebuildItems(true); });
+    connect(session_, &DocumentSession::viewChanged, this, [this] { rebuildItems(false); });
+    connect(session_, &DocumentSession::tickChanged, this, &TreeScene::updateStates);
+    connect(session_, &DocumentSession::selectionChanged, this, &TreeScene::updateHighlight);
+    if (session_->hasDocument()) rebuildItems(true);
+}
+
+TreeScene::~TreeScene() = default;
+
+NodeItem* TreeScene::itemForNode(int treeNode) const {
+    return treeNode >= 0 && treeNode < static_cast<int>(byNode_.size()) ? byNode_[treeNode] : nullptr;
+}
+
+NodeItem* TreeScene::itemForInstance(int instance) const {
+    return instance >= 0 && instance < static_cast<int>(byInstance_.size()) ? byInstance_[instance] : nullptr;
+}
+
+NodeItem* TreeScene::visibleItemFor(int treeNode) const {
+    const Tree& tree = session_->tree();
+    while (treeNode >= 0 && treeNode < static_cast<int>(byNode_.size())) {
+        if (byNode_[treeNode]) return byNode_[treeNode];
+        treeNode = tree.nodes[treeNode].parent;
+    }
+    return nullptr;
+}
+
+EdgeItem* TreeScene::edgeTo(const NodeItem* child) const {
+    if (!child || child->viewIndex() < 0 || child->viewIndex() >= static_cast<int>(edges_.size()))
+        return nullptr;
+    return edges_[child->viewIndex()];
+}
+
+FrameItem* TreeScene::frameFor(int instance) const {
+    return instance >= 0 && instance < static_cast<int>(frameByInstance_.size()) ? frameByInstance_[instance]
+                                                                                 : nullptr;
+}
+
+NodeItem* TreeScene::nodeItemAt(const QPointF& scenePos) const {
+    for (QGraphicsItem* it : items(scenePos, Qt::IntersectsItemBoundingRect, Qt::DescendingOrder))
+        if (it->type() == NodeItem::Type) {
+            auto* n = static_cast<NodeItem*>(it);
+            if (n->rect().contains(n->mapFromScene(scenePos))) return n;
+        }
+    return nullptr;
+}
+
+FrameItem* TreeScene::frameBadgeAt(const QPointF& scenePos) const {
+    for (FrameItem* f : frames_)
+        if (f->badgeRect().contains(scenePos)) return f;
+    return nullptr;
+}
+
+void TreeScene::clearItems() {
+    highlighted_ = nullptr;
+    // Items not yet polished (the scene polishes them from a queued call) are each looked up in a list when
+    // deleted: with 40,000 items that is seconds. Deliver the queued calls first.
+    QCoreApplication::sendPostedEvents(this, QEvent::MetaCall);
+    clear();
+    nodes_.clear();
+    edges_.clear();
+    byNode_.clear();
+    byInstance_.clear();
+    frames_.clear();
+    frameByInstance_.clear();
+    collapsed_.clear();
+    content_ = QRectF();
+}
+
+void TreeScene::rebuild() {
+    rebuildItems(false);
+}
+
+void TreeScene::rebuildItems(bool newDocument) {
+    QElapsedTimer clock;
+    clock.start();
+    emit aboutToRelayout();
+    clearItems();
+    const Tree& tree = session_->tree();
+    const ViewTree& view = session_->viewTree();
+    const int n = static_cast<int>(view.items.size());
+    byNode_.assign(tree.nodes.size(), nullptr);
+    byInstance_.assign(tree.instances.size(), nullptr);
+    frameByInstance_.assign(tree.instances.size(), nullptr);
+
+    nodes_.reserve(n);
+    for (int i = 0; i < n; ++i) {
+        const ViewItem& v = view.items[i];
+        auto* item = new NodeItem(style_.get(), contentOf(tree, v, i));
+        nodes_.push_back(item);
+        byNode_[v.node] = item;
+        if (v.kind == ViewItem::Kind::Instance) byInstance_[v.index] = item;
+        if (v.collapsed) collapsed_.push_back(item);
+    }
+
+    FramePlan plan(tree, session_->viewOptions(), view, *style_);
+    const double labelH = FrameItem::labelHeight(*style_);
+    const LayoutInput in = layoutInputFor(nodes_, view, tree, plan, labelH);
+    QElapsedTimer layoutClock;
+    layoutClock.start();
+    LayoutResult lay;
+    if (n > 0) {
+        lay = layoutTree(in);
+        if (!lay.ok) lay = layoutTidy(in); // should Graphviz fail, the tree is still drawn
+    }
+    layoutMs_ = layoutClock.nsecsElapsed() / 1e6;
+
+    QRectF bounds;
+    edges_.assign(n, nullptr);
+    if (lay.ok) {
+        for (int i = 0; i < n; ++i) {
+            nodes_[i]->setPos(lay.centers[i].x, lay.centers[i].y);
+            bounds |= nodes_[i]->sceneBoundingRect();
+        }
+        std::size_t edge = 0;
+        for (int i = 0; i < n; ++i)
+            for (int c : view.items[i].children) {
+                auto* e = new EdgeItem(nodes_[i], nodes_[c], lay.edges[edge++]);
+                e->setZValue(-1);
+                edges_[c] = e;
+            }
+        collectFrameRects(plan, nodes_, view, tree);
+        for (int f = 0; f < static_cast<int>(plan.frames.size()); ++f) {
+            const FramePlan::Frame& fr = plan.frames[f];
+            const double side = plan.side(f);
+            auto* item = new FrameItem(style_.get(), fr.instance, fr.label, fr.rects,
+                                       {side, fr.height * (labelH + kFramePad / 2), side});
+            item->setZValue(-10 - fr.height); // outer frames behind inner ones
+            frames_.push_back(item);
+            frameByInstance_[fr.instance] = item;
+            bounds |= item->boundingRect();
+        }
+    }
+    for (FrameItem* f : frames_) addItem(f);
+    for (EdgeItem* e : edges_)
+        if (e) addItem(e);
+    for (NodeItem* item : nodes_) addItem(item);
+    content_ = bounds.isNull()
+                   ? QRectF()
+                   : bounds.adjusted(-kContentMargin, -kContentMargin, kContentMargin, kContentMargin);
+    setSceneRect(content_);
+
+    updateStates();
+    updateHighlight(session_->selectedNode());
+    rebuildMs_ = clock.nsecsElapsed() / 1e6;
+    emit relayouted(newDocument);
+}
+
+void TreeScene::updateStates() {
+    QElapsedTimer clock;
+    clock.start();
+    // Tick 0 ran nothing: there is no path to single out, so nothing is dimmed.
+    const bool ticked = session_->shownTick() > 0;
+    // A repaint request costs about a microsecond per item: when most items change (the first tick, a jump),
+    // one repaint of everything is cheaper. The count is known only afterwards, so after a few hundred the
+    // rest go without.
+    constexpr int kItemRepaints = 400;
+    int changed = 0;
+    for (NodeItem* item : nodes_) {
+        const int node = item->treeNode();
+        const State s = session_->shownState(node);
+        const bool dimmed = ticked && !session_->tickedInShownTick(node);
+        const bool repaint = changed < kItemRepaints;
+        if (item->setState(s, dimmed, repaint)) {
+            ++changed;
+            if (EdgeItem* e = edges_[item->viewIndex()]) e->setState(s, dimmed, repaint);
+        }
+    }
+    if (changed >= kItemRepaints) update();
+    // The session recounts what collapsed nodes hide at every tick; the view's structure is unchanged.
+    const std::vector<ViewItem>& view = session_->viewTree().items;
+    for (NodeItem* item : collapsed_)
+        if (item->viewIndex() < static_cast<int>(view.size()))
+            item->setHiddenStates(view[item->viewIndex()].hiddenStates);
+    stateMs_ = clock.nsecsElapsed() / 1e6;
+}
+
+void TreeScene::updateHighlight(int treeNode) {
+    NodeItem* item = visibleItemFor(treeNode);
+    if (item == highlighted_) return;
+    if (highlighted_) highlighted_->setHighlighted(false);
+    highlighted_ = item;
+    if (item) item->setHighlighted(true);
+}
+
+int TreeScene::templateToToggle(int treeNode) const {
+    const Tree& tree = session_->tree();
+    if (treeNode < 0 || treeNode >= static_cast<int>(tree.nodes.size())) return -1;
+    if (NodeItem* item = itemForNode(treeNode); item && item->kind() == NodeItem::Kind::Instance)
+        return item->instance(); // the outermost hidden one (the view draws that)
+    const std::vector<int> rooted = tree.instancesRootedAt(treeNode);
+    for (auto it = rooted.rbegin(); it != rooted.rend(); ++it)
+        if (session_->isInstanceExpanded(*it)) return *it;
+    for (int i = tree.nodes[treeNode].instance; i >= 0; i = tree.instances[i].parentInstance)
+        if (session_->isInstanceExpanded(i)) return i;
+    return -1;
+}
+
+bool TreeScene::isCollapsible(int treeNode) const {
+    const NodeItem* item = itemForNode(treeNode);
+    return item && (item->kind() == NodeItem::Kind::Instance || isControl(item->nodeType()));
+}
+
+bool TreeScene::toggleTemplate(int treeNode) {
+    const int inst = templateToToggle(treeNode);
+    if (inst < 0) return false;
+    // Hiding an instance from one of its members: the member disappears, its templated node shows it.
+    const int root = session_->tree().instances[inst].rootNode;
+    if (session_->isInstanceExpanded(inst) && root != treeNode && session_->selectedNode() == treeNode)
+        session_->select(root);
+    anchorNode_ = root;
+    session_->toggleInstance(inst);
+    return true;
+}
+
+bool TreeScene::toggleCollapsed(int treeNode) {
+    if (!isCollapsible(treeNode)) return false;
+    anchorNode_ = treeNode;
+    session_->setCollapsed(treeNode, !session_->isCollapsed(treeNode));
+    return true;
+}
+
+int TreeScene::takeAnchorNode() {
+    return std::exchange(anchorNode_, -1);
+}
+
+void TreeScene::mousePressEvent(QGraphicsSceneMouseEvent* event) {
+    const QPointF pos = event->scenePos();
+    pressedBadge_ = false;
+    if (event->button() == Qt::LeftButton)
+        if (FrameItem* f = frameBadgeAt(pos)) {
+            pressedBadge_ = true;
+            toggleTemplate(session_->tree().instances[f->instance()].rootNode);
+            event->accept();
+            return;
+        }
+    if (NodeItem* item = nodeItemAt(pos)) {
+        if (event->button() == Qt::LeftButton && item->badgeRect().contains(item->mapFromScene(pos))) {
+            pressedBadge_ = true;
+            toggleTemplate(item->treeNode());
+        } else {
+            session_->select(item->treeNode());
+        }
+        event->accept();
+        return;
+    }
+    event->ignore(); // the background: the canvas pans
+}
+
+void TreeScene::mouseDoubleClickEvent(QGraphicsSceneMouseEvent* event) {
+    // The first click of a double-click on a badge toggled already (and the item under the mouse may be
+    // another one now): one toggle per double-click.
+    if (std::exchange(pressedBadge_, false)) {
+        event->accept();
+        return;
+    }
+    NodeItem* item = event->button() == Qt::LeftButton ? nodeItemAt(event->scenePos()) : nullptr;
+    if (!item) {
+        event->ignore();
+        return;
+    }
+    event->accept();
+    const int node = item->treeNode();
+    if (item->kind() == NodeItem::Kind::Instance || !session_->tree().instancesRootedAt(node).empty())
+        toggleTemplate(node);
+    else if (isControl(item->nodeType()))
+        toggleCollapsed(node);
+}
+
+QString TreeScene::toolTipFor(const NodeItem* item) const {
+    if (!item) return {};
+    const Tree& tree = session_->tree();
+    const TreeNode& n = tree.nodes[item->treeNode()];
+    QStringList lines;
+    if (item->kind() == NodeItem::Kind::Instance) {
+        const TemplateInstance& in = tree.instances[item->instance()];
+        lines << qs(in.name) + QStringLiteral(" — templated node <") + qs(in.templateName) + QLatin1Char('>');
+        const QStringList args = argumentLines(in.args);
+        for (const QString& a : args) lines << QStringLiteral("  ") + a;
+        lines << QStringLiteral("%1 nodes inside; shows the state of its $name node (%2)")
+                     .arg(in.members.size())
+                     .arg(qs(std::string(nodeTypeName(n.type))));
+    } else {
+        const QString sym = qs(std::string(nodeTypeSymbol(n.type)));
+        lines << qs(n.name) + QStringLiteral(" — ") + qs(std::string(nodeTypeName(n.type))) +
+                     (sym.isEmpty() ? QString() : QStringLiteral(" (") + sym + QLatin1Char(')'));
+        for (const auto& e : n.fields.entries()) {
+            if (e.key == "type" || e.key == "children") continue;
+            lines << QStringLiteral("  ") + qs(e.key) + QStringLiteral(": ") + valueText(e.value);
+        }
+        if (n.instance >= 0)
+            lines << QStringLiteral("generated by ") + qs(tree.instances[n.instance].name) +
+                         QStringLiteral(" <") + qs(tree.instances[n.instance].templateName) +
+                         QLatin1Char('>');
+    }
+    if (item->isViewChild()) lines << QStringLiteral("a child of the expanded templated node (view child)");
+    if (item->isCollapsed())
+        lines << QStringLiteral("collapsed: %1 nodes below are not drawn").arg(item->hiddenCount());
+    QString state = QStringLiteral("state: ") + qs(std::string(stateName(item->state())));
+    if (const std::size_t t = session_->shownTick(); t > 0)
+        state +=
+            (session_->tickedInShownTick(item->treeNode()) ? QStringLiteral(", ticked in tick %1")
+                                                           : QStringLiteral(", not ticked in tick %1 (kept)"))
+                .arg(t);
+    lines << state;
+    return lines.join(QLatin1Char('\n'));
+}
+
+void TreeScene::helpEvent(QGraphicsSceneHelpEvent* event) {
+    // Built on demand: 20,000 precomputed tooltips would cost more than the items.
+    if (const NodeItem* item = nodeItemAt(event->scenePos())) {
+        QToolTip::showText(event->screenPos(), toolTipFor(item), event->widget());
+        event->accept();
+        return;
+    }
+    for (const FrameItem* f : frames_)
+        if (f->labelRect().contains(event->scenePos())) {
+            const TemplateInstance& in = session_->tree().instances[f->instance()];
+            QToolTip::showText(event->screenPos(),
+                               tr("%1 — templated node <%2>, expanded (%n node(s) inside)\n"
+                                  "− or double-click its root: hide it again",
+                                  "", static_cast<int>(in.members.size()))
+                                   .arg(qs(in.name), qs(in.templateName)),
+                               event->widget());
+            event->accept();
+            return;
+        }
+    QToolTip::hideText();
+    event->ignore();
+}
+
+} // namespace tp::ui
