@@ -1,7 +1,8 @@
-// The frame of an expanded templated node (SPEC §7): a tinted outline behind the members drawn in place,
-// labelled with the instance's template and name, with a `-` badge that hides the instance again. The outline
-// follows the members rank by rank, so nodes beside the instance stay outside it. Nested instances get
-// nested frames (the scene gives outer frames wider margins).
+// The frame of an expanded templated node (SPEC §7): a tinted outline behind the members drawn in place and
+// the view children plugged into it, labelled with the instance's template and name, with a `-` badge that
+// hides the instance again. The outline follows those items rank by rank (one span per rank), so nodes beside
+// the instance stay outside it. Nested instances get nested frames (the scene gives outer ones wider
+// margins).
 #pragma once
 
 #include <QGraphicsItem>

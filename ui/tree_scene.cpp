@@ -15,6 +15,10 @@
 #include <algorithm>
 
 namespace tp::ui {
+
+namespace {
+constexpr int kDotLayoutLimit = 400; // visible items
+} // namespace
 namespace {
 
 constexpr double kFramePad = 8; // a frame's margin per nesting level
@@ -301,7 +305,9 @@ void TreeScene::rebuildItems(bool newDocument) {
     layoutClock.start();
     LayoutResult lay;
     if (n > 0) {
-        lay = layoutTree(in);
+        // Graphviz dot only while it stays interactive (~35 ms at 500 nodes, 0.4 s at 2,000): above that
+        // the linear tidy-tree layout keeps a toggle well under 100 ms (README: Decisions).
+        lay = layoutTree(in, kDotLayoutLimit);
         if (!lay.ok) lay = layoutTidy(in); // should Graphviz fail, the tree is still drawn
     }
     layoutMs_ = layoutClock.nsecsElapsed() / 1e6;
