@@ -1,8 +1,8 @@
-// The state colours of the dock panels, the ones users know from Groot (NOTES.md): RUNNING amber,
-// SUCCESS green, FAILURE red, never ticked grey. Kept in their own namespace so that they cannot clash
-// with the canvas's ui/colors.h.
+// State colours and labels for the dock panels: the canvas palette (ui/colors.h, Groot's colours) plus
+// the text helpers the panels need.
 #pragma once
 
+#include "colors.h"
 #include "state.h"
 
 #include <QColor>
@@ -10,19 +10,8 @@
 
 namespace tp::ui::statecolors {
 
-inline QColor color(State s) {
-    switch (s) {
-    case State::Running:
-        return QColor(220, 140, 20);
-    case State::Success:
-        return QColor(51, 200, 51);
-    case State::Failure:
-        return QColor(250, 50, 50);
-    case State::Undefined:
-        break;
-    }
-    return QColor(160, 160, 160);
-}
+// The canvas palette is the one source of these colours.
+inline QColor color(State s) { return colors::state(s); }
 
 // Text drawn on top of color(s): white where it reads better than black.
 inline QColor textOn(State s) {
