@@ -9,6 +9,11 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 # Warnings are bugs.
 add_compile_options(-Wall -Wextra -Wpedantic)
+# GCC 12 reports -Wrestrict inside libstdc++ for `"literal" + std::string&&` at -O2 (GCC bug 105651, a false
+# positive fixed in GCC 13); silence that one diagnostic rather than contort string code around it.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 
 find_package(PkgConfig REQUIRED)
 find_package(yaml-cpp REQUIRED)

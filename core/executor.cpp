@@ -13,7 +13,6 @@ void Executor::reset() {
     before_.assign(memory_.size(), 0.0);
     stamp_.assign(memory_.size(), 0);
     ticked_.assign((program_.nodes.size() + 63) / 64 + 1, 0);
-    tickedList_.clear();
     dirty_.clear();
     queued_.clear();
     tickCount_ = 0;
@@ -30,17 +29,10 @@ void Executor::rewindTo(std::size_t tick) {
     trace_.truncate(tick);
     tickCount_ = tick;
     queued_.clear();
-    clearTicked();
-    for (int n : trace_.tickedNodesAt(tick)) {
-        ticked_[static_cast<std::size_t>(n) / 64] |= std::uint64_t(1) << (n % 64);
-        tickedList_.push_back(static_cast<std::uint32_t>(n));
-    }
-}
-
-void Executor::clearTicked() {
-    // Only the words holding a ticked node are non-zero: a big tree that ran a few branches clears a few.
-    for (std::uint32_t n : tickedList_) ticked_[n / 64] = 0;
-    tickedList_.clear();
+    std::fill(ticked_.begin(), ticked_.end(), 0);
+    if (tick > 0)
+        for (std::size_t n = 0; n < program_.nodes.size(); ++n)
+            if (trace_.wasTicked(tick, n)) ticked_[n / 64] |= std::uint64_t(1) << (n % 64);
 }
 
 void Executor::write(std::int32_t slot, double value) {
@@ -55,12 +47,7 @@ void Executor::write(std::int32_t slot, double value) {
 
 State Executor::tickNode(std::uint32_t i) {
     const ExecNode& n = program_.nodes[i];
-    // A compiled tree gives each node one parent, but a node listed twice must still be recorded once.
-    std::uint64_t& word = ticked_[i / 64];
-    if (const std::uint64_t bit = std::uint64_t(1) << (i % 64); !(word & bit)) {
-        word |= bit;
-        tickedList_.push_back(i);
-    }
+    ticked_[i / 64] |= std::uint64_t(1) << (i % 64);
     const std::uint32_t* child = program_.childIndex.data() + n.first;
     switch (n.type) {
     case NodeType::Sequence:
@@ -101,7 +88,7 @@ State Executor::tickNode(std::uint32_t i) {
 }
 
 State Executor::tick() {
-    clearTicked();
+    std::fill(ticked_.begin(), ticked_.end(), 0);
     dirty_.clear();
     if (tickCount_ < program_.samples.size())
         for (const auto& [slot, v] : program_.samples[tickCount_]) write(slot, v);
@@ -115,7 +102,7 @@ State Executor::tick() {
             double now = memory_[slot], was = before_[slot];
             if (std::memcmp(&now, &was, sizeof now) != 0) changes_.emplace_back(slot, now);
         }
-        trace_.record(changes_, tickedList_, ticked_, memory_);
+        trace_.record(changes_, ticked_, memory_);
     }
     return s;
 }

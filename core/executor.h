@@ -37,7 +37,6 @@ class Executor {
 
   private:
     State tickNode(std::uint32_t node);
-    void clearTicked();
     void write(std::int32_t slot, double value);
     State finish(std::uint32_t node, State s) {
         write(program_.nodes[node].stateSlot, static_cast<double>(s));
@@ -46,11 +45,10 @@ class Executor {
 
     const Program& program_;
     std::vector<double> memory_;
-    std::vector<double> before_;            // value of a slot at its first write in this tick
-    std::vector<std::uint64_t> stamp_;      // tick of a slot's first write
-    std::vector<std::int32_t> dirty_;       // slots written in this tick
-    std::vector<std::uint64_t> ticked_;     // bitset of the nodes ticked in the last tick
-    std::vector<std::uint32_t> tickedList_; // the same nodes: what the trace stores, what clears ticked_
+    std::vector<double> before_;       // value of a slot at its first write in this tick
+    std::vector<std::uint64_t> stamp_; // tick of a slot's first write
+    std::vector<std::int32_t> dirty_;  // slots written in this tick
+    std::vector<std::uint64_t> ticked_;
     std::vector<Trace::Change> changes_;
     std::vector<std::pair<std::int32_t, double>> queued_;
     std::size_t tickCount_ = 0;

@@ -163,7 +163,7 @@ void Compiler::collectAssignments(const TreeNode& n, std::vector<RawAssign>& out
                     (eq > 0 && std::string("!<>").find(part[eq - 1]) != std::string::npos)) {
                     diags_.error(locate(*x, static_cast<int>(pos + lead)),
                                  "expected `variable = expression` in action `" + n.name + "`: `" +
-                                     trim(part) + "`");
+                                     oneLine(trim(part)) + "`");
                     failed_ = true;
                 } else {
                     out.push_back({trim(part.substr(0, eq)), part.substr(eq + 1),

@@ -2,14 +2,57 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <memory>
+#include <span>
 #include <string_view>
+#include <unordered_map>
 
 namespace tp {
 
 namespace {
 bool isIdentChar(char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+}
+
+// The maps substitutions make repeat: the same template scalar gives the same map for arguments of the
+// same length, in every instance (10,000 latches: a handful of maps). Equal maps are shared, which saves
+// an allocation and its memory for almost every substituted scalar. A map is immutable, so sharing is
+// invisible; the cache only ever holds a bounded number of them.
+class TextMapCache {
+  public:
+    TextMap get(std::span<const TextSpan> spans) {
+        const std::size_t h = hashOf(spans);
+        auto [lo, hi] = maps_.equal_range(h);
+        for (auto it = lo; it != hi; ++it)
+            if (std::ranges::equal(it->second.spans(), spans, sameSpan)) return it->second;
+        if (maps_.size() >= kLimit) maps_.clear();
+        TextMap m(spans);
+        maps_.emplace(h, m);
+        return m;
+    }
+
+  private:
+    static constexpr std::size_t kLimit = 4096;
+    static bool sameSpan(const TextSpan& a, const TextSpan& b) {
+        return a.offset == b.offset && a.line == b.line && a.column == b.column && a.fixed == b.fixed;
+    }
+    static std::size_t hashOf(std::span<const TextSpan> spans) {
+        std::size_t h = 14695981039346656037ull;
+        auto mix = [&h](std::uint64_t x) { h = (h ^ x) * 1099511628211ull; };
+        for (const TextSpan& s : spans) {
+            mix(s.offset);
+            mix(static_cast<std::uint32_t>(s.line));
+            mix((static_cast<std::uint64_t>(static_cast<std::uint32_t>(s.column)) << 1) | (s.fixed ? 1 : 0));
+        }
+        return h;
+    }
+    std::unordered_multimap<std::size_t, TextMap> maps_;
+};
+
+TextMap sharedTextMap(std::span<const TextSpan> spans) {
+    thread_local TextMapCache cache;
+    return cache.get(spans);
 }
 } // namespace
 
@@ -41,7 +84,7 @@ std::string Substitution::text(const std::string& s, const SourceLoc& loc, Diagn
 }
 
 bool Substitution::apply(const std::string& s, const SourceLoc& loc, Diagnostics& diags, std::string& out,
-                         const Value* src, TextMap* map) const {
+                         const Value* src, TextMapBuilder* map) const {
     if (s.find_first_of("~$") == std::string::npos) return false;
     bool changed = false;
     out.clear();
@@ -51,10 +94,10 @@ bool Substitution::apply(const std::string& s, const SourceLoc& loc, Diagnostics
     auto replace = [&](std::size_t at, std::string_view replaced) {
         if (map) {
             const auto outAt = static_cast<std::uint32_t>(out.size() - (at - copyFrom));
-            appendSpans(*map, outAt, *src, static_cast<std::uint32_t>(copyFrom),
-                        static_cast<std::uint32_t>(at - copyFrom));
+            map->addFrom(outAt, *src, static_cast<std::uint32_t>(copyFrom),
+                         static_cast<std::uint32_t>(at - copyFrom));
             SourceLoc l = src->locate(static_cast<int>(at));
-            appendSpan(*map, {static_cast<std::uint32_t>(out.size()), l.line, l.column, true});
+            map->add({static_cast<std::uint32_t>(out.size()), l.line, l.column, true});
         }
         out += replaced;
         changed = true;
@@ -87,8 +130,8 @@ bool Substitution::apply(const std::string& s, const SourceLoc& loc, Diagnostics
         out += c;
     }
     if (map && changed)
-        appendSpans(*map, static_cast<std::uint32_t>(out.size() - (s.size() - copyFrom)), *src,
-                    static_cast<std::uint32_t>(copyFrom), static_cast<std::uint32_t>(s.size() - copyFrom));
+        map->addFrom(static_cast<std::uint32_t>(out.size() - (s.size() - copyFrom)), *src,
+                     static_cast<std::uint32_t>(copyFrom), static_cast<std::uint32_t>(s.size() - copyFrom));
     return changed;
 }
 
@@ -115,11 +158,10 @@ Value Substitution::value(const Value& v, Diagnostics& diags) const {
             out.setText(std::move(t));
             return out;
         }
-        TextMap map;
-        map.reserve(4);
+        TextMapBuilder map;
         if (!apply(v.text(), v.loc, diags, t, &v, &map)) return v;
         Value out = v;
-        out.setText(std::move(t), std::make_shared<const TextMap>(std::move(map)));
+        out.setText(std::move(t), sharedTextMap(map.spans()));
         return out;
     }
     case Value::Kind::List: {

@@ -28,7 +28,7 @@ class Substitution {
     // text(); with `src`, also fills `map` with where each output character comes from in `src`.
     // Returns false if nothing was substituted (`out` is then not written).
     bool apply(const std::string& s, const SourceLoc& loc, Diagnostics& diags, std::string& out,
-               const Value* src, TextMap* map) const;
+               const Value* src, TextMapBuilder* map) const;
     std::string instance_;
     std::string prefix_;                              // what `~` becomes: `_<instance>_`
     std::vector<std::pair<std::string, Value>> args_; // longest name first

@@ -18,13 +18,25 @@ constexpr double kMaxExactInteger = 9007199254740992.0; // 2^53: every integer u
 // zigzag of |i| <= 2^53.
 constexpr std::size_t kMaxChangeBytes = 13;
 
-// Ticked sets: TickEntry::ticked is the set's first unit in its low bits and, above them, the length of
-// the index list or kBitset.
+// Ticked sets: TickEntry::ticked is the set's first unit in its low bits and, above them, its form: the
+// length of an index list, kBitset, or kSparse | the number of non-zero units of a sparse bitset. A sparse
+// bitset is only used up to 65,536 nodes (its mask is then at most 4,096 bits, which bounds wasTicked's
+// rank count), where a list is under 4,096 long, so kSparse does not collide with a list's length.
 constexpr unsigned kPosBits = 40;
 constexpr std::uint64_t kPosMask = (std::uint64_t(1) << kPosBits) - 1;
 constexpr std::uint64_t kBitset = (std::uint64_t(1) << 24) - 1;
+constexpr std::uint64_t kSparse = std::uint64_t(1) << 23;
 
 std::uint8_t* putVarint(std::uint8_t* p, std::uint64_t v) {
+    if (v < 0x4000) { // a key of a slot under 2,048, or a small integer: no loop
+        if (v < 0x80) {
+            *p = static_cast<std::uint8_t>(v);
+            return p + 1;
+        }
+        p[0] = static_cast<std::uint8_t>(v | 0x80);
+        p[1] = static_cast<std::uint8_t>(v >> 7);
+        return p + 2;
+    }
     while (v >= 0x80) {
         *p++ = static_cast<std::uint8_t>(v | 0x80);
         v >>= 7;
@@ -46,15 +58,27 @@ const std::uint8_t* getVarint(const std::uint8_t* p, std::uint64_t& v) {
 
 std::uint8_t* encodeChange(std::uint8_t* p, std::uint32_t slot, double v) {
     const std::uint64_t key = static_cast<std::uint64_t>(slot & kSlotMask) << 3;
-    // -0.0 compares equal to 0.0 and is integral, but only the raw form keeps its sign. NaN and the
-    // infinities fail the first two tests.
-    if (v == std::trunc(v) && std::fabs(v) <= kMaxExactInteger && !(v == 0.0 && std::signbit(v))) {
-        if (v >= 0.0 && v <= 3.0) return putVarint(p, key | static_cast<std::uint64_t>(v));
+    // States first: they are most changes. -0.0 equals 0.0 but only the raw form keeps its sign; NaN and
+    // the infinities fail the integer test.
+    std::uint64_t code;
+    if (v == 0.0)
+        code = std::signbit(v) ? kRaw : 0;
+    else if (v == 1.0)
+        code = 1;
+    else if (v == 2.0)
+        code = 2;
+    else if (v == 3.0)
+        code = 3;
+    else if (std::fabs(v) <= kMaxExactInteger && static_cast<double>(static_cast<std::int64_t>(v)) == v)
+        code = kInteger;
+    else
+        code = kRaw;
+    p = putVarint(p, key | code);
+    if (code == kInteger) {
         const auto i = static_cast<std::int64_t>(v);
-        p = putVarint(p, key | kInteger);
         return putVarint(p, (static_cast<std::uint64_t>(i) << 1) ^ static_cast<std::uint64_t>(i >> 63));
     }
-    p = putVarint(p, key | kRaw);
+    if (code != kRaw) return p;
     // Little-endian bytes, so that a record reads back the same on any machine.
     if constexpr (std::endian::native == std::endian::little) {
         std::memcpy(p, &v, sizeof v);
@@ -98,73 +122,118 @@ inline const std::uint8_t* decodeChange(const std::uint8_t* p, std::int32_t& slo
     return p;
 }
 
+// Writes the nodes set in `bits` into list[0, limit) in ascending order. Over 65,536 nodes (Wide) the
+// list is in groups sharing the high 16 bits of their indices, [high, length, low...]; a tree has few
+// groups, so an index costs about one unit either way. Returns the list's length, or `limit` when it would
+// not be shorter than that.
+template <bool Wide>
+std::size_t listTicked(std::span<const std::uint64_t> bits, std::uint16_t* list, std::size_t limit) {
+    std::size_t length = 0, group = 0;
+    auto put = [&](std::size_t n) {
+        if constexpr (Wide) {
+            if (length == 0 || list[group] != n >> 16 || list[group + 1] == 0xffff) {
+                if (length + 3 >= limit) return false;
+                group = length;
+                list[length++] = static_cast<std::uint16_t>(n >> 16);
+                list[length++] = 0;
+            }
+            ++list[group + 1];
+        }
+        if (length + 1 >= limit) return false;
+        list[length++] = static_cast<std::uint16_t>(n);
+        return true;
+    };
+    // A sparse tick leaves most words zero: skip them eight at a time.
+    std::size_t w = 0;
+    for (; w + 8 <= bits.size(); w += 8) {
+        std::uint64_t any = 0;
+        for (std::size_t i = 0; i < 8; ++i) any |= bits[w + i];
+        if (any == 0) continue;
+        for (std::size_t i = w; i < w + 8; ++i)
+            for (std::uint64_t b = bits[i]; b != 0; b &= b - 1)
+                if (!put(i * 64 + static_cast<unsigned>(std::countr_zero(b)))) return limit;
+    }
+    for (; w < bits.size(); ++w)
+        for (std::uint64_t b = bits[w]; b != 0; b &= b - 1)
+            if (!put(w * 64 + static_cast<unsigned>(std::countr_zero(b)))) return limit;
+    return length;
+}
+
+// How many of the 16-bit units of `bits` are not zero.
+std::size_t nonZeroUnits(std::span<const std::uint64_t> bits) {
+    constexpr std::uint64_t kLow15 = 0x7fff7fff7fff7fff, kHigh = 0x8000800080008000;
+    std::size_t n = 0;
+    for (std::uint64_t x : bits)
+        if (x != 0) n += static_cast<std::size_t>(std::popcount((((x & kLow15) + kLow15) | x) & kHigh));
+    return n;
+}
+
 } // namespace
 
 void Trace::begin(const std::vector<double>& initial, std::size_t nodeCount) {
     nodeCount_ = nodeCount;
     bitsetUnits_ = (nodeCount + 15) / 16;
     wideIndices_ = nodeCount > 65536;
+    maskUnits_ = (bitsetUnits_ + 15) / 16;
     changes_.clear();
     units_.clear();
     ticks_.clear();
     checkpoints_.assign(1, initial);
     checkpointTick_.assign(1, 0);
+    set_.assign(bitsetUnits_ + maskUnits_, 0); // room for any form: a sparse bitset at most this
+    lastSet_.clear();
     haveLastSet_ = false;
 }
 
-void Trace::record(const std::vector<Change>& changes, std::span<const std::uint32_t> tickedNodes,
-                   std::span<const std::uint64_t> tickedBits, const std::vector<double>& memoryAfter) {
+void Trace::record(const std::vector<Change>& changes, std::span<const std::uint64_t> tickedBits,
+                   const std::vector<double>& memoryAfter) {
     if (encoded_.size() < changes.size() * kMaxChangeBytes) encoded_.resize(changes.size() * kMaxChangeBytes);
     std::uint8_t* p = encoded_.data();
     for (const auto& [slot, value] : changes) p = encodeChange(p, static_cast<std::uint32_t>(slot), value);
     changes_.append(encoded_.data(), static_cast<std::size_t>(p - encoded_.data()));
 
-    // The smaller of a sorted index list (binary-searched by wasTicked) and a bitset. Over 65,536 nodes
-    // the list is in groups sharing the high 16 bits of their indices: [high, length, low...]; a tree has
-    // few groups, so an index costs about one unit either way.
-    const std::size_t k = tickedNodes.size();
-    bool listed = false;
-    set_.clear();
-    if (k < bitsetUnits_) {
-        std::size_t group = 0;
-        auto put = [&](std::uint32_t n) {
-            if (wideIndices_) {
-                const auto high = static_cast<std::uint16_t>(n >> 16);
-                if (set_.empty() || set_[group] != high || set_[group + 1] == 0xffff) {
-                    group = set_.size();
-                    set_.push_back(high);
-                    set_.push_back(0);
+    // The smallest of three forms: a sorted index list (binary-searched by wasTicked), a sparse bitset (a
+    // mask of the non-zero 16-bit units, then those units: for ticks that run whole branches, whose nodes
+    // have neighbouring indices), and a bitset. The list is read off the bits and given up once it would
+    // not be the smallest.
+    const std::size_t bitsOnly = std::min(tickedBits.size(), (bitsetUnits_ + 3) / 4);
+    const std::size_t sparseLength =
+        wideIndices_ ? bitsetUnits_ : maskUnits_ + nonZeroUnits(tickedBits.first(bitsOnly));
+    const std::size_t limit = std::min({bitsetUnits_, sparseLength, static_cast<std::size_t>(kBitset)});
+    std::size_t length = wideIndices_ ? listTicked<true>(tickedBits, set_.data(), limit)
+                                      : listTicked<false>(tickedBits, set_.data(), limit);
+    std::uint64_t count = length;
+    if (length >= limit && sparseLength < bitsetUnits_) {
+        std::fill_n(set_.begin(), maskUnits_, 0);
+        length = maskUnits_;
+        for (std::size_t w = 0; w < bitsOnly; ++w) {
+            std::size_t u = w * 4;
+            for (std::uint64_t x = tickedBits[w]; x != 0; x >>= 16, ++u)
+                if (const auto unit = static_cast<std::uint16_t>(x); unit != 0) {
+                    set_[u / 16] = static_cast<std::uint16_t>(set_[u / 16] | 1u << (u % 16));
+                    set_[length++] = unit;
                 }
-                ++set_[group + 1];
-            }
-            set_.push_back(static_cast<std::uint16_t>(n));
-        };
-        // The executor lists nodes in visiting order, which is index order only when the file lists
-        // parents before children. Otherwise reading the bits in order beats sorting: k < n / 16, and the
-        // bitset has n / 64 words.
-        if (std::is_sorted(tickedNodes.begin(), tickedNodes.end()))
-            for (std::uint32_t n : tickedNodes) put(n);
-        else
-            for (std::size_t w = 0; w < tickedBits.size(); ++w)
-                for (std::uint64_t bits = tickedBits[w]; bits != 0; bits &= bits - 1)
-                    put(static_cast<std::uint32_t>(w * 64 + static_cast<unsigned>(std::countr_zero(bits))));
-        listed = set_.size() < bitsetUnits_ && set_.size() < kBitset;
-    }
-    if (!listed) {
-        set_.resize(bitsetUnits_);
+        }
+        count = kSparse | (length - maskUnits_);
+    } else if (length >= limit) {
+        length = bitsetUnits_;
         for (std::size_t u = 0; u < bitsetUnits_; ++u)
-            set_[u] = static_cast<std::uint16_t>(tickedBits[u / 4] >> (16 * (u % 4)));
+            set_[u] = u / 4 < tickedBits.size()
+                          ? static_cast<std::uint16_t>(tickedBits[u / 4] >> (16 * (u % 4)))
+                          : 0;
+        count = kBitset;
     }
-    const std::uint64_t count = listed ? set_.size() : kBitset;
     // A settled tree ticks the same nodes tick after tick: point at the previous tick's set instead. Only
-    // the previous tick's is compared, so the last tick always refers to the last set stored.
+    // the previous tick's is compared, so the last tick always refers to the last set stored. (Equal units
+    // are the same set in whatever form `count` reads them.)
     std::uint64_t pos;
-    if (haveLastSet_ && set_ == lastSet_) {
+    if (haveLastSet_ && length == lastSet_.size() &&
+        std::equal(lastSet_.begin(), lastSet_.end(), set_.data())) {
         pos = ticks_[ticks_.size() - 1].ticked & kPosMask;
     } else {
         pos = units_.size();
-        units_.append(set_.data(), set_.size());
-        lastSet_.swap(set_);
+        units_.append(set_.data(), length);
+        lastSet_.assign(set_.data(), set_.data() + length);
         haveLastSet_ = true;
     }
     ticks_.push_back({changes_.size(), pos | count << kPosBits});
@@ -198,7 +267,28 @@ void Trace::truncate(std::size_t tick) {
 }
 
 std::size_t Trace::tickedUnits(std::uint64_t count) const {
-    return count == kBitset ? bitsetUnits_ : static_cast<std::size_t>(count);
+    if (count == kBitset) return bitsetUnits_;
+    if (!wideIndices_ && (count & kSparse)) return maskUnits_ + static_cast<std::size_t>(count & ~kSparse);
+    return static_cast<std::size_t>(count);
+}
+
+std::size_t Trace::unitPopcount(std::uint64_t from, std::size_t count) const {
+    std::size_t total = 0;
+    while (count > 0) {
+        std::size_t run;
+        const std::uint16_t* p = units_.run(from, run);
+        run = std::min(run, count);
+        std::size_t i = 0;
+        for (; i + 4 <= run; i += 4) {
+            std::uint64_t x;
+            std::memcpy(&x, p + i, sizeof x);
+            total += static_cast<std::size_t>(std::popcount(x));
+        }
+        for (; i < run; ++i) total += static_cast<std::size_t>(std::popcount(static_cast<unsigned>(p[i])));
+        from += run;
+        count -= run;
+    }
+    return total;
 }
 
 bool Trace::listHas(std::uint64_t from, std::size_t length, std::uint16_t low) const {
@@ -271,6 +361,16 @@ bool Trace::wasTicked(std::size_t tick, std::size_t node) const {
     if (tick == 0 || tick > tickCount() || node >= nodeCount_) return false;
     const std::uint64_t e = ticks_[tick - 1].ticked, pos = e & kPosMask, count = e >> kPosBits;
     if (count == kBitset) return (units_[pos + node / 16] >> (node % 16)) & 1u;
+    if (!wideIndices_ && (count & kSparse)) {
+        // The unit holding the node is stored if its mask bit is set, after as many units as there are
+        // mask bits before it.
+        const std::size_t u = node / 16;
+        const unsigned mask = units_[pos + u / 16];
+        if (!((mask >> (u % 16)) & 1u)) return false;
+        const std::size_t rank = unitPopcount(pos, u / 16) +
+                                 static_cast<std::size_t>(std::popcount(mask & ((1u << (u % 16)) - 1)));
+        return (units_[pos + maskUnits_ + rank] >> (node % 16)) & 1u;
+    }
     const auto low = static_cast<std::uint16_t>(node);
     if (!wideIndices_) return listHas(pos, static_cast<std::size_t>(count), low);
     const auto high = static_cast<std::uint16_t>(node >> 16);
@@ -289,6 +389,14 @@ template <class F> void Trace::forEachTicked(std::size_t tick, F&& f) const {
         for (std::size_t u = 0; u < bitsetUnits_; ++u)
             for (unsigned bits = units_[pos + u]; bits != 0; bits &= bits - 1)
                 f(static_cast<std::uint32_t>(u * 16 + static_cast<unsigned>(std::countr_zero(bits))));
+    } else if (!wideIndices_ && (count & kSparse)) {
+        std::uint64_t stored = pos + maskUnits_;
+        for (std::size_t m = 0; m < maskUnits_; ++m)
+            for (unsigned mask = units_[pos + m]; mask != 0; mask &= mask - 1) {
+                const std::size_t u = m * 16 + static_cast<unsigned>(std::countr_zero(mask));
+                for (unsigned bits = units_[stored++]; bits != 0; bits &= bits - 1)
+                    f(static_cast<std::uint32_t>(u * 16 + static_cast<unsigned>(std::countr_zero(bits))));
+            }
     } else if (!wideIndices_) {
         for (std::uint64_t i = pos; i < pos + count; ++i) f(static_cast<std::uint32_t>(units_[i]));
     } else {

@@ -5,10 +5,13 @@
 // and replaying that little costs about what copying the memory does.
 //
 // Storage is sized by what a tick did, not by the tree: a tick's ticked set is kept as a sorted list of
-// node indices when that is smaller than a bitset over all nodes (most ticks of a large tree visit a few
-// branches), and is not kept again when it equals the previous tick's (a settled tree). Changes are
-// byte-packed (a state change is one to three bytes). Everything lives in fixed 64 KiB blocks, so a long
-// record never copies itself to grow and step back reads it in place.
+// node indices, a sparse bitset (only its non-zero parts) or a bitset over all nodes, whichever is
+// smallest (most ticks of a large tree visit a few branches), and is not kept again when it equals the
+// previous tick's (a settled tree). Changes are byte-packed: a state change takes two bytes with under
+// 2,048 memory slots, three under 262,144; an integer a few more, any other double nine to thirteen.
+// Everything lives in fixed 64 KiB blocks, so a long record never copies itself to grow, and step back
+// decodes it in place. wasTicked is O(1) for a bitset, O(log k) for a list of k, and counts at most 4,096
+// mask bits for a sparse bitset.
 #pragma once
 
 #include <algorithm>
@@ -28,11 +31,10 @@ class Trace {
 
     // Starts a new record from the memory before tick 1.
     void begin(const std::vector<double>& initial, std::size_t nodeCount);
-    // Appends one tick: its changes (slot, new value), the nodes it ticked twice over (a list, each once and
-    // in any order, and the same set as bits: node n is bit n % 64 of word n / 64, at least
-    // (nodeCount + 63) / 64 words), and memory after it.
-    void record(const std::vector<Change>& changes, std::span<const std::uint32_t> tickedNodes,
-                std::span<const std::uint64_t> tickedBits, const std::vector<double>& memoryAfter);
+    // Appends one tick: its changes (slot, new value), the nodes it ticked (node n is bit n % 64 of word
+    // n / 64; at least (nodeCount + 63) / 64 words, any beyond them zero), and memory after it.
+    void record(const std::vector<Change>& changes, std::span<const std::uint64_t> tickedBits,
+                const std::vector<double>& memoryAfter);
     // Forgets every tick after `tick` (a new history starts from there).
     void truncate(std::size_t tick);
 
@@ -103,24 +105,27 @@ class Trace {
     // Where tick t's data is (ticks_[t - 1]). A trivial type so that a new block is not written to.
     struct TickEntry {
         std::uint64_t changeEnd; // its changes are changes_[previous tick's changeEnd, changeEnd)
-        std::uint64_t ticked;    // low 40 bits: first unit in units_; high 24: list's units or kBitset
+        std::uint64_t ticked;    // low 40 bits: first unit in units_; high 24: its form (see trace.cpp)
     };
 
     std::uint64_t changeBegin(std::size_t tick) const { return tick <= 1 ? 0 : ticks_[tick - 2].changeEnd; }
     bool listHas(std::uint64_t from, std::size_t length, std::uint16_t low) const;
     std::size_t tickedUnits(std::uint64_t count) const;
+    std::size_t unitPopcount(std::uint64_t from, std::size_t count) const;
     template <class F> void forEachChange(std::uint64_t from, std::uint64_t to, F&& f) const;
     template <class F> void forEachTicked(std::size_t tick, F&& f) const;
 
     std::size_t nodeCount_ = 0;
     std::size_t bitsetUnits_ = 0; // 16-bit units of a bitset over all nodes
     bool wideIndices_ = false;    // over 65,536 nodes listed indices are grouped by their high bits
+    std::size_t maskUnits_ = 0;   // 16-bit units of a sparse bitset's mask (one bit per bitset unit)
     Blocks<std::uint8_t> changes_;
     Blocks<std::uint16_t> units_; // ticked sets: sorted index lists or bitsets
     Blocks<TickEntry> ticks_;
     std::vector<std::vector<double>> checkpoints_; // memory after tick checkpointTick_[i]
     std::vector<std::size_t> checkpointTick_;      // ascending, [0] = 0 (the initial memory)
-    // Scratch reused by record(): the encoded changes, and this tick's and the previous tick's ticked set.
+    // Scratch reused by record(): the encoded changes, this tick's ticked set (room for a bitset), and the
+    // previous tick's as stored.
     std::vector<std::uint8_t> encoded_;
     std::vector<std::uint16_t> set_, lastSet_;
     bool haveLastSet_ = false;

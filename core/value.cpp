@@ -38,10 +38,71 @@ bool Value::remove(std::string_view key) {
     return true;
 }
 
+TextMap::TextMap(std::span<const TextSpan> spans) {
+    if (spans.empty()) return;
+    auto data = std::make_shared_for_overwrite<TextSpan[]>(spans.size() + 1);
+    data[0] = {static_cast<std::uint32_t>(spans.size()), 0, 0, false};
+    std::copy(spans.begin(), spans.end(), data.get() + 1);
+    data_ = std::move(data);
+}
+
+void TextMapBuilder::popBack() {
+    if (more_.empty())
+        --size_;
+    else
+        more_.pop_back();
+}
+
+void TextMapBuilder::add(TextSpan s) {
+    if (hasAny()) {
+        TextSpan& last = back();
+        if (last.offset == s.offset) { // the last one covers nothing
+            popBack();
+            add(s);
+            return;
+        }
+        if (last.line == s.line && last.fixed == s.fixed &&
+            s.column == last.column + (s.fixed ? 0 : static_cast<int>(s.offset - last.offset)))
+            return;
+    }
+    if (more_.empty() && size_ < small_.size()) {
+        small_[size_++] = s;
+        return;
+    }
+    if (more_.empty()) {
+        more_.assign(small_.begin(), small_.begin() + static_cast<std::ptrdiff_t>(size_));
+        size_ = 0;
+    }
+    more_.push_back(s);
+}
+
+void TextMapBuilder::addFrom(std::uint32_t at, const Value& src, std::uint32_t from, std::uint32_t length) {
+    if (length == 0) return;
+    const std::span<const TextSpan> sm = src.textMap().spans();
+    if (sm.empty()) {
+        SourceLoc l = src.locate(static_cast<int>(from));
+        add({at, l.line, l.column, false});
+        return;
+    }
+    const std::uint32_t to = from + length;
+    for (std::size_t k = 0; k < sm.size(); ++k) {
+        const TextSpan& s = sm[k];
+        const std::uint32_t a = k == 0 ? 0 : s.offset;
+        const std::uint32_t b = k + 1 < sm.size() ? sm[k + 1].offset : to;
+        const std::uint32_t lo = std::max(a, from), hi = std::min(b, to);
+        if (lo >= hi) {
+            if (a >= to) break;
+            continue;
+        }
+        const int column = s.fixed || lo < s.offset ? s.column : s.column + static_cast<int>(lo - s.offset);
+        add({at + (lo - from), s.line, column, s.fixed});
+    }
+}
+
 SourceLoc Value::locate(int offset) const {
     if (offset < 0) offset = 0;
-    if (!textMap_ || textMap_->empty()) return loc.shifted(offset + (quoted ? 1 : 0));
-    const TextMap& m = *textMap_;
+    const std::span<const TextSpan> m = textMap_.spans();
+    if (m.empty()) return loc.shifted(offset + (quoted ? 1 : 0));
     // The last span that starts at or before `offset` (of spans at the same offset, the last one).
     auto it = std::upper_bound(m.begin(), m.end(), static_cast<std::uint32_t>(offset),
                                [](std::uint32_t o, const TextSpan& s) { return o < s.offset; });
@@ -52,44 +113,6 @@ SourceLoc Value::locate(int offset) const {
                    ? s.column
                    : s.column + (offset - static_cast<int>(s.offset));
     return l;
-}
-
-void appendSpan(TextMap& m, TextSpan s) {
-    if (!m.empty()) {
-        TextSpan& last = m.back();
-        if (last.offset == s.offset) { // the last one covers nothing
-            m.pop_back();
-            appendSpan(m, s);
-            return;
-        }
-        if (last.line == s.line && last.fixed == s.fixed &&
-            s.column == last.column + (s.fixed ? 0 : static_cast<int>(s.offset - last.offset)))
-            return;
-    }
-    m.push_back(s);
-}
-
-void appendSpans(TextMap& m, std::uint32_t at, const Value& src, std::uint32_t from, std::uint32_t length) {
-    if (length == 0) return;
-    const TextMap* sm = src.textMap();
-    if (!sm) {
-        SourceLoc l = src.locate(static_cast<int>(from));
-        appendSpan(m, {at, l.line, l.column, false});
-        return;
-    }
-    const std::uint32_t to = from + length;
-    for (std::size_t k = 0; k < sm->size(); ++k) {
-        const TextSpan& s = (*sm)[k];
-        const std::uint32_t a = k == 0 ? 0 : s.offset;
-        const std::uint32_t b = k + 1 < sm->size() ? (*sm)[k + 1].offset : to;
-        const std::uint32_t lo = std::max(a, from), hi = std::min(b, to);
-        if (lo >= hi) {
-            if (a >= to) break;
-            continue;
-        }
-        const int column = s.fixed || lo < s.offset ? s.column : s.column + static_cast<int>(lo - s.offset);
-        appendSpan(m, {at + (lo - from), s.line, column, s.fixed});
-    }
 }
 
 bool Value::operator==(const Value& o) const {

@@ -4,8 +4,10 @@
 
 #include "source_loc.h"
 
+#include <array>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -21,18 +23,48 @@ struct TextSpan {
     std::int32_t column = 0; // of the character at `offset`; the next ones follow it on the line
     bool fixed = false;      // every character of the span is at (line, column) (a `$arg` it replaced)
 };
-using TextMap = std::vector<TextSpan>; // offsets nondecreasing; an empty map is never stored
+
+// The spans of one scalar (offsets nondecreasing), immutable and shared by its copies: one allocation.
+class TextMap {
+  public:
+    TextMap() = default;
+    explicit TextMap(std::span<const TextSpan> spans);
+    std::span<const TextSpan> spans() const {
+        if (!data_) return {};
+        return {data_.get() + 1, data_[0].offset};
+    }
+    bool empty() const { return !data_; }
+
+  private:
+    std::shared_ptr<const TextSpan[]> data_; // [0].offset: how many spans follow it
+};
 
 class Value;
-// Adds `s` to `m`, merged into the last span when it only continues it.
-void appendSpan(TextMap& m, TextSpan s);
-// Adds where the `length` characters of `src`'s text from offset `from` were written, as the characters
-// from offset `at` of the text `m` describes.
-void appendSpans(TextMap& m, std::uint32_t at, const Value& src, std::uint32_t from, std::uint32_t length);
+
+// Collects the spans of a map in order, merging a span into the last one when it only continues it.
+class TextMapBuilder {
+  public:
+    void add(TextSpan s);
+    // Where the `length` characters of `src`'s text from offset `from` were written, as the characters
+    // from offset `at` of the text being described.
+    void addFrom(std::uint32_t at, const Value& src, std::uint32_t from, std::uint32_t length);
+    std::span<const TextSpan> spans() const {
+        return more_.empty() ? std::span<const TextSpan>(small_.data(), size_)
+                             : std::span<const TextSpan>(more_);
+    }
+
+  private:
+    TextSpan& back() { return more_.empty() ? small_[size_ - 1] : more_.back(); }
+    bool hasAny() const { return size_ > 0 || !more_.empty(); }
+    void popBack();
+    std::array<TextSpan, 6> small_; // most maps have a few spans: no allocation until then
+    std::size_t size_ = 0;          // used in small_ (while more_ is empty)
+    std::vector<TextSpan> more_;    // all spans, once there are more than small_ holds
+};
 
 class Value {
   public:
-    enum class Kind { Null, Scalar, List, Map };
+    enum class Kind : std::uint8_t { Null, Scalar, List, Map };
     struct Entry;
 
     Value() = default;
@@ -72,15 +104,14 @@ class Value {
     // Replaces the text; the old text's position map no longer applies and is dropped.
     void setText(std::string t) {
         text_ = std::move(t);
-        textMap_.reset();
+        textMap_ = {};
     }
-    // Replaces the text and says where its characters were written (null: the plain rule, see locate).
-    void setText(std::string t, std::shared_ptr<const TextMap> map) {
+    // Replaces the text and says where its characters were written (empty: the plain rule, see locate).
+    void setText(std::string t, TextMap map) {
         text_ = std::move(t);
         textMap_ = std::move(map);
     }
-    const TextMap* textMap() const { return textMap_.get(); }
-    const std::shared_ptr<const TextMap>& sharedTextMap() const { return textMap_; }
+    const TextMap& textMap() const { return textMap_; }
     // Where the character at `offset` of the text was written (offset == size: just after the last one).
     // Without a map: `offset` columns after the scalar's first character (after the quote if quoted).
     SourceLoc locate(int offset) const;
@@ -111,7 +142,7 @@ class Value {
     std::string text_;
     std::vector<Value> items_;
     std::vector<Entry> entries_;
-    std::shared_ptr<const TextMap> textMap_;
+    TextMap textMap_;
 };
 
 struct Value::Entry {

@@ -249,7 +249,7 @@ class SourceCursor {
 };
 
 // Adds "value character `i` is at (line, column)" (1-based) to `m`, merging it into the last span.
-void putPosition(TextMap& m, std::uint32_t i, int line, int column) {
+void putPosition(std::vector<TextSpan>& m, std::uint32_t i, int line, int column) {
     if (!m.empty()) {
         TextSpan& s = m.back();
         const std::uint32_t n = i - s.offset;
@@ -269,8 +269,8 @@ void putPosition(TextMap& m, std::uint32_t i, int line, int column) {
 // value takes the escaped spaces (`\t`, `\n`, `\ `) written before the next non-space character, one each,
 // and otherwise the spaces and line breaks written there, or stays where folding made it. Returns no map if
 // the value and the text do not line up.
-std::shared_ptr<const TextMap> alignValue(const std::string& value, SourceCursor& cur) {
-    TextMap m;
+TextMap alignValue(const std::string& value, SourceCursor& cur) {
+    std::vector<TextSpan> m;
     SourceChar t;
     bool have = cur.next(t);
     int lastLine = 0, lastCol = 0;
@@ -278,10 +278,10 @@ std::shared_ptr<const TextMap> alignValue(const std::string& value, SourceCursor
     for (std::size_t k = 0; k < value.size();) {
         if (!isSpace(value[k])) {
             while (have && t.c != value[k]) {
-                if (!t.rawSpace) return nullptr;
+                if (!t.rawSpace) return {};
                 have = cur.next(t);
             }
-            if (!have) return nullptr;
+            if (!have) return {};
             lastLine = t.line + 1;
             lastCol = t.column + 1;
             putPosition(m, static_cast<std::uint32_t>(k), lastLine, lastCol);
@@ -298,7 +298,7 @@ std::shared_ptr<const TextMap> alignValue(const std::string& value, SourceCursor
         }
         std::size_t escaped = 0;
         for (const SourceChar& r : run) escaped += r.rawSpace ? 0 : 1;
-        if (escaped > end - k) return nullptr;
+        if (escaped > end - k) return {};
         std::size_t r = 0; // the next of `run`; `escaped` of them from r on are escaped ones
         for (; k < end; ++k) {
             const SourceChar* at = nullptr;
@@ -322,8 +322,7 @@ std::shared_ptr<const TextMap> alignValue(const std::string& value, SourceCursor
             putPosition(m, static_cast<std::uint32_t>(k), lastLine, lastCol);
         }
     }
-    if (m.empty()) return nullptr;
-    return std::make_shared<const TextMap>(std::move(m));
+    return TextMap(m);
 }
 
 // ---- Building the Value tree from yaml-cpp's events
@@ -424,7 +423,7 @@ class Builder : public YAML::EventHandler {
         }
         Value v = Value::scalar(text, loc);
         v.quoted = tag == "!";
-        if (std::shared_ptr<const TextMap> m = positions(mark, text)) v.setText(text, std::move(m));
+        if (TextMap m = positions(mark, text); !m.empty()) v.setText(text, std::move(m));
         deliver(std::move(v), anchor);
     }
 
@@ -544,8 +543,8 @@ class Builder : public YAML::EventHandler {
     }
 
     // The position map of a scalar whose characters do not simply follow its first one; null otherwise.
-    std::shared_ptr<const TextMap> positions(const YAML::Mark& mark, const std::string& value) const {
-        if (mark.pos < 0) return nullptr;
+    TextMap positions(const YAML::Mark& mark, const std::string& value) const {
+        if (mark.pos < 0) return {};
         std::size_t p = static_cast<std::size_t>(mark.pos) + bom_;
         int line = mark.line, col = mark.column;
         bool moved = false;
@@ -580,7 +579,7 @@ class Builder : public YAML::EventHandler {
             }
             moved = true;
         }
-        if (p >= text_.size()) return nullptr;
+        if (p >= text_.size()) return {};
         const char c0 = text_[p];
         const bool oneLine = value.find('\n') == std::string::npos;
         Style style = Style::Plain;
@@ -594,11 +593,13 @@ class Builder : public YAML::EventHandler {
         if (!moved && style != Style::Block && oneLine && text_.compare(from, value.size(), value) == 0 &&
             (style == Style::Plain ||
              (from + value.size() < text_.size() && text_[from + value.size()] == c0)))
-            return nullptr; // written as it reads
+            return {}; // written as it reads
         SourceCursor cur(text_, p, line, col, style);
-        std::shared_ptr<const TextMap> m = alignValue(value, cur);
-        if (!m && moved) // at least from where the content starts, not from its tag
-            m = std::make_shared<const TextMap>(TextMap{{0, line + 1, col + 1 + (from > p ? 1 : 0), false}});
+        TextMap m = alignValue(value, cur);
+        if (m.empty() && moved) { // at least from where the content starts, not from its tag
+            const TextSpan start{0, line + 1, col + 1 + (from > p ? 1 : 0), false};
+            m = TextMap(std::span<const TextSpan>(&start, 1));
+        }
         return m;
     }
 

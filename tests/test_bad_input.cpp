@@ -394,8 +394,8 @@ nodes:
             "nodes:\n  c:\n    type: condition\n    S: |\n      x = 1 &\n      y = = 1\n    R: default\n",
             "error", 6, 11, "expected an operand after `=`, found `=`", {.errors = 1});
         add("expr: folded block scalar with a header comment",
-            "nodes:\n  c:\n    type: condition\n    S: >-  # the rule\n      x = 1 &\n\n      y = = 1\n    "
-            "R: default\n",
+            "nodes:\n  c:\n    type: condition\n"
+            "    S: >-  # the rule\n      x = 1 &\n\n      y = = 1\n    R: default\n",
             "error", 7, 11, "expected an operand after `=`, found `=`", {.errors = 1});
         add("expr: multi-line plain scalar in a flow map",
             "nodes:\n  c: {type: condition, S: x = 1 &\n      y = = 1, R: default}\n", "error", 3, 11,
@@ -408,6 +408,9 @@ nodes:
         add("expr: ABTM-2 expr in a literal block",
             "nodes:\n  c:\n    type: action\n    expr: |\n      a = 1;\n      b = = 2\n", "error", 6, 11,
             "expected an operand, found `=`", {.errors = 1});
+        add("expr: ABTM-2 expr in a literal block, not an assignment",
+            "nodes:\n  c:\n    type: action\n    expr: |\n      a = 1;\n      b + 2\n", "error", 6, 7,
+            "expected `variable = expression` in action `c`: `b + 2`", {.errors = 1});
         add("expr: after a hex escape in double quotes",
             "nodes:\n  c: {type: condition, S: \"x\\x20= = 1\", R: default}\n", "error", 2, 35,
             "expected an operand after `=`, found `=`", {.errors = 1});
@@ -515,6 +518,10 @@ nodes:
   averyveryverylongname: {type: action, assign: {v: 1}}
 )",
             "warning", 6, 54, "variable `zz` is read but declared nowhere", {.errors = 0});
+        add("undeclared: second line of a folded block",
+            "vars: {x: 0}\nnodes:\n  c:\n    type: condition\n"
+            "    S: >\n      x = 1 &\n      zz > 2\n    R: default\n",
+            "warning", 7, 7, "variable `zz` is read but declared nowhere", {.errors = 0});
         add("undeclared: after ~ in a template",
             R"(templates:
   t:

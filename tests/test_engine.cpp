@@ -643,7 +643,8 @@ void TestEngine::templateCommentsAreKept() {
     const TemplateDecl* builtin = builtinTemplates().find("sequence_star");
     QVERIFY(builtin);
     QVERIFY(builtin->builtin);
-    QVERIFY2(builtin->comment.find("does not tick again a child") != std::string::npos, builtin->comment.c_str());
+    QVERIFY2(builtin->comment.find("does not tick again a child") != std::string::npos,
+             builtin->comment.c_str());
     Diagnostics d;
     auto doc = loadDocumentFile(resource("examples/latch.yaml"), d);
     QVERIFY(doc);

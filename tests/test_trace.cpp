@@ -126,11 +126,16 @@ auto randomX(std::uint32_t seed, double top) {
     };
 }
 
-// Trace::record takes the ticked set both as a list and as bits.
+// Trace::record takes the ticked set as a bitset.
 std::vector<std::uint64_t> bitsOf(const std::vector<std::uint32_t>& nodes, std::size_t nodeCount) {
     std::vector<std::uint64_t> bits((nodeCount + 63) / 64);
     for (std::uint32_t n : nodes) bits[n / 64] |= std::uint64_t(1) << (n % 64);
     return bits;
+}
+
+void record(Trace& trace, const std::vector<Trace::Change>& changes, const std::vector<std::uint32_t>& nodes,
+            const std::vector<double>& memory) {
+    trace.record(changes, bitsOf(nodes, trace.nodeCount()), memory);
 }
 
 // A model of the trace for the direct tests: what was recorded, tick by tick.
@@ -151,7 +156,8 @@ class TestTrace : public QObject {
     void tickedMatchesExecutorDense();
     void rewindThenRecordAgain();
     void nonStateDoublesDecodeExactly();
-    void directRecordWideAndUnsorted();
+    void directRecordAgainstModel_data();
+    void directRecordAgainstModel();
     void repeatedSetsAreStoredOnce();
     void wideListsSplitFullGroups();
     void memoryGrowsSublinearlyForSparseTicks();
@@ -326,10 +332,18 @@ void TestTrace::nonStateDoublesDecodeExactly() {
     for (const auto& [slot, got] : ex.trace().changesAt(ex.tickCount())) QVERIFY(slot != v);
 }
 
-// Trace alone: more than 65,536 nodes (listed indices grouped by their high bits), unsorted sets of every
-// size, changes crossing the 64 KiB blocks, and truncation to arbitrary ticks against a model.
-void TestTrace::directRecordWideAndUnsorted() {
-    constexpr std::size_t kNodes = 100000, kSlots = 300;
+void TestTrace::directRecordAgainstModel_data() {
+    QTest::addColumn<int>("nodes");
+    QTest::newRow("20,000 nodes: lists, sparse bitsets, bitsets") << 20000;
+    QTest::newRow("100,000 nodes: grouped lists, bitsets") << 100000;
+}
+
+// Trace alone against a model: sets of every size around the cuts between the forms, scattered and in runs
+// (as a branch's nodes are), changes crossing the 64 KiB blocks, truncation to any tick.
+void TestTrace::directRecordAgainstModel() {
+    QFETCH(int, nodes);
+    const auto kNodes = static_cast<std::size_t>(nodes);
+    constexpr std::size_t kSlots = 300;
     std::mt19937 rng(99);
     std::vector<double> memory(kSlots);
     for (std::size_t s = 0; s < kSlots; ++s) memory[s] = static_cast<double>(s % 4);
@@ -342,16 +356,26 @@ void TestTrace::directRecordWideAndUnsorted() {
     std::iota(slotOrder.begin(), slotOrder.end(), 0u);
 
     auto recordOne = [&]() {
-        // Ticked: a random size (empty, a few, around the list/bitset cut at kNodes / 16, all) or a repeat.
+        // Ticked: scattered sets of a random size (empty, a few, around kNodes / 16 where a list stops
+        // being smallest, up to all), runs of neighbouring nodes, or a repeat of the last tick's set.
         std::vector<std::uint32_t> ticked;
-        const int kind = std::uniform_int_distribution<int>(0, 6)(rng);
-        const std::size_t sizes[] = {0, 3, 200, kNodes / 16 - 8, kNodes / 16 + 1, kNodes};
-        if (kind == 6 && !model.tickedNodes.empty()) {
+        const std::size_t sizes[] = {0,          3,          200,   kNodes / 16 - 8, kNodes / 16 + 1,
+                                     kNodes / 8, kNodes / 4, kNodes};
+        const int kind = std::uniform_int_distribution<int>(0, 9)(rng);
+        if (kind == 9 && !model.tickedNodes.empty()) {
             ticked = model.tickedNodes.back();
-            std::shuffle(ticked.begin(), ticked.end(), rng);
+        } else if (kind == 8) {
+            std::vector<char> in(kNodes, 0);
+            for (int r = std::uniform_int_distribution<int>(1, 40)(rng); r > 0; --r) {
+                const std::size_t at = std::uniform_int_distribution<std::size_t>(0, kNodes - 1)(rng);
+                const std::size_t len = std::uniform_int_distribution<std::size_t>(1, 60)(rng);
+                for (std::size_t n = at; n < std::min(kNodes, at + len); ++n) in[n] = 1;
+            }
+            for (std::size_t n = 0; n < kNodes; ++n)
+                if (in[n]) ticked.push_back(static_cast<std::uint32_t>(n));
         } else {
             std::shuffle(all.begin(), all.end(), rng);
-            ticked.assign(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(sizes[kind % 6]));
+            ticked.assign(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(sizes[kind]));
         }
         // Changes: distinct slots, states, integers and arbitrary doubles.
         std::shuffle(slotOrder.begin(), slotOrder.end(), rng);
@@ -368,9 +392,7 @@ void TestTrace::directRecordWideAndUnsorted() {
         }
         std::vector<std::uint32_t> sorted = ticked;
         std::sort(sorted.begin(), sorted.end());
-        if (std::uniform_int_distribution<int>(0, 2)(rng) == 0)
-            ticked = sorted; // the executor's lists may be either
-        trace.record(changes, ticked, bitsOf(ticked, kNodes), memory);
+        record(trace, changes, ticked, memory);
         model.memory.push_back(memory);
         model.changes.push_back(changes);
         model.tickedNodes.push_back(sorted);
@@ -422,26 +444,26 @@ void TestTrace::repeatedSetsAreStoredOnce() {
     std::vector<std::uint32_t> all(kNodes);
     std::iota(all.begin(), all.end(), 0u);
     const std::vector<std::uint64_t> allBits = bitsOf(all, kNodes);
-    for (int t = 0; t < 2000; ++t) trace.record({}, all, allBits, std::vector<double>(4, 0.0));
+    for (int t = 0; t < 2000; ++t) trace.record({}, allBits, std::vector<double>(4, 0.0));
     QVERIFY2(trace.memoryBytes() < 1024 * 1024, qPrintable(QString::number(trace.memoryBytes())));
     QCOMPARE(trace.tickedNodesAt(1234).size(), kNodes);
     QVERIFY(trace.wasTicked(2000, kNodes - 1));
     // After truncating, a repeat of the last kept set still reads back right.
     trace.truncate(10);
     const std::vector<std::uint32_t> few{70000, 5, 99999};
-    trace.record({}, all, allBits, std::vector<double>(4, 0.0));
-    trace.record({}, few, bitsOf(few, kNodes), std::vector<double>(4, 0.0));
-    trace.record({}, few, bitsOf(few, kNodes), std::vector<double>(4, 0.0));
+    record(trace, {}, all, std::vector<double>(4, 0.0));
+    record(trace, {}, few, std::vector<double>(4, 0.0));
+    record(trace, {}, few, std::vector<double>(4, 0.0));
     QCOMPARE(trace.tickedNodesAt(11).size(), kNodes);
     QCOMPARE(trace.tickedNodesAt(13), (std::vector<int>{5, 70000, 99999}));
     QVERIFY(!trace.wasTicked(13, 6));
     // Truncating to tick 11 (all nodes) forgets tick 13's `few`: recorded again, it must be stored again,
     // not taken for a repeat of the set it was last compared with.
     trace.truncate(11);
-    trace.record({}, few, bitsOf(few, kNodes), std::vector<double>(4, 0.0));
+    record(trace, {}, few, std::vector<double>(4, 0.0));
     QCOMPARE(trace.tickedNodesAt(12), (std::vector<int>{5, 70000, 99999}));
     QVERIFY(!trace.wasTicked(12, 6));
-    trace.record({}, all, allBits, std::vector<double>(4, 0.0));
+    record(trace, {}, all, std::vector<double>(4, 0.0));
     QCOMPARE(trace.tickedNodesAt(13).size(), kNodes);
 }
 
@@ -456,13 +478,11 @@ void TestTrace::wideListsSplitFullGroups() {
     first.push_back(kNodes - 1);
     std::vector<std::uint32_t> second = first;
     second[0] = 4;
-    std::reverse(second.begin(), second.end()); // unsorted: read from the bits
     Trace trace;
     trace.begin({0.0}, kNodes);
-    trace.record({}, first, bitsOf(first, kNodes), {0.0});
-    trace.record({}, second, bitsOf(second, kNodes), {0.0});
-    trace.record({}, {}, bitsOf({}, kNodes), {0.0});
-    std::sort(second.begin(), second.end());
+    record(trace, {}, first, {0.0});
+    record(trace, {}, second, {0.0});
+    record(trace, {}, {}, {0.0});
     for (std::size_t t : {1, 2}) {
         const std::vector<std::uint32_t>& want = t == 1 ? first : second;
         const std::vector<int> got = trace.tickedNodesAt(t);

@@ -341,8 +341,8 @@ void TestYamlReader::plainScalarsCarryNoMap() {
         "a: plain text\nb: \"quoted\"\nc: 'single'\nd: \"tab\\t\"\ne: 'it''s'\nf: |\n  x\ng: two\n  lines\n",
         "in.yaml", diags);
     QVERIFY(v && diags.empty());
-    for (const char* k : {"a", "b", "c"}) QVERIFY2(!v->find(k)->textMap(), k);
-    for (const char* k : {"d", "e", "f", "g"}) QVERIFY2(v->find(k)->textMap(), k);
+    for (const char* k : {"a", "b", "c"}) QVERIFY2(v->find(k)->textMap().empty(), k);
+    for (const char* k : {"d", "e", "f", "g"}) QVERIFY2(!v->find(k)->textMap().empty(), k);
     // Just past the end: after the last character.
     QCOMPARE(where(v->find("b")->locate(6)), std::string("2:11"));
     QCOMPARE(where(v->find("g")->locate(9)), std::string("9:8"));
@@ -360,7 +360,7 @@ void TestYamlReader::substitutionKeepsTemplatePositions() {
     for (const char* key : {"S", "B"}) {
         const Value& in = *v->find(key);
         const Value out = sub.value(in, diags);
-        QVERIFY(out.textMap());
+        QVERIFY(!out.textMap().empty());
         QVERIFY(out == Value::scalar(out.text())); // equality ignores the map
         const std::string& s = out.text();
         const std::string& t = in.text();
@@ -395,7 +395,7 @@ void TestYamlReader::substitutionKeepsTemplatePositions() {
     tp::Substitution inner("in2");
     inner.set("zz", Value::scalar("q"));
     Value copy = once;
-    copy.setText(once.text() + " $zz", once.sharedTextMap());
+    copy.setText(once.text() + " $zz", once.textMap());
     const Value twice = inner.value(copy, diags);
     QCOMPARE(where(twice.locate(0)), where(v->find("B")->locate(0)));
     QCOMPARE(where(twice.locate(static_cast<int>(once.text().size()) - 1)), std::string("4:10"));

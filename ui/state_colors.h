@@ -11,7 +11,9 @@
 namespace tp::ui::statecolors {
 
 // The canvas palette is the one source of these colours.
-inline QColor color(State s) { return colors::state(s); }
+inline QColor color(State s) {
+    return colors::state(s);
+}
 
 // Text drawn on top of color(s): white where it reads better than black.
 inline QColor textOn(State s) {
