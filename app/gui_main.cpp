@@ -3,6 +3,7 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QTimer>
 
 int main(int argc, char** argv) {
     QApplication app(argc, argv);
@@ -19,5 +20,7 @@ int main(int argc, char** argv) {
     tp::ui::MainWindow window;
     window.show();
     if (!parser.positionalArguments().isEmpty()) window.openFile(parser.positionalArguments().first());
+    // After a crash: offer the autosaved copies (once the window is up, so the question has a parent).
+    QTimer::singleShot(0, &window, [&window] { window.offerRestore(); });
     return app.exec();
 }

@@ -12,6 +12,9 @@ namespace {
 
 void finish(Build& b, const BuildOptions& opt) {
     if (!b.document) return;
+    if (!b.diags.hasErrors() && !b.document->hasNodes && b.document->templates.empty() &&
+        b.document->samples.isNull())
+        b.diags.error({internPath(b.document->path), 1, 1}, "no `nodes` section: nothing to run");
     b.library = buildLibrary(*b.document, b.diags);
     b.tree = expandDocument(*b.document, b.library, b.diags, opt.expand);
     if (!opt.samplesFile.empty()) {
@@ -31,9 +34,6 @@ void finish(Build& b, const BuildOptions& opt) {
 std::unique_ptr<Build> buildFromFile(const std::string& path, const BuildOptions& opt) {
     auto b = std::make_unique<Build>();
     b->document = loadDocumentFile(path, b->diags);
-    if (b->document && !b->document->hasNodes && b->document->templates.empty() &&
-        b->document->samples.isNull())
-        b->diags.error({internPath(path), 1, 1}, "no `nodes` section: nothing to run");
     finish(*b, opt);
     return b;
 }

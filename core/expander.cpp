@@ -53,6 +53,8 @@ class Expander {
         : lib_(lib), diags_(diags), opt_(opt) {}
 
     Tree run(const Document& doc);
+    bool expandOnce(const std::string& name, const SourceLoc& loc, const Value& body, const TemplateDecl& t,
+                    InstanceExpansion& out);
 
   private:
     void addNode(const std::string& name, const SourceLoc& loc, const Value& body, int instance, int depth);
@@ -61,7 +63,9 @@ class Expander {
     bool readArgSpec(const TemplateDecl& t, ArgSpec& spec, bool report);
     bool bindArguments(const TemplateDecl& t, const ArgSpec& spec, const std::string& name,
                        const SourceLoc& loc, const Value& body, Substitution& sub);
-    void addVars(const Value& vars, const Substitution& sub);
+    void collectVars(const Value& vars, const Substitution& sub, std::vector<Value::Entry>& out);
+    bool generate(const TemplateDecl& t, const std::string& name, const Value& body, const ArgSpec& spec,
+                  const Substitution& sub, InstanceExpansion& out);
     void checkUnusedTemplate(const TemplateDecl& t);
     std::string describe(int instance) const;
     void link(const Document& doc);
@@ -280,14 +284,14 @@ bool Expander::bindArguments(const TemplateDecl& t, const ArgSpec& spec, const s
     return ok;
 }
 
-void Expander::addVars(const Value& vars, const Substitution& sub) {
+void Expander::collectVars(const Value& vars, const Substitution& sub, std::vector<Value::Entry>& out) {
     if (vars.isNull()) return;
     if (!vars.isMap()) {
         diags_.error(vars.loc, "template `vars` must be a map {variable: initial value}");
         return;
     }
     Value v = sub.value(vars, diags_);
-    for (const auto& e : v.entries()) tree_.variables.push_back({e.key, e.value.text(), e.keyLoc, ""});
+    out.insert(out.end(), v.entries().begin(), v.entries().end());
 }
 
 void Expander::instantiate(const std::string& name, const SourceLoc& loc, const Value& body,
@@ -340,18 +344,41 @@ void Expander::instantiate(const std::string& name, const SourceLoc& loc, const 
         // Reported as a duplicate node name when its $name node is added.
     }
 
-    // The node collection: `nodes`, then every `unpack` section, each substituted.
-    std::vector<Value::Entry> generated;
-    if (const Value* nodes = t->body.find("nodes"); nodes && nodes->isMap()) {
-        Value v = sub.value(*nodes, diags_);
-        generated = v.entries();
-    } else {
-        diags_.error(t->loc, "template `" + tname + "` has no `nodes` map");
+    InstanceExpansion gen;
+    const bool generated = generate(*t, name, body, spec, sub, gen);
+    for (auto& v : gen.vars) tree_.variables.push_back({v.key, v.value.text(), v.keyLoc, ""});
+    if (!generated) {
         failed_.insert(name);
         return;
     }
-    addVars(t->body.find("vars") ? *t->body.find("vars") : Value(), sub);
-    if (const Value* unpack = t->body.find("unpack"); unpack && unpack->isMap()) {
+    if (gen.viewChildren.isList())
+        pendingViewChildren_[self] = gen.viewChildren.items();
+    else if (gen.viewChildren.isScalar())
+        pendingViewChildren_[self] = {gen.viewChildren};
+    for (const auto& e : gen.nodes) {
+        if (!e.value.isMap()) {
+            diags_.error(e.keyLoc,
+                         "node `" + e.key + "` of template `" + tname + "` must be a map of fields");
+            continue;
+        }
+        addNode(e.key, e.keyLoc, e.value, self, depth + 1);
+    }
+}
+
+bool Expander::generate(const TemplateDecl& t, const std::string& name, const Value& body,
+                        const ArgSpec& spec, const Substitution& sub, InstanceExpansion& out) {
+    const std::string& tname = t.name;
+    // The node collection: `nodes`, then every `unpack` section, each substituted.
+    std::vector<Value::Entry>& generated = out.nodes;
+    if (const Value* nodes = t.body.find("nodes"); nodes && nodes->isMap()) {
+        Value v = sub.value(*nodes, diags_);
+        generated = v.entries();
+    } else {
+        diags_.error(t.loc, "template `" + tname + "` has no `nodes` map");
+        return false;
+    }
+    collectVars(t.body.find("vars") ? *t.body.find("vars") : Value(), sub, out.vars);
+    if (const Value* unpack = t.body.find("unpack"); unpack && unpack->isMap()) {
         for (const auto& u : unpack->entries()) {
             const Value* list = sub.get(u.key);
             if (!list || !list->isList()) {
@@ -366,37 +393,31 @@ void Expander::instantiate(const std::string& name, const SourceLoc& loc, const 
                 Value block = inner.value(u.value, diags_);
                 if (const Value* n = block.find("nodes"); n && n->isMap())
                     generated.insert(generated.end(), n->entries().begin(), n->entries().end());
-                if (const Value* vs = block.find("vars")) addVars(*vs, Substitution(name));
+                if (const Value* vs = block.find("vars")) collectVars(*vs, Substitution(name), out.vars);
             }
         }
     }
     if (std::none_of(generated.begin(), generated.end(),
                      [&](const Value::Entry& e) { return e.key == name; })) {
-        diags_.error(t->loc, "template `" + tname + "` has no `$name` node (the node its parent ticks)");
-        failed_.insert(name);
-        return;
+        diags_.error(t.loc, "template `" + tname + "` has no `$name` node (the node its parent ticks)");
+        return false;
     }
-    if (const Value* vc = t->body.find("children")) {
-        Value v = sub.value(*vc, diags_);
-        if (v.isList())
-            pendingViewChildren_[self] = v.items();
-        else if (v.isScalar())
-            pendingViewChildren_[self] = {v};
-    }
-    for (const auto& e : generated) {
-        if (!e.value.isMap()) {
-            diags_.error(e.keyLoc,
-                         "node `" + e.key + "` of template `" + tname + "` must be a map of fields");
-            continue;
-        }
-        Value nodeBody = e.value;
-        // The instance's own view fields (hide, color, ...) go to its $name node.
-        if (e.key == name)
+    if (const Value* vc = t.body.find("children")) out.viewChildren = sub.value(*vc, diags_);
+    // The instance's own view fields (hide, color, ...) go to its $name node.
+    for (auto& e : generated)
+        if (e.key == name && e.value.isMap())
             for (const auto& f : body.entries())
                 if (f.key != "type" && isViewField(f.key) && !spec.has(f.key))
-                    nodeBody.set(f.key, f.value, f.keyLoc);
-        addNode(e.key, e.keyLoc, nodeBody, self, depth + 1);
-    }
+                    e.value.set(f.key, f.value, f.keyLoc);
+    return true;
+}
+
+bool Expander::expandOnce(const std::string& name, const SourceLoc& loc, const Value& body,
+                          const TemplateDecl& t, InstanceExpansion& out) {
+    ArgSpec spec;
+    Substitution sub(name);
+    return readArgSpec(t, spec, true) && bindArguments(t, spec, name, loc, body, sub) &&
+           generate(t, name, body, spec, sub, out);
 }
 
 void Expander::checkUnusedTemplate(const TemplateDecl& t) {
@@ -596,6 +617,13 @@ Tree Expander::run(const Document& doc) {
 Tree expandDocument(const Document& doc, const Library& lib, Diagnostics& diags, const ExpandOptions& opt) {
     Expander e(lib, diags, opt);
     return e.run(doc);
+}
+
+bool expandInstanceOnce(const std::string& name, const SourceLoc& loc, const Value& body,
+                        const TemplateDecl& t, Diagnostics& diags, InstanceExpansion& out) {
+    const Library none;
+    Expander e(none, diags, {});
+    return e.expandOnce(name, loc, body, t, out);
 }
 
 } // namespace tp

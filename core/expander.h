@@ -8,6 +8,8 @@
 #include "tree.h"
 
 #include <cstddef>
+#include <string>
+#include <vector>
 
 namespace tp {
 
@@ -21,5 +23,19 @@ Tree expandDocument(const Document& doc, const Library& lib, Diagnostics& diags,
 
 // Fields of a templated node that are not arguments.
 bool isViewField(std::string_view key);
+
+// One templated node expanded one level deep, as expandDocument does it (SPEC §6.1, §6.3).
+struct InstanceExpansion {
+    std::vector<Value::Entry> nodes; // `nodes`, then each `unpack` section, substituted; the instance's
+                                     // view fields (hide, color, ...) are on its `$name` node; nested
+                                     // templated nodes stay templated, with substituted arguments
+    std::vector<Value::Entry> vars;  // the template's `vars` and unpacked `vars`, substituted
+    Value viewChildren;              // the template's `children`, substituted
+};
+
+// Binds the arguments of templated node `name` (its fields `body`, at `loc`) to template `t` and
+// substitutes its node collection. False, with the errors in `diags`, when expandDocument would fail too.
+bool expandInstanceOnce(const std::string& name, const SourceLoc& loc, const Value& body,
+                        const TemplateDecl& t, Diagnostics& diags, InstanceExpansion& out);
 
 } // namespace tp

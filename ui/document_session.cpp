@@ -1,10 +1,16 @@
 #include "document_session.h"
 
 #include "document_io.h"
+#include "text_command.h"
+#include "yaml_reader.h"
 
 #include <QElapsedTimer>
+#include <QFileInfo>
+#include <QSaveFile>
+#include <QUndoStack>
 
 #include <algorithm>
+#include <set>
 
 namespace tp::ui {
 
@@ -22,8 +28,26 @@ QString breakpointKindName(Breakpoint::Kind k) {
     return QStringLiteral("changes");
 }
 
-DocumentSession::DocumentSession(QObject* parent) : QObject(parent) {
+namespace {
+
+const char* kNewDocument = R"(nodes:
+  root: {type: sequence, children: [first_step]}
+  first_step: {type: action, assign: {done: 1}}
+)";
+
+// The last line any value of `v` was written on.
+int lastLine(const Value& v) {
+    int last = v.loc.line;
+    for (const Value& i : v.items()) last = std::max(last, lastLine(i));
+    for (const Value::Entry& e : v.entries()) last = std::max({last, e.keyLoc.line, lastLine(e.value)});
+    return last;
+}
+
+} // namespace
+
+DocumentSession::DocumentSession(QObject* parent) : QObject(parent), undo_(new QUndoStack(this)) {
     connect(&timer_, &QTimer::timeout, this, &DocumentSession::runBatch);
+    connect(undo_, &QUndoStack::cleanChanged, this, [this](bool clean) { emit modifiedChanged(!clean); });
 }
 
 DocumentSession::~DocumentSession() = default;
@@ -35,11 +59,14 @@ const Tree& DocumentSession::tree() const {
 
 const Diagnostics& DocumentSession::diagnostics() const {
     static const Diagnostics none;
+    if (failed_) return failed_->diags;
     return build_ ? build_->diags : none;
 }
 
 QString DocumentSession::notRunnableReason() const {
     if (!build_) return tr("No file is open.");
+    if (failed_)
+        return tr("It cannot run: the YAML text does not read; the canvas shows the last good tree.");
     if (build_->runnable()) return {};
     int errors = build_->diags.errorCount();
     if (errors > 0)
@@ -50,24 +77,194 @@ QString DocumentSession::notRunnableReason() const {
 }
 
 bool DocumentSession::open(const QString& path) {
-    auto b = buildFromFile(path.toStdString());
-    bool readable = b->document.has_value();
-    adopt(std::move(b), path);
-    return readable;
+    Diagnostics diags;
+    std::optional<std::string> text = readTextFile(path.toStdString(), diags);
+    if (!text) {
+        // Nothing to read: the session shows why (diagnostics) and has no tree.
+        auto b = std::make_unique<Build>();
+        b->diags = diags;
+        text_.clear();
+        failed_.reset();
+        untitled_ = false;
+        undo_->clear();
+        adopt(std::move(b), path);
+        emit textChanged();
+        return false;
+    }
+    return startDocument(QString::fromStdString(*text), path, false);
 }
 
 bool DocumentSession::loadText(const QString& yaml, const QString& path) {
-    auto b = buildFromText(yaml.toStdString(), path.toStdString());
-    bool readable = b->document.has_value();
-    adopt(std::move(b), path);
-    return readable;
+    return startDocument(yaml, path, false);
+}
+
+void DocumentSession::newDocument() {
+    startDocument(QString::fromUtf8(kNewDocument), tr("untitled.yaml"), true);
 }
 
 bool DocumentSession::reload() {
-    return path_.isEmpty() ? false : open(path_);
+    return path_.isEmpty() || untitled_ ? false : open(path_);
 }
 
-void DocumentSession::adopt(std::unique_ptr<Build> b, const QString& path) {
+bool DocumentSession::startDocument(const QString& text, const QString& path, bool untitled) {
+    samplesOverride_.reset();
+    failed_.reset();
+    untitled_ = untitled;
+    text_ = text;
+    undo_->clear();
+    auto b = buildFromText(text.toStdString(), path.toStdString());
+    const bool readable = b->document.has_value();
+    adopt(std::move(b), path);
+    emit textChanged();
+    emit pathChanged(path_);
+    return readable;
+}
+
+bool DocumentSession::isModified() const {
+    return !undo_->isClean();
+}
+
+const Document* DocumentSession::document() const {
+    return build_ && build_->document ? &*build_->document : nullptr;
+}
+
+void DocumentSession::setText(const QString& text) {
+    if (text == text_) return;
+    undo_->push(new TextCommand(this, tr("Edit YAML text"), text_, text, TextCommand::Typing));
+}
+
+bool DocumentSession::edit(const QString& name, const EditFn& fn, QString* error) {
+    auto fail = [&](const QString& why) {
+        if (error) *error = why;
+        return false;
+    };
+    prepareChange();
+    if (failed_)
+        return fail(tr("The YAML text has errors: fix them first (nothing you typed is overwritten)."));
+    const Document* current = document();
+    if (!current) return fail(tr("No document is open."));
+    Document copy = *current;
+    std::string why;
+    if (!fn(copy, why)) return fail(QString::fromStdString(why));
+    const QString after = QString::fromStdString(saveDocument(copy));
+    if (after == text_) return fail(tr("Nothing changed."));
+    undo_->push(new TextCommand(this, name, text_, after, TextCommand::Structured));
+    return true;
+}
+
+void DocumentSession::applyText(const QString& text) {
+    text_ = text;
+    auto b = buildFromText(text.toStdString(), path_.toStdString());
+    if (!b->document) {
+        // It does not read as YAML: keep showing the last good tree.
+        failed_ = std::move(b);
+        emit textChanged();
+        emit diagnosticsChanged();
+        return;
+    }
+    failed_.reset();
+    adoptEdited(std::move(b));
+    emit textChanged();
+}
+
+void DocumentSession::adoptEdited(std::unique_ptr<Build> b) {
+    // The view, the selection and the breakpoints follow the nodes by name into the rebuilt tree.
+    const Tree& old = tree();
+    std::set<std::string> expanded, collapsed;
+    for (std::size_t i = 0; i < old.instances.size(); ++i)
+        if (view_.isExpanded(static_cast<int>(i))) expanded.insert(old.instances[i].name);
+    for (std::size_t i = 0; i < old.nodes.size(); ++i)
+        if (view_.isCollapsed(static_cast<int>(i))) collapsed.insert(old.nodes[i].name);
+    const bool expandAll = view_.expandAll;
+    const std::string selected = selected_ >= 0 ? old.nodes[selected_].name : std::string();
+    std::vector<std::pair<std::string, Breakpoint::Kind>> marks;
+    for (const Breakpoint& bp : breakpoints_) marks.emplace_back(old.nodes[bp.node].name, bp.kind);
+
+    if (samplesOverride_) {
+        b->tree.samples = *samplesOverride_;
+        Diagnostics d;
+        b->program.samples = compileSamples(*samplesOverride_, b->program, d);
+    }
+    editing_ = true;
+    adopt(std::move(b), path_, [&] {
+        const Tree& now = tree();
+        view_.expandAll = expandAll;
+        view_.expanded.assign(now.instances.size(), 0);
+        for (std::size_t i = 0; i < now.instances.size(); ++i)
+            if (expanded.count(now.instances[i].name)) view_.expanded[i] = 1;
+        for (std::size_t i = 0; i < now.nodes.size(); ++i) {
+            if (!collapsed.count(now.nodes[i].name)) continue;
+            view_.collapsed.resize(now.nodes.size(), 0);
+            view_.collapsed[i] = 1;
+        }
+        for (const auto& [name, kind] : marks)
+            if (int n = now.find(name); n >= 0) breakpoints_.push_back({n, kind});
+        selected_ = now.find(selected);
+    });
+    editing_ = false;
+    emit selectionChanged(selected_);
+}
+
+void DocumentSession::selectByName(const std::string& name) {
+    select(tree().find(name));
+}
+
+std::pair<int, int> DocumentSession::declarationLines(int node) const {
+    const Tree& t = tree();
+    if (node < 0 || node >= static_cast<int>(t.nodes.size()) || !document()) return {0, 0};
+    // A generated node: the outermost templated node of the file that wrote it.
+    std::string name = t.nodes[node].name;
+    for (int i = t.nodes[node].instance; i >= 0; i = t.instances[i].parentInstance)
+        if (t.instances[i].parentInstance < 0) name = t.instances[i].name;
+    const NodeDecl* d = document()->findNode(name);
+    if (!d || d->loc.line <= 0 || d->loc.fileName() != path_.toStdString()) return {0, 0};
+    return {d->loc.line, std::max(d->loc.line, lastLine(d->body))};
+}
+
+int DocumentSession::nodeAtLine(int line) const {
+    const Document* doc = document();
+    if (!doc || line <= 0) return -1;
+    for (const NodeDecl& d : doc->nodes) {
+        if (d.loc.line > line || line > std::max(d.loc.line, lastLine(d.body))) continue;
+        const Tree& t = tree();
+        if (auto it = t.instanceByName.find(d.name); it != t.instanceByName.end())
+            return t.instances[it->second].rootNode;
+        return t.find(d.name);
+    }
+    return -1;
+}
+
+bool DocumentSession::save(QString* error) {
+    if (untitled_) {
+        if (error) *error = tr("The document has no file yet: use Save As.");
+        return false;
+    }
+    return saveAs(path_, error);
+}
+
+bool DocumentSession::saveAs(const QString& path, QString* error) {
+    prepareChange();
+    QSaveFile file(path);
+    const QByteArray bytes = text_.toUtf8();
+    if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit()) {
+        if (error) *error = tr("Could not save %1: %2").arg(path, file.errorString());
+        file.cancelWriting();
+        return false;
+    }
+    const bool moved = path != path_;
+    untitled_ = false;
+    path_ = path;
+    undo_->setClean();
+    if (moved) {
+        // Imports and error places are relative to the file: read it again from its new place.
+        applyText(text_);
+        emit pathChanged(path_);
+    }
+    return true;
+}
+
+void DocumentSession::adopt(std::unique_ptr<Build> b, const QString& path,
+                            const std::function<void()>& restore) {
     setRunning(false);
     executor_.reset();
     build_ = std::move(b);
@@ -79,8 +276,10 @@ void DocumentSession::adopt(std::unique_ptr<Build> b, const QString& path) {
     pending_.clear();
     breakpoints_.clear();
     selected_ = -1;
+    if (restore) restore();
     rebuildView();
     emit documentChanged();
+    emit diagnosticsChanged();
     emit breakpointsChanged();
     emit samplesChanged();
     emit tickChanged();
@@ -330,6 +529,7 @@ const Value& DocumentSession::samples() const {
 
 void DocumentSession::setSamples(const Value& samples) {
     if (!build_) return;
+    samplesOverride_ = samples;
     build_->tree.samples = samples;
     Diagnostics d;
     build_->program.samples = compileSamples(samples, build_->program, d);

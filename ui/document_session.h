@@ -1,5 +1,6 @@
-// The GUI's model of one open tree file: the built document (core), the view state (which templated
-// nodes are expanded, which nodes collapsed), and the debugger (executor, shown tick, breakpoints).
+// The GUI's model of one open tree file: its text (the source of truth, what Save writes), the document
+// built from it (core), the view state (which templated nodes are expanded, which nodes collapsed), and the
+// debugger (executor, shown tick, breakpoints). Every change of the text is a TextCommand on undoStack().
 // Widgets read from it and change it only through its methods; its signals say what to redraw.
 #pragma once
 
@@ -11,8 +12,12 @@
 #include <QString>
 #include <QTimer>
 
+#include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
+
+class QUndoStack;
 
 namespace tp::ui {
 
@@ -31,11 +36,50 @@ class DocumentSession : public QObject {
     ~DocumentSession() override;
 
     // Loading. A file with errors still opens as far as it can (tree() may be partial, runnable() false).
-    // Returns false only when nothing could be read at all (missing file, YAML syntax error).
+    // Returns false only when nothing could be read at all (missing file, YAML syntax error). Each starts a
+    // new history (the undo stack is cleared) and leaves the document unmodified.
     bool open(const QString& path);
     bool loadText(const QString& yaml, const QString& path = QStringLiteral("untitled.yaml"));
     bool reload();
+    // A new untitled tree (a root sequence with one action), to be saved with saveAs.
+    void newDocument();
     QString path() const { return path_; }
+    bool isUntitled() const { return untitled_; }
+
+    // Editing. The text is the document's source: the text pane shows it, Save writes it byte for byte.
+    const QString& text() const { return text_; }
+    QUndoStack* undoStack() const { return undo_; }
+    bool isModified() const;
+    // The current text does not read as YAML: tree() and document() are the last good ones (the canvas says
+    // so) and diagnostics() are the text's.
+    bool textHasErrors() const { return failed_ != nullptr; }
+    // The document of the last text that read (nullptr before any).
+    const Document* document() const;
+    // Text typed in the text pane, pushed as an "Edit YAML text" command (bursts of typing merge).
+    void setText(const QString& text);
+    // A structured edit: `fn` changes a copy of document(); on success the copy is written as YAML and
+    // pushed as one command called `name`. Returns false with the reason when `fn` refuses, when the text
+    // does not read (fix it first: nothing typed is overwritten) or when nothing changed.
+    using EditFn = std::function<bool(Document& doc, std::string& error)>;
+    bool edit(const QString& name, const EditFn& fn, QString* error = nullptr);
+    // Before anything replaces the text (an edit, undo, redo, save): views holding typing not yet handed
+    // over (the text pane) hand it over now, on aboutToChangeText.
+    void prepareChange() { emit aboutToChangeText(); }
+    // Makes `text` the document's text (what TextCommand does; use setText or edit to make it undoable).
+    void applyText(const QString& text);
+    // After an edit the tree is rebuilt and node indices change: select by name.
+    void selectByName(const std::string& name);
+    // The lines (1-based, inclusive) where the file declares `node` (a member of a templated node: the
+    // templated node's declaration); {0, 0} when unknown. And the node declared at a line (-1 none).
+    std::pair<int, int> declarationLines(int node) const;
+    int nodeAtLine(int line) const;
+    // True while documentChanged is emitted for an edit (or undo/redo) rather than for a newly opened file:
+    // views keep their zoom and place.
+    bool isEditing() const { return editing_; }
+
+    // Saving, atomically (QSaveFile): a refused write leaves the file on disk as it was and says why.
+    bool save(QString* error = nullptr);
+    bool saveAs(const QString& path, QString* error = nullptr);
     bool hasDocument() const { return build_ != nullptr; }
     const Build* build() const { return build_.get(); }
     const Tree& tree() const;
@@ -98,9 +142,14 @@ class DocumentSession : public QObject {
     void select(int node);
 
   signals:
-    void documentChanged(); // a file was (re)loaded: rebuild everything
-    void viewChanged();     // expanded/collapsed changed: relayout (the document is the same)
-    void tickChanged();     // the shown tick changed: repaint states and memory
+    void documentChanged(); // a file was (re)loaded or edited: rebuild everything
+    void textChanged();     // text() changed (load, edit, undo/redo)
+    void aboutToChangeText();
+    void diagnosticsChanged();
+    void modifiedChanged(bool modified);
+    void pathChanged(const QString& path);
+    void viewChanged(); // expanded/collapsed changed: relayout (the document is the same)
+    void tickChanged(); // the shown tick changed: repaint states and memory
     void runningChanged(bool running);
     void breakpointHit(int node, qulonglong tick);
     void breakpointsChanged();
@@ -108,7 +157,10 @@ class DocumentSession : public QObject {
     void selectionChanged(int node);
 
   private:
-    void adopt(std::unique_ptr<Build> b, const QString& path);
+    // Takes `b` as the document; `restore` (optional) sets the view state before the views hear of it.
+    void adopt(std::unique_ptr<Build> b, const QString& path, const std::function<void()>& restore = {});
+    bool startDocument(const QString& text, const QString& path, bool untitled);
+    void adoptEdited(std::unique_ptr<Build> b);
     void rebuildView();
     void runBatch();
     bool tickOnce(); // returns true when a breakpoint fired
@@ -116,8 +168,14 @@ class DocumentSession : public QObject {
     void showTick(std::size_t t);
 
     std::unique_ptr<Build> build_;
+    std::unique_ptr<Build> failed_; // the current text's build when it does not read
     std::unique_ptr<Executor> executor_;
     QString path_;
+    QString text_;
+    bool untitled_ = false;
+    bool editing_ = false;
+    QUndoStack* undo_;
+    std::optional<Value> samplesOverride_; // samples set in the GUI, kept across edits
     ViewOptions view_;
     ViewTree viewTree_;
     std::size_t shownTick_ = 0;

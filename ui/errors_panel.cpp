@@ -47,7 +47,7 @@ ErrorsPanel::ErrorsPanel(DocumentSession* session, QWidget* parent)
     layout->addWidget(list_);
 
     connect(list_, &QTreeWidget::itemActivated, this, [this](QTreeWidgetItem* it) { activate(it); });
-    connect(session_, &DocumentSession::documentChanged, this, &ErrorsPanel::rebuild);
+    connect(session_, &DocumentSession::diagnosticsChanged, this, &ErrorsPanel::rebuild);
     rebuild();
 }
 

@@ -1,17 +1,29 @@
 #include "main_window.h"
 
+#include "autosave_store.h"
 #include "breakpoints_panel.h"
+#include "canvas_export.h"
 #include "details_panel.h"
 #include "document_session.h"
+#include "edit_actions.h"
 #include "errors_panel.h"
 #include "find_bar.h"
+#include "library_panel.h"
 #include "memory_panel.h"
 #include "samples_panel.h"
+#include "text_sync.h"
 #include "tree_canvas.h"
+#include "tree_scene.h"
+#include "yaml_editor.h"
+
+#include "build.h"
+#include "document_io.h"
+#include "dot_writer.h"
 
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QDragEnterEvent>
@@ -19,13 +31,18 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
+#include <QLocale>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QSaveFile>
 #include <QSettings>
 #include <QSlider>
+#include <QSplitter>
 #include <QStatusBar>
+#include <QTimer>
 #include <QToolBar>
+#include <QUndoStack>
 #include <QVBoxLayout>
 
 namespace tp::ui {
@@ -43,11 +60,22 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), session_(new Docu
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(0);
     find_ = new FindBar(session_, central);
-    canvas_ = new TreeCanvas(session_, central);
+    // The canvas and the YAML text side by side: two synchronised ways to edit the same document.
+    splitter_ = new QSplitter(Qt::Horizontal, central);
+    splitter_->setObjectName("editSplitter");
+    canvas_ = new TreeCanvas(session_, splitter_);
+    text_ = new YamlEditor(splitter_);
+    splitter_->addWidget(canvas_);
+    splitter_->addWidget(text_);
+    splitter_->setStretchFactor(0, 3);
+    splitter_->setStretchFactor(1, 2);
+    textSync_ = new TextSync(session_, text_, this);
     layout->addWidget(find_);
-    layout->addWidget(canvas_, 1);
+    layout->addWidget(splitter_, 1);
     setCentralWidget(central);
     find_->hide();
+    edit_ = new EditActions(session_, canvas_);
+    autosave_ = std::make_unique<AutosaveStore>();
 
     createActions();
     createDocks();
@@ -60,10 +88,46 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), session_(new Docu
         const QString reason = session_->notRunnableReason();
         statusBar()->showMessage(reason.isEmpty() ? tr("Ready: F10 steps one tick, F5 runs.") : reason);
     });
+    connect(session_, &DocumentSession::modifiedChanged, this, &MainWindow::updateTitle);
+    connect(session_, &DocumentSession::pathChanged, this, &MainWindow::updateTitle);
     connect(session_, &DocumentSession::tickChanged, this, &MainWindow::updateDebugControls);
     connect(session_, &DocumentSession::runningChanged, this, &MainWindow::updateDebugControls);
     connect(session_, &DocumentSession::breakpointHit, this, &MainWindow::onBreakpointHit);
     connect(find_, &FindBar::matchActivated, this, &MainWindow::onMatch);
+    connect(errors_, &ErrorsPanel::locationActivated, this,
+            [this](const QString& file, int line, int column) {
+                if (line > 0 && file == session_->path()) text_->goTo(line, std::max(1, column));
+            });
+    connect(edit_, &EditActions::message, this,
+            [this](const QString& m) { statusBar()->showMessage(m, 6000); });
+    connect(canvas_, &TreeCanvas::contextMenuAboutToShow, this, [this](QMenu* menu, int node) {
+        menu->addSeparator();
+        edit_->populateMenu(menu, node);
+    });
+    connect(canvas_, &TreeCanvas::nodeDropped, edit_, &EditActions::moveNode);
+    connect(canvas_, &TreeCanvas::typeDropped, this, [this](const QString& type, int node) {
+        if (node >= 0) session_->select(node);
+        edit_->addChild(type);
+    });
+    connect(this, &MainWindow::saved, this, [this] {
+        if (!autosavedPath_.isNull()) autosave_->discard(autosavedPath_);
+        autosavedPath_ = QString();
+    });
+    connect(this, &MainWindow::closingClean, this, [this] {
+        if (!autosavedPath_.isNull()) autosave_->discard(autosavedPath_);
+    });
+    connect(session_, &DocumentSession::pathChanged, this, [this] {
+        // Another document (or the same one under a new name): the old copy is no longer this window's.
+        if (!autosavedPath_.isNull() && !session_->isModified()) {
+            autosave_->discard(autosavedPath_);
+            autosavedPath_ = QString();
+        }
+    });
+    auto* autosaveTimer = new QTimer(this);
+    autosaveTimer->setObjectName("autosaveTimer");
+    autosaveTimer->setInterval(60 * 1000);
+    connect(autosaveTimer, &QTimer::timeout, this, &MainWindow::autosaveNow);
+    autosaveTimer->start();
     updateTitle();
     updateDebugControls();
     updateRecentMenu();
@@ -85,9 +149,37 @@ void MainWindow::createActions() {
         addAction(a);
         return a;
     };
+    make("new", tr("&New"), QKeySequence::New, [this] { newFile(); });
     make("open", tr("&Open…"), QKeySequence::Open, [this] { openDialog(); });
-    make("reload", tr("&Reload"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R),
-         [this] { session_->reload(); });
+    make("save", tr("&Save"), QKeySequence::Save, [this] { saveFile(); });
+    make("saveAs", tr("Save &As…"), QKeySequence::SaveAs, [this] { saveFileAs(); });
+    make("exportExpanded", tr("&Expanded YAML…"), QKeySequence(), [this] { exportExpanded(); });
+    make("exportImage", tr("&Image (SVG or PNG)…"), QKeySequence(), [this] { exportImage(); });
+    make("exportDot", tr("Graphviz &DOT…"), QKeySequence(), [this] { exportDot(); });
+    // Undo and Redo name the command they take back ("Undo Rename c to check"); typing not yet handed to
+    // the document is handed over first, so it is what Undo takes back.
+    QUndoStack* undo = session_->undoStack();
+    QAction* undoAction = make("undo", tr("&Undo"), QKeySequence::Undo, [this] {
+        session_->prepareChange();
+        session_->undoStack()->undo();
+    });
+    QAction* redoAction = make("redo", tr("&Redo"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), [this] {
+        session_->prepareChange();
+        session_->undoStack()->redo();
+    });
+    redoAction->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence::Redo});
+    auto updateUndo = [this, undo, undoAction, redoAction] {
+        undoAction->setEnabled(undo->canUndo());
+        redoAction->setEnabled(undo->canRedo());
+        undoAction->setText(undo->canUndo() ? tr("&Undo %1").arg(undo->undoText()) : tr("&Undo"));
+        redoAction->setText(undo->canRedo() ? tr("&Redo %1").arg(undo->redoText()) : tr("&Redo"));
+    };
+    connect(undo, &QUndoStack::indexChanged, this, updateUndo);
+    connect(undo, &QUndoStack::cleanChanged, this, updateUndo);
+    updateUndo();
+    make("reload", tr("&Reload"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R), [this] {
+        if (maybeSave()) session_->reload();
+    });
     make("openSamples", tr("Open &Input Samples…"), QKeySequence(), [this] { openSamplesDialog(); });
     make("quit", tr("&Quit"), QKeySequence::Quit, [this] { close(); });
     make("step", tr("&Step"), QKeySequence(Qt::Key_F10), [this] { session_->step(); });
@@ -106,6 +198,17 @@ void MainWindow::createActions() {
          [this] { session_->expandAll(); });
     make("collapseAll", tr("&Hide All Templated Nodes"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E),
          [this] { session_->collapseAll(); });
+    make("quickAdd", tr("&Quick Add Node…"), QKeySequence(Qt::CTRL | Qt::Key_K), [this] {
+        if (QDockWidget* d = findChild<QDockWidget*>("libraryDock")) {
+            d->show();
+            d->raise();
+        }
+        library_->focusSearch();
+    });
+    auto* showText = make("showText", tr("YAML &Text"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Y),
+                          [this](bool on) { text_->setVisible(on); });
+    showText->setCheckable(true);
+    showText->setChecked(true);
     make("find", tr("&Find…"), QKeySequence::Find, [this] {
         find_->show();
         find_->activate();
@@ -114,18 +217,36 @@ void MainWindow::createActions() {
 
 void MainWindow::createMenus() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
+    file->addAction(action("new"));
     file->addAction(action("open"));
     recentMenu_ = file->addMenu(tr("Open &Recent"));
     file->addAction(action("reload"));
     file->addAction(action("openSamples"));
     file->addSeparator();
+    file->addAction(action("save"));
+    file->addAction(action("saveAs"));
+    QMenu* exportMenu = file->addMenu(tr("&Export"));
+    exportMenu->setObjectName("exportMenu");
+    for (const char* n : {"exportExpanded", "exportImage", "exportDot"}) exportMenu->addAction(action(n));
+    file->addSeparator();
     file->addAction(action("quit"));
+    editMenu_ = menuBar()->addMenu(tr("&Edit"));
+    editMenu_->addAction(action("undo"));
+    editMenu_->addAction(action("redo"));
+    editMenu_->addSeparator();
+    for (const char* n : {"cut", "copy", "paste", "deleteSubtree", "deleteNode"})
+        editMenu_->addAction(action(n));
+    editMenu_->addSeparator();
+    for (const char* n :
+         {"quickAdd", "addChild", "insertParent", "moveUp", "moveDown", "rename", "inlineInstance"})
+        editMenu_->addAction(action(n));
     viewMenu_ = menuBar()->addMenu(tr("&View"));
     for (const char* n : {"zoomIn", "zoomOut", "fit"}) viewMenu_->addAction(action(n));
     viewMenu_->addSeparator();
     viewMenu_->addAction(action("expandAll"));
     viewMenu_->addAction(action("collapseAll"));
     viewMenu_->addAction(action("find"));
+    viewMenu_->addAction(action("showText"));
     viewMenu_->addSeparator();
     for (QDockWidget* d : findChildren<QDockWidget*>()) viewMenu_->addAction(d->toggleViewAction());
     QMenu* debug = menuBar()->addMenu(tr("&Debug"));
@@ -190,6 +311,9 @@ void MainWindow::createDocks() {
     breakpoints_ = new BreakpointsPanel(session_, this);
     errors_ = new ErrorsPanel(session_, this);
     samples_ = new SamplesPanel(session_, this);
+    library_ = new LibraryPanel(session_, this);
+    connect(library_, &LibraryPanel::addRequested, edit_, &EditActions::addChild);
+    QDockWidget* lib = dock("libraryDock", tr("Library"), library_, Qt::LeftDockWidgetArea);
     QDockWidget* mem = dock("memoryDock", tr("Memory"), memory_, Qt::RightDockWidgetArea);
     QDockWidget* det = dock("detailsDock", tr("Details"), details_, Qt::RightDockWidgetArea);
     QDockWidget* bp = dock("breakpointsDock", tr("Breakpoints"), breakpoints_, Qt::RightDockWidgetArea);
@@ -206,11 +330,12 @@ void MainWindow::createDocks() {
         else
             err->raise();
     });
-    resizeDocks({mem}, {340}, Qt::Horizontal);
+    resizeDocks({mem, lib}, {340, 260}, Qt::Horizontal);
     resizeDocks({err}, {170}, Qt::Vertical);
 }
 
 bool MainWindow::openFile(const QString& path) {
+    if (!maybeSave()) return false;
     if (!QFileInfo::exists(path)) {
         statusBar()->showMessage(tr("%1: no such file").arg(path));
         QMessageBox::warning(this, tr("Open"), tr("%1: no such file.").arg(path));
@@ -219,6 +344,169 @@ bool MainWindow::openFile(const QString& path) {
     bool ok = session_->open(path);
     addRecent(QFileInfo(path).absoluteFilePath());
     return ok;
+}
+
+void MainWindow::newFile() {
+    if (!maybeSave()) return;
+    session_->newDocument();
+    statusBar()->showMessage(tr("A new tree: edit it, then save it with Ctrl+S."));
+}
+
+bool MainWindow::saveFile() {
+    if (session_->isUntitled()) return saveFileAs();
+    QString error;
+    if (!session_->save(&error)) {
+        QMessageBox::warning(this, tr("Save"), error + tr("\nNothing was lost: the document is still open."));
+        return false;
+    }
+    statusBar()->showMessage(tr("Saved %1").arg(session_->path()));
+    emit saved(session_->path());
+    return true;
+}
+
+bool MainWindow::saveFileAs() {
+    const QString path = chooseFile(tr("Save Tree As"), session_->isUntitled() ? QString() : session_->path(),
+                                    tr("Behavior trees (*.yaml *.yml)"), true);
+    if (path.isEmpty()) return false;
+    QString error;
+    if (!session_->saveAs(path, &error)) {
+        QMessageBox::warning(this, tr("Save As"),
+                             error + tr("\nNothing was lost: the document is still open."));
+        return false;
+    }
+    addRecent(QFileInfo(path).absoluteFilePath());
+    statusBar()->showMessage(tr("Saved %1").arg(path));
+    emit saved(path);
+    return true;
+}
+
+bool MainWindow::maybeSave() {
+    session_->prepareChange(); // typing not yet handed over counts
+    if (!session_->isModified()) return true;
+    const QString name = QFileInfo(session_->path()).fileName();
+    const QMessageBox::StandardButton answer =
+        askSave_ ? askSave_(name)
+                 : QMessageBox::warning(
+                       this, tr("Unsaved changes"), tr("%1 has unsaved changes. Save them?").arg(name),
+                       QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Save) return saveFile();
+    return answer == QMessageBox::Discard;
+}
+
+QString MainWindow::chooseFile(const QString& title, const QString& start, const QString& filter, bool save) {
+    if (chooseFile_) return chooseFile_(title, start, filter);
+    const QString dir = start.isEmpty() ? QFileInfo(session_->path()).path() : start;
+    return save ? QFileDialog::getSaveFileName(this, title, dir, filter)
+                : QFileDialog::getOpenFileName(this, title, dir, filter);
+}
+
+namespace {
+
+bool writeAtomically(const QString& path, const QByteArray& bytes, QString* error) {
+    QSaveFile file(path);
+    if (file.open(QIODevice::WriteOnly) && file.write(bytes) == bytes.size() && file.commit()) return true;
+    *error = QObject::tr("Could not write %1: %2").arg(path, file.errorString());
+    file.cancelWriting();
+    return false;
+}
+
+QString siblingName(const QString& path, const QString& suffix) {
+    const QFileInfo fi(path);
+    return fi.dir().filePath(fi.completeBaseName() + suffix);
+}
+
+} // namespace
+
+void MainWindow::exportExpanded() {
+    const Build* b = session_->build();
+    if (!b || !b->document || b->diags.hasErrors()) {
+        QMessageBox::warning(this, tr("Export expanded YAML"),
+                             tr("The tree has errors: fix them first (see the Errors panel)."));
+        return;
+    }
+    const QString path =
+        chooseFile(tr("Export Expanded YAML"), siblingName(session_->path(), "_expanded.yaml"),
+                   tr("YAML (*.yaml *.yml)"), true);
+    if (path.isEmpty()) return;
+    QString error;
+    if (!writeAtomically(path, QByteArray::fromStdString(saveDocument(expandedDocument(*b))), &error))
+        QMessageBox::warning(this, tr("Export expanded YAML"), error);
+    else
+        statusBar()->showMessage(tr("Exported the template-free tree to %1").arg(path));
+}
+
+void MainWindow::exportDot() {
+    if (!session_->hasDocument()) return;
+    const QString path = chooseFile(tr("Export Graphviz DOT"), siblingName(session_->path(), ".dot"),
+                                    tr("Graphviz (*.dot *.gv)"), true);
+    if (path.isEmpty()) return;
+    DotOptions opt;
+    if (session_->runnable() && session_->shownTick() > 0) opt.memory = &session_->shownMemory();
+    QString error;
+    if (!writeAtomically(
+            path, QByteArray::fromStdString(writeDot(session_->tree(), session_->viewTree(), opt)), &error))
+        QMessageBox::warning(this, tr("Export DOT"), error);
+    else
+        statusBar()->showMessage(tr("Exported the tree as shown to %1").arg(path));
+}
+
+void MainWindow::exportImage() {
+    if (!session_->hasDocument()) return;
+    const QString path = chooseFile(tr("Export Image"), siblingName(session_->path(), ".svg"),
+                                    tr("SVG image (*.svg);;PNG image (*.png)"), true);
+    if (path.isEmpty()) return;
+    QString error;
+    if (!exportSceneImage(*canvas_->treeScene(), path, &error))
+        QMessageBox::warning(this, tr("Export image"), error);
+    else
+        statusBar()->showMessage(tr("Exported the canvas as shown to %1").arg(path));
+}
+
+void MainWindow::autosaveNow() {
+    if (!session_->isModified() || !session_->hasDocument()) return;
+    const QString original =
+        session_->isUntitled() ? QString() : QFileInfo(session_->path()).absoluteFilePath();
+    if (!autosavedPath_.isNull() && autosavedPath_ != original) autosave_->discard(autosavedPath_);
+    QString error;
+    if (autosave_->save(original, session_->text(), &error).isEmpty())
+        statusBar()->showMessage(tr("Autosave failed: %1").arg(error), 10000);
+    else
+        autosavedPath_ = original.isNull() ? QString("") : original;
+}
+
+int MainWindow::offerRestore() {
+    int restored = 0;
+    for (const AutosaveEntry& e : autosave_->pending()) {
+        const QString name = e.originalPath.isEmpty() ? tr("an untitled tree") : e.originalPath;
+        const bool yes =
+            askRestore_
+                ? askRestore_(e)
+                : QMessageBox::question(
+                      this, tr("Restore unsaved work"),
+                      tr("Treeplate did not close normally. Restore the unsaved changes of %1 from %2?")
+                          .arg(name, QLocale().toString(e.saved, QLocale::ShortFormat)),
+                      QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes) == QMessageBox::Yes;
+        if (!yes) {
+            autosave_->discard(e);
+            continue;
+        }
+        if (!maybeSave()) break;
+        const QString text = autosave_->restoreText(e);
+        if (!e.originalPath.isEmpty() && QFileInfo::exists(e.originalPath))
+            session_->open(e.originalPath);
+        else if (!e.originalPath.isEmpty())
+            session_->loadText(QString(), e.originalPath);
+        else
+            session_->newDocument();
+        // The restored text is a change of the file on disk: modified, and undoable.
+        session_->setText(text);
+        autosave_->discard(e);
+        autosavedPath_ = QString();
+        autosaveNow();
+        ++restored;
+        statusBar()->showMessage(tr("Restored the unsaved changes of %1: save them to keep them.").arg(name));
+    }
+    return restored;
 }
 
 void MainWindow::openDialog() {
@@ -237,10 +525,12 @@ void MainWindow::openSamplesDialog() {
 }
 
 void MainWindow::updateTitle() {
+    // "[*]" is where Qt shows the modified marker (setWindowModified).
     const QString name =
-        session_->path().isEmpty() ? tr("Treeplate") : QFileInfo(session_->path()).fileName();
+        session_->path().isEmpty() ? tr("Treeplate") : QFileInfo(session_->path()).fileName() + "[*]";
     setWindowTitle(session_->path().isEmpty() ? name : tr("%1 — Treeplate").arg(name));
-    setWindowFilePath(session_->path());
+    setWindowFilePath(session_->isUntitled() ? QString() : session_->path());
+    setWindowModified(session_->isModified());
 }
 
 void MainWindow::updateDebugControls() {
@@ -305,6 +595,11 @@ void MainWindow::dropEvent(QDropEvent* e) {
 
 void MainWindow::closeEvent(QCloseEvent* e) {
     session_->setRunning(false);
+    if (!maybeSave()) {
+        e->ignore();
+        return;
+    }
+    emit closingClean();
     e->accept();
 }
 

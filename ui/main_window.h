@@ -4,13 +4,18 @@
 #pragma once
 
 #include <QMainWindow>
+#include <QMessageBox>
 #include <QStringList>
+
+#include <functional>
+#include <memory>
 
 class QAction;
 class QLabel;
 class QSlider;
 class QDoubleSpinBox;
 class QMenu;
+class QSplitter;
 
 namespace tp::ui {
 
@@ -22,6 +27,12 @@ class SamplesPanel;
 class BreakpointsPanel;
 class DetailsPanel;
 class FindBar;
+class EditActions;
+class LibraryPanel;
+class YamlEditor;
+class TextSync;
+class AutosaveStore;
+struct AutosaveEntry;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -38,10 +49,45 @@ class MainWindow : public QMainWindow {
     BreakpointsPanel* breakpointsPanel() const { return breakpoints_; }
     DetailsPanel* detailsPanel() const { return details_; }
     FindBar* findBar() const { return find_; }
+    EditActions* editActions() const { return edit_; }
+    LibraryPanel* libraryPanel() const { return library_; }
+    YamlEditor* textEditor() const { return text_; }
+    TextSync* textSync() const { return textSync_; }
     QSlider* timeline() const { return timeline_; }
     QLabel* tickLabel() const { return tickLabel_; }
-    QAction* action(const QString& name) const; // "step", "run", "stepBack", "reset", "open", ...
+    // "step", "run", "stepBack", "reset", "new", "open", "save", "saveAs", "undo", "redo", "export…", ...
+    QAction* action(const QString& name) const;
     QStringList recentFiles() const;
+
+    // The questions the window asks, answered by a function instead of a dialog (tests, scripting).
+    using SaveQuestion = std::function<QMessageBox::StandardButton(const QString& fileName)>;
+    void setSaveQuestion(SaveQuestion ask) { askSave_ = std::move(ask); }
+    using FileQuestion =
+        std::function<QString(const QString& title, const QString& start, const QString& filter)>;
+    void setFileQuestion(FileQuestion ask) { chooseFile_ = std::move(ask); }
+
+    void newFile();
+    // Save, or Save As for an untitled document; false when the user cancelled or the write failed.
+    bool saveFile();
+    bool saveFileAs();
+    // With unsaved changes: asks to save them, discard them, or cancel. True when it is fine to go on.
+    bool maybeSave();
+    void exportExpanded();
+    void exportDot();
+    void exportImage();
+
+    // Autosave: every minute a modified document is copied to the user's data folder (AutosaveStore);
+    // the copy goes when the document is saved or closed clean. After a crash, the next start offers it.
+    void autosaveNow();
+    // Asks (through the restore question) about each copy an earlier run left; returns how many were
+    // restored (the last one restored is the open document).
+    int offerRestore();
+    using RestoreQuestion = std::function<bool(const AutosaveEntry& entry)>;
+    void setRestoreQuestion(RestoreQuestion ask) { askRestore_ = std::move(ask); }
+
+  signals:
+    void saved(const QString& path);
+    void closingClean(); // the window closes with nothing unsaved (the autosave copy can go)
 
   protected:
     void dragEnterEvent(QDragEnterEvent* e) override;
@@ -54,6 +100,7 @@ class MainWindow : public QMainWindow {
     void createToolBar();
     void createDocks();
     void openDialog();
+    QString chooseFile(const QString& title, const QString& start, const QString& filter, bool save);
     void openSamplesDialog();
     void updateTitle();
     void updateDebugControls();
@@ -75,6 +122,17 @@ class MainWindow : public QMainWindow {
     QDoubleSpinBox* rate_ = nullptr;
     QMenu* recentMenu_ = nullptr;
     QMenu* viewMenu_ = nullptr;
+    QMenu* editMenu_ = nullptr;
+    SaveQuestion askSave_;
+    RestoreQuestion askRestore_;
+    EditActions* edit_ = nullptr;
+    LibraryPanel* library_ = nullptr;
+    QSplitter* splitter_ = nullptr;
+    YamlEditor* text_ = nullptr;
+    TextSync* textSync_ = nullptr;
+    std::unique_ptr<AutosaveStore> autosave_;
+    QString autosavedPath_; // the original path of the copy this window keeps (to discard it)
+    FileQuestion chooseFile_;
 };
 
 } // namespace tp::ui

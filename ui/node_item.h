@@ -79,6 +79,7 @@ class NodeItem : public QGraphicsItem {
     Kind kind() const { return c_.kind; }
     int viewIndex() const { return c_.viewIndex; }
     int treeNode() const { return c_.treeNode; }
+    const QString& name() const { return c_.name; }
     int instance() const { return c_.instance; }
     NodeType nodeType() const { return c_.type; }
     bool isViewChild() const { return c_.viewChild; }

@@ -5,8 +5,13 @@
 #include "node_item.h"
 #include "tree_scene.h"
 
+#include <QApplication>
+#include <QDrag>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QKeyEvent>
 #include <QMenu>
+#include <QMimeData>
 #include <QPainter>
 #include <QScrollBar>
 #include <QWheelEvent>
@@ -226,6 +231,29 @@ void TreeCanvas::setLegendVisible(bool visible) {
 // toggled here; else (a change from elsewhere) the selected node if it is on screen; else the node nearest to
 // the middle of the viewport.
 void TreeCanvas::rememberAnchor() {
+    anchorName_.clear();
+    if (session_->isEditing()) {
+        // The session holds the edited tree already, the items are the old one's: keep the selected node (or
+        // the one nearest the middle) in place by its name.
+        const QRectF vp = viewport()->rect();
+        const QTransform t = viewportTransform();
+        const QPointF middle = t.inverted().map(vp.center());
+        const NodeItem* item = nullptr;
+        double best = 0;
+        for (const NodeItem* n : scene_->nodeItems()) {
+            if (n->isHighlighted() && vp.contains(t.map(anchorPoint(n)))) {
+                item = n;
+                break;
+            }
+            const QPointF d = n->pos() - middle;
+            const double dist = d.x() * d.x() + d.y() * d.y();
+            if (!item || dist < best) item = n, best = dist;
+        }
+        anchorNode_ = -1;
+        if (item) anchorName_ = item->name();
+        anchorViewPos_ = item ? t.map(anchorPoint(item)) : QPointF();
+        return;
+    }
     const int toggled = scene_->takeAnchorNode();
     const QRectF vp = viewport()->rect();
     const QTransform t = viewportTransform();
@@ -250,10 +278,17 @@ void TreeCanvas::rememberAnchor() {
 // After the relayout: scroll so that the anchor node is where it was. The view's scene rect grows to allow
 // it (the scene may now be smaller than the part of it that was on screen).
 void TreeCanvas::restoreAnchor(bool newDocument) {
-    if (newDocument) {
+    if (newDocument || (session_->isEditing() && autoFit_)) {
         autoFit_ = true;
         fitToWindow();
         return;
+    }
+    if (!anchorName_.isEmpty()) {
+        const Tree& tree = session_->tree();
+        const std::string name = anchorName_.toStdString();
+        anchorNode_ = tree.find(name);
+        if (auto it = tree.instanceByName.find(name); it != tree.instanceByName.end())
+            anchorNode_ = tree.instances[it->second].rootNode;
     }
     const NodeItem* item = anchorNode_ >= 0 ? scene_->visibleItemFor(anchorNode_) : nullptr;
     if (!item) {
@@ -389,13 +424,79 @@ void TreeCanvas::contextMenuEvent(QContextMenuEvent* e) {
     NodeItem* item = nodeItemAt(e->pos());
     if (item) session_->select(item->treeNode());
     QMenu* menu = createContextMenu(item, this);
+    emit contextMenuAboutToShow(menu, item ? item->treeNode() : -1);
     menu->exec(e->globalPos());
     delete menu;
 }
 
 void TreeCanvas::mousePressEvent(QMouseEvent* e) {
     autoFit_ = false;
+    pressedName_.clear();
+    if (e->button() == Qt::LeftButton)
+        if (NodeItem* item = nodeItemAt(e->pos())) {
+            pressedName_ = item->name();
+            pressPos_ = e->pos();
+        }
     QGraphicsView::mousePressEvent(e);
+}
+
+void TreeCanvas::mouseMoveEvent(QMouseEvent* e) {
+    if (!pressedName_.isEmpty() && (e->buttons() & Qt::LeftButton) &&
+        (e->pos() - pressPos_).manhattanLength() >= QApplication::startDragDistance()) {
+        // Dragging a node moves it (with its subtree) onto the node it is dropped on.
+        auto* drag = new QDrag(this);
+        auto* mime = new QMimeData;
+        mime->setData(kNodeMime, pressedName_.toUtf8());
+        mime->setText(pressedName_);
+        drag->setMimeData(mime);
+        pressedName_.clear();
+        drag->exec(Qt::MoveAction);
+        return;
+    }
+    QGraphicsView::mouseMoveEvent(e);
+}
+
+void TreeCanvas::mouseReleaseEvent(QMouseEvent* e) {
+    pressedName_.clear();
+    QGraphicsView::mouseReleaseEvent(e);
+}
+
+void TreeCanvas::dragEnterEvent(QDragEnterEvent* e) {
+    if (e->mimeData()->hasFormat(kNodeMime) || e->mimeData()->hasFormat(kTypeMime))
+        e->acceptProposedAction();
+    else
+        e->ignore(); // files go to the window, which opens them
+}
+
+void TreeCanvas::dragMoveEvent(QDragMoveEvent* e) {
+    const QMimeData* m = e->mimeData();
+    if (!m->hasFormat(kNodeMime) && !m->hasFormat(kTypeMime)) {
+        e->ignore();
+        return;
+    }
+    // A node goes onto another node; a new one also onto the background (the first node of an empty tree).
+    NodeItem* target = nodeItemAt(e->position().toPoint());
+    if (target && m->hasFormat(kNodeMime) && target->name() == QString::fromUtf8(m->data(kNodeMime)))
+        target = nullptr;
+    if (target || m->hasFormat(kTypeMime))
+        e->acceptProposedAction();
+    else
+        e->ignore();
+}
+
+void TreeCanvas::dropEvent(QDropEvent* e) {
+    const QMimeData* m = e->mimeData();
+    NodeItem* target = nodeItemAt(e->position().toPoint());
+    const int node = target ? target->treeNode() : -1;
+    if (m->hasFormat(kNodeMime)) {
+        if (node < 0) return e->ignore();
+        emit nodeDropped(QString::fromUtf8(m->data(kNodeMime)), node);
+    } else if (m->hasFormat(kTypeMime)) {
+        emit typeDropped(QString::fromUtf8(m->data(kTypeMime)), node);
+    } else {
+        return e->ignore();
+    }
+    e->acceptProposedAction();
 }
 
 void TreeCanvas::resizeEvent(QResizeEvent* e) {

@@ -19,6 +19,9 @@ class TreeCanvas : public QGraphicsView {
     Q_OBJECT
   public:
     static constexpr double kMinZoom = 0.002, kMaxZoom = 4.0, kZoomStep = 1.25;
+    // Drag and drop: a node dragged from the canvas carries its name, a palette entry its type.
+    static constexpr const char* kNodeMime = "application/x-treeplate-node";
+    static constexpr const char* kTypeMime = "application/x-treeplate-type";
 
     explicit TreeCanvas(DocumentSession* session, QWidget* parent = nullptr);
     ~TreeCanvas() override;
@@ -50,6 +53,11 @@ class TreeCanvas : public QGraphicsView {
 
   signals:
     void zoomChanged(double zoom);
+    // Before the context menu shows: others add their entries (treeNode -1: the background).
+    void contextMenuAboutToShow(QMenu* menu, int treeNode);
+    // A node (by name) or a new node of `type` was dropped on `targetNode` (-1: the background).
+    void nodeDropped(const QString& name, int targetNode);
+    void typeDropped(const QString& type, int targetNode);
 
   protected:
     bool event(QEvent* event) override;
@@ -57,6 +65,11 @@ class TreeCanvas : public QGraphicsView {
     void keyPressEvent(QKeyEvent* event) override;
     void contextMenuEvent(QContextMenuEvent* event) override;
     void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dragMoveEvent(QDragMoveEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
     void resizeEvent(QResizeEvent* event) override;
 
   private:
@@ -68,6 +81,9 @@ class TreeCanvas : public QGraphicsView {
     TreeScene* scene_;
     QWidget* legend_;
     int anchorNode_ = -1;
+    QString anchorName_;
+    QString pressedName_; // the node a left press started on: a drag source
+    QPoint pressPos_;     // after an edit: the anchor by name (node indices change)
     QPointF anchorViewPos_;
     bool autoFit_ = true; // until the user zooms or pans, a resize fits the tree again
 };

@@ -204,7 +204,9 @@ TreeScene::TreeScene(DocumentSession* session, QObject* parent)
     // Items never move between rebuilds and a tick only repaints, so the BSP index is built once per
     // rebuild; it finds the exposed items 2-4x faster than NoIndex on 20,000 nodes (measured).
     setItemIndexMethod(QGraphicsScene::BspTreeIndex);
-    connect(session_, &DocumentSession::documentChanged, this, [this] { rebuildItems(true); });
+    // An edit rebuilds like a new file but keeps the view where it is.
+    connect(session_, &DocumentSession::documentChanged, this,
+            [this] { rebuildItems(!session_->isEditing()); });
     connect(session_, &DocumentSession::viewChanged, this, [this] { rebuildItems(false); });
     connect(session_, &DocumentSession::tickChanged, this, &TreeScene::updateStates);
     connect(session_, &DocumentSession::selectionChanged, this, &TreeScene::updateHighlight);

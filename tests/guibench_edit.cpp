@@ -1,0 +1,144 @@
+// Editing speed on the real window (offscreen), on trees of 2,000 nodes (issue 4 asks for under 50 ms):
+// one structured edit command with its rebuild, relayout and repaint; its undo; and the revalidation after
+// a keystroke in the YAML text pane (the text becomes the document: parse, expand, compile, redraw).
+// Built, never run by ctest:  QT_QPA_PLATFORM=offscreen build/tests/guibench_edit
+#include "document_session.h"
+#include "edit_actions.h"
+#include "main_window.h"
+#include "text_sync.h"
+#include "tree_canvas.h"
+#include "tree_scene.h"
+#include "yaml_editor.h"
+
+#include <QUndoStack>
+#include <QtTest>
+
+using namespace tp;
+using namespace tp::ui;
+
+namespace {
+
+// A plain tree of `nodes` primary nodes: a root sequence of selectors of conditions and actions.
+std::string plainTree(int nodes) {
+    const int groups = std::max(1, (nodes - 1) / 10);
+    std::string y = "nodes:\n  root:\n    type: sequence\n    children: [";
+    for (int g = 0; g < groups; ++g) y += (g ? ", g" : "g") + std::to_string(g);
+    y += "]\n";
+    for (int g = 0; g < groups; ++g) {
+        const std::string G = std::to_string(g);
+        y += "  g" + G + ": {type: selector, children: [";
+        for (int k = 0; k < 9; ++k) y += (k ? ", n" : "n") + G + "_" + std::to_string(k);
+        y += "]}\n";
+        for (int k = 0; k < 9; ++k) {
+            const std::string N = "n" + G + "_" + std::to_string(k);
+            if (k % 2)
+                y += "  " + N + ": {type: action, assign: {x" + G + ": x" + G + " + 1}}\n";
+            else
+                y +=
+                    "  " + N + ": {type: condition, S: x" + G + " > " + std::to_string(k) + ", R: default}\n";
+        }
+    }
+    return y;
+}
+
+// The same size with templates: sequence_star instances over conditions (3k + 1 nodes per instance).
+std::string templatedTree(int nodes) {
+    const int perStar = 6;
+    const int stars = std::max(1, nodes / (3 * perStar + 1));
+    std::string y = "nodes:\n  root:\n    type: parallel\n    children: [";
+    for (int s = 0; s < stars; ++s) y += (s ? ", s" : "s") + std::to_string(s);
+    y += "]\n";
+    for (int s = 0; s < stars; ++s) {
+        y += "  s" + std::to_string(s) + ":\n    type: t/sequence_star\n    children: [";
+        for (int k = 0; k < perStar; ++k)
+            y += (k ? ", c" : "c") + std::to_string(s) + "_" + std::to_string(k);
+        y += "]\n";
+        for (int k = 0; k < perStar; ++k)
+            y += "  c" + std::to_string(s) + "_" + std::to_string(k) + ": {type: condition, S: t > " +
+                 std::to_string(k + s % 5) + ", R: default}\n";
+    }
+    return y;
+}
+
+void paint(MainWindow& w) {
+    w.canvas()->viewport()->repaint();
+    QCoreApplication::processEvents();
+}
+
+} // namespace
+
+class GuiBenchEdit : public QObject {
+    Q_OBJECT
+  private slots:
+    void editCommand_data();
+    void editCommand();
+    void undo_data() { editCommand_data(); }
+    void undo();
+    void keystroke_data() { editCommand_data(); }
+    void keystroke();
+};
+
+void GuiBenchEdit::editCommand_data() {
+    QTest::addColumn<bool>("templated");
+    QTest::newRow("2000 plain nodes") << false;
+    QTest::newRow("2000 nodes, templates expanded") << true;
+}
+
+static void openTree(MainWindow& w, bool templated) {
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    const std::string y = templated ? templatedTree(2000) : plainTree(2000);
+    QVERIFY(w.session()->loadText(QString::fromStdString(y), "/tmp/bench.yaml"));
+    if (templated) w.session()->expandAll();
+    paint(w);
+}
+
+void GuiBenchEdit::editCommand() {
+    QFETCH(bool, templated);
+    MainWindow w;
+    openTree(w, templated);
+    int i = 0;
+    QBENCHMARK {
+        // Add a child under a node in the middle, then draw: the whole command as a user waits for it.
+        w.session()->selectByName(templated ? "c50_3" : "g100");
+        if (templated) {
+            QVERIFY(w.editActions()->insertParent("sequence"));
+        } else {
+            QVERIFY(w.editActions()->addChild("action"));
+        }
+        paint(w);
+        ++i;
+    }
+    QVERIFY(i > 0);
+}
+
+void GuiBenchEdit::undo() {
+    QFETCH(bool, templated);
+    MainWindow w;
+    openTree(w, templated);
+    w.session()->selectByName(templated ? "c50_3" : "g100");
+    QVERIFY(w.editActions()->renameSelected("renamed"));
+    QBENCHMARK {
+        w.session()->undoStack()->undo();
+        paint(w);
+        w.session()->undoStack()->redo();
+        paint(w);
+    }
+}
+
+void GuiBenchEdit::keystroke() {
+    QFETCH(bool, templated);
+    MainWindow w;
+    openTree(w, templated);
+    const QString base = w.session()->text();
+    int i = 0;
+    QBENCHMARK {
+        // One character more in a comment at the end: the text pane hands the text over and everything
+        // is revalidated and redrawn.
+        w.session()->setText(base + QStringLiteral("# %1\n").arg(i++));
+        paint(w);
+    }
+}
+
+QTEST_MAIN(GuiBenchEdit)
+#include "guibench_edit.moc"

@@ -1,0 +1,454 @@
+// Editing through the real window (offscreen): each structured command through its action and through the
+// canvas's context menu, checked on the YAML it writes; undo gives back the exact previous YAML and redo
+// the new one; renaming follows every reference; typing in the text pane (a syntax error keeps the last good
+// tree); the library's quick add; save/load round trip, the modified marker, a refused save that loses
+// nothing, the question on close; exports; the autosave copy and its restore.
+#include "autosave_store.h"
+#include "build.h"
+#include "document_io.h"
+#include "document_session.h"
+#include "edit_actions.h"
+#include "errors_panel.h"
+#include "executor.h"
+#include "library_panel.h"
+#include "main_window.h"
+#include "node_item.h"
+#include "text_sync.h"
+#include "tree_canvas.h"
+#include "tree_scene.h"
+#include "yaml_editor.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QClipboard>
+#include <QFile>
+#include <QLineEdit>
+#include <QMenu>
+#include <QMimeData>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTreeWidget>
+#include <QUndoStack>
+#include <QtTest>
+
+using namespace tp;
+using namespace tp::ui;
+
+namespace {
+
+QString example(const char* rel) {
+    return QString(TREEPLATE_RESOURCES) + "/examples/" + rel;
+}
+
+QString readAll(const QString& path) {
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) return {};
+    return QString::fromUtf8(f.readAll());
+}
+
+void writeFile(const QString& path, const QByteArray& bytes) {
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(bytes);
+}
+
+const char* kTree = R"(nodes:
+  root: {type: sequence, children: [check, go]}
+  check: {type: condition, S: x > 0, R: default}
+  go: {type: action, assign: {y: __STATE__check + 1}}
+samples: [{x: 0}, {x: 1}]
+)";
+
+// The root's state in each of `ticks` ticks.
+std::vector<std::string> trace(const QString& yaml, const std::vector<std::string>& nodes, int ticks) {
+    auto b = buildFromText(yaml.toStdString(), "/tmp/trace.yaml");
+    std::vector<std::string> out;
+    if (!b->runnable()) return {"not runnable: " + b->diags.formatAll()};
+    Executor ex(b->program);
+    for (int t = 0; t < ticks; ++t) {
+        ex.tick();
+        std::string line;
+        for (const std::string& n : nodes)
+            line += n + "=" + std::to_string(int(ex.state(b->tree.find(n)))) + " ";
+        out.push_back(line);
+    }
+    return out;
+}
+
+} // namespace
+
+class TestGuiEditing : public QObject {
+    Q_OBJECT
+  private slots:
+    void initTestCase();
+    void init();
+    void cleanup();
+
+    void addChildThenUndoRedo();
+    void insertParentAndDeleteKeepingChildren();
+    void deleteSubtreeFromTheContextMenu();
+    void renameFollowsEveryReference();
+    void changeTypeAndReorder();
+    void cutAndPasteAsYaml();
+    void dropMovesASubtree();
+    void quickAddFromTheLibrary();
+    void inlineGivesTheSameTrace();
+    void typingWithASyntaxErrorKeepsTheLastGoodTree();
+    void typingIsOneUndoableCommand();
+    void cursorInTextSelectsTheNode();
+    void unchangedDocumentSavesByteForByte();
+    void saveRoundTripAndModifiedMarker();
+    void refusedSaveLosesNothing();
+    void closingAsksAboutUnsavedChanges();
+    void exportsExpandedYamlDotAndImage();
+    void autosaveAndRestore();
+
+  private:
+    QString text() const { return w_->session()->text(); }
+    void select(const char* name) { w_->session()->selectByName(name); }
+    QAction* act(const char* name) const { return w_->action(name); }
+
+    std::unique_ptr<MainWindow> w_;
+    QTemporaryDir dir_;
+};
+
+void TestGuiEditing::initTestCase() {
+    QStandardPaths::setTestModeEnabled(true); // the autosave folder goes under ~/.qttest
+    QApplication::setApplicationName("treeplate-test-editing");
+}
+
+void TestGuiEditing::init() {
+    QDir(AutosaveStore::defaultDirectory()).removeRecursively();
+    w_ = std::make_unique<MainWindow>();
+    w_->setSaveQuestion([](const QString&) { return QMessageBox::Discard; });
+    w_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(w_.get()));
+    const QString path = dir_.filePath("tree.yaml");
+    writeFile(path, kTree);
+    QVERIFY(w_->openFile(path));
+}
+
+void TestGuiEditing::cleanup() {
+    w_.reset();
+}
+
+void TestGuiEditing::addChildThenUndoRedo() {
+    const QString before = text();
+    select("root");
+    act("addChild")->trigger();
+    const QString after = text();
+    QVERIFY(after.contains("children: [check, go, action]"));
+    QVERIFY2(after.contains("  action:\n    type: action\n"), qPrintable(after));
+    QCOMPARE(w_->session()->tree().nodes[w_->session()->selectedNode()].name, std::string("action"));
+    QVERIFY(w_->canvas()->treeScene()->itemForNode(w_->session()->tree().find("action")));
+    QVERIFY(w_->isWindowModified());
+    QCOMPARE(act("undo")->text(), QString("&Undo Add action"));
+    act("undo")->trigger();
+    QCOMPARE(text(), before); // exactly the bytes read, the user's layout included
+    QVERIFY(!w_->isWindowModified());
+    QCOMPARE(w_->session()->tree().find("action"), -1);
+    act("redo")->trigger();
+    QCOMPARE(text(), after);
+    QVERIFY(w_->canvas()->treeScene()->itemForNode(w_->session()->tree().find("action")));
+}
+
+void TestGuiEditing::insertParentAndDeleteKeepingChildren() {
+    select("check");
+    act("insertParent")->trigger();
+    QVERIFY2(text().contains("  root:\n    type: sequence\n    children: [sequence, go]\n"),
+             qPrintable(text()));
+    QVERIFY(text().contains("  sequence:\n    type: sequence\n    children: [check]\n"));
+    const QString inserted = text();
+    select("sequence");
+    act("deleteNode")->trigger();
+    QVERIFY2(text().contains("  root:\n    type: sequence\n    children: [check, go]\n"), qPrintable(text()));
+    QCOMPARE(w_->session()->tree().find("sequence"), -1);
+    act("undo")->trigger();
+    QCOMPARE(text(), inserted);
+}
+
+void TestGuiEditing::deleteSubtreeFromTheContextMenu() {
+    const int node = w_->session()->tree().find("go");
+    w_->session()->select(node);
+    QMenu menu;
+    emit w_->canvas()->contextMenuAboutToShow(&menu, node);
+    QAction* del = nullptr;
+    for (QAction* a : menu.actions())
+        if (a->objectName() == "deleteSubtree") del = a;
+    QVERIFY(del);
+    QVERIFY(del->isEnabled());
+    del->trigger();
+    QVERIFY(!text().contains("go:"));
+    QVERIFY(text().contains("children: [check]"));
+    QCOMPARE(w_->session()->tree().find("go"), -1);
+    QCOMPARE(act("undo")->text(), QString("&Undo Delete go"));
+}
+
+void TestGuiEditing::renameFollowsEveryReference() {
+    select("check");
+    w_->editActions()->setNameQuestion([](const QString&) { return QString("ready"); });
+    act("rename")->trigger();
+    QVERIFY2(text().contains("children: [ready, go]"), qPrintable(text()));
+    QVERIFY(text().contains("  ready:\n    type: condition\n"));
+    QVERIFY(text().contains("y: __STATE__ready + 1")); // the expression follows
+    QVERIFY(!text().contains("check"));
+    QVERIFY(w_->session()->runnable());
+    QCOMPARE(w_->session()->tree().nodes[w_->session()->selectedNode()].name, std::string("ready"));
+    // A clash is refused, nothing changes.
+    const QString before = text();
+    select("go");
+    QVERIFY(!w_->editActions()->renameSelected("ready"));
+    QCOMPARE(text(), before);
+}
+
+void TestGuiEditing::changeTypeAndReorder() {
+    select("root");
+    QVERIFY(w_->editActions()->changeSelectedType("selector"));
+    QVERIFY(text().contains("  root:\n    type: selector\n    children: [check, go]\n"));
+    select("go");
+    act("moveUp")->trigger();
+    QVERIFY2(text().contains("children: [go, check]"), qPrintable(text()));
+    act("undo")->trigger();
+    act("undo")->trigger();
+    QCOMPARE(text(), QString(kTree)); // the bytes as read
+}
+
+void TestGuiEditing::cutAndPasteAsYaml() {
+    select("go");
+    act("cut")->trigger();
+    const QString clip = QApplication::clipboard()->text();
+    QVERIFY2(clip.startsWith("go:\n  type: action\n"), qPrintable(clip)); // pastes into a text editor as is
+    QVERIFY(!text().contains("  go:\n"));
+    select("root");
+    act("paste")->trigger();
+    QVERIFY2(text().contains("children: [check, go]"), qPrintable(text()));
+    // Pasting again: the name is taken, the copy gets a free one.
+    select("root");
+    act("paste")->trigger();
+    QVERIFY2(text().contains("children: [check, go, go_2]"), qPrintable(text()));
+}
+
+void TestGuiEditing::dropMovesASubtree() {
+    select("check");
+    QVERIFY(w_->editActions()->insertParent("selector"));
+    emit w_->canvas()->nodeDropped("go", w_->session()->tree().find("selector"));
+    QVERIFY2(text().contains("  selector:\n    type: selector\n    children: [check, go]\n"),
+             qPrintable(text()));
+    QVERIFY(text().contains("    children: [selector]\n"));
+    // Onto its own subtree: refused, nothing changes.
+    const QString before = text();
+    emit w_->canvas()->nodeDropped("selector", w_->session()->tree().find("check"));
+    QCOMPARE(text(), before);
+}
+
+void TestGuiEditing::quickAddFromTheLibrary() {
+    select("root");
+    LibraryPanel* lib = w_->libraryPanel();
+    QTest::keyClicks(lib->searchBox(), "cond");
+    QCOMPARE(lib->firstMatch(), QString("condition"));
+    QTest::keyClick(lib->searchBox(), Qt::Key_Return);
+    QVERIFY2(text().contains("children: [check, go, condition]"), qPrintable(text()));
+    QVERIFY(lib->searchBox()->text().isEmpty());
+    // Templates are there too, with their arguments.
+    QTest::keyClicks(lib->searchBox(), "lat");
+    QCOMPARE(lib->firstMatch(), QString("t/latch"));
+    const auto found = lib->list()->findItems("latch", Qt::MatchExactly | Qt::MatchRecursive);
+    QVERIFY(!found.isEmpty());
+    QCOMPARE(found.first()->text(1), QString("child*"));
+}
+
+void TestGuiEditing::inlineGivesTheSameTrace() {
+    QVERIFY(w_->openFile(example("latch.yaml")));
+    const QString before = text();
+    const auto was = trace(before, {"example", "c"}, 5);
+    select("example");
+    QVERIFY(act("inlineInstance")->isEnabled());
+    act("inlineInstance")->trigger();
+    QVERIFY2(!text().contains("t/latch"), qPrintable(text()));
+    QVERIFY(text().contains("_example_mask"));
+    QCOMPARE(trace(text(), {"example", "c"}, 5), was);
+}
+
+void TestGuiEditing::typingWithASyntaxErrorKeepsTheLastGoodTree() {
+    YamlEditor* ed = w_->textEditor();
+    const std::size_t nodes = w_->session()->tree().nodes.size();
+    QCOMPARE(ed->toPlainText(), text());
+    ed->setFocus();
+    ed->moveCursor(QTextCursor::End);
+    QTest::keyClicks(ed, "oops: [unclosed");
+    QTest::keyClick(ed, Qt::Key_Return);
+    QTRY_VERIFY(w_->session()->textHasErrors());
+    QCOMPARE(w_->session()->tree().nodes.size(), nodes); // the canvas keeps the last good tree
+    QCOMPARE(w_->canvas()->treeScene()->nodeItems().size(), nodes);
+    QVERIFY(!ed->statusBanner().isEmpty());
+    QVERIFY(!ed->diagnostics().isEmpty());
+    QVERIFY(w_->errorsPanel()->rowCount() > 0);
+    QVERIFY(w_->session()->isModified());
+    // A structured edit now would overwrite the typing: refused.
+    select("root");
+    QVERIFY(!w_->editActions()->addChild("action"));
+    QVERIFY(ed->toPlainText().contains("oops: [unclosed"));
+    // Fixing the text brings the tree back.
+    QTest::keyClick(ed, Qt::Key_Backspace);
+    QTest::keyClick(ed, Qt::Key_Backspace);
+    QTest::keyClicks(ed, "]");
+    QTRY_VERIFY(!w_->session()->textHasErrors());
+    QVERIFY(ed->statusBanner().isEmpty());
+}
+
+void TestGuiEditing::typingIsOneUndoableCommand() {
+    const QString before = text();
+    YamlEditor* ed = w_->textEditor();
+    ed->setFocus();
+    QTextCursor c = ed->textCursor();
+    c.movePosition(QTextCursor::Start);
+    ed->setTextCursor(c);
+    QTest::keyClicks(ed, "# my comment");
+    QTest::keyClick(ed, Qt::Key_Return);
+    QTRY_COMPARE(w_->session()->text(), "# my comment\n" + before);
+    QCOMPARE(act("undo")->text(), QString("&Undo Edit YAML text"));
+    // The comment is kept by a structured edit of the canvas? No: only by text edits; saving keeps it.
+    QString error;
+    QVERIFY(w_->session()->save(&error));
+    QCOMPARE(readAll(w_->session()->path()), "# my comment\n" + before);
+    act("undo")->trigger();
+    QCOMPARE(text(), before);
+    QCOMPARE(ed->toPlainText(), before);
+}
+
+void TestGuiEditing::cursorInTextSelectsTheNode() {
+    YamlEditor* ed = w_->textEditor();
+    ed->goTo(3, 3); // check: {...}
+    QCOMPARE(w_->session()->selectedNode(), w_->session()->tree().find("check"));
+    select("go");
+    QCOMPARE(ed->highlightedLines(), qMakePair(4, 4));
+}
+
+void TestGuiEditing::unchangedDocumentSavesByteForByte() {
+    // A file Treeplate did not write, with comments and its own layout: saved unchanged, byte for byte.
+    const QString path = dir_.filePath("mine.yaml");
+    const QByteArray mine = "# my tree\nnodes:\n    root:   {type: sequence, children: [a]}   # root\n"
+                            "    a: {type: action, assign: {x: 1}}\n";
+    writeFile(path, mine);
+    QVERIFY(w_->openFile(path));
+    QVERIFY(w_->session()->save());
+    QCOMPARE(readAll(path).toUtf8(), mine);
+}
+
+void TestGuiEditing::saveRoundTripAndModifiedMarker() {
+    select("root");
+    QVERIFY(w_->editActions()->addChild("condition"));
+    QVERIFY(w_->windowTitle().contains("[*]"));
+    QVERIFY(w_->isWindowModified());
+    const QString edited = text();
+    act("save")->trigger();
+    QVERIFY(!w_->isWindowModified());
+    QCOMPARE(readAll(w_->session()->path()), edited);
+    // Read back: the same document, and it saves as the same bytes (deterministic).
+    QVERIFY(w_->openFile(w_->session()->path()));
+    QCOMPARE(text(), edited);
+    auto b = buildFromText(edited.toStdString(), "x.yaml");
+    QVERIFY(b->document);
+    QCOMPARE(QString::fromStdString(saveDocument(*b->document)), edited);
+}
+
+void TestGuiEditing::refusedSaveLosesNothing() {
+    select("root");
+    QVERIFY(w_->editActions()->addChild("action"));
+    const QString edited = text();
+    const QString original = readAll(w_->session()->path());
+    // A folder that cannot be created (under a regular file) refuses the write, even for root.
+    const QString blocked = dir_.filePath("tree.yaml") + "/sub/tree.yaml";
+    QString error;
+    QVERIFY(!w_->session()->saveAs(blocked, &error));
+    QVERIFY2(error.contains("Could not save"), qPrintable(error));
+    QCOMPARE(text(), edited); // nothing lost
+    QVERIFY(w_->session()->isModified());
+    QCOMPARE(readAll(w_->session()->path()), original); // and the file on disk is as it was
+    QCOMPARE(w_->session()->path(), dir_.filePath("tree.yaml"));
+}
+
+void TestGuiEditing::closingAsksAboutUnsavedChanges() {
+    select("root");
+    QVERIFY(w_->editActions()->addChild("action"));
+    int asked = 0;
+    w_->setSaveQuestion([&](const QString& name) {
+        ++asked;
+        [&] { QCOMPARE(name, QString("tree.yaml")); }();
+        return QMessageBox::Cancel;
+    });
+    QVERIFY(!w_->close()); // cancelled: still open, still modified
+    QCOMPARE(asked, 1);
+    QVERIFY(w_->session()->isModified());
+    // Opening another file asks too.
+    QVERIFY(!w_->openFile(example("latch.yaml")));
+    QCOMPARE(asked, 2);
+    w_->setSaveQuestion([&](const QString&) { return QMessageBox::Save; });
+    QVERIFY(w_->close());
+    QVERIFY(readAll(dir_.filePath("tree.yaml")).contains("children: [check, go, action]"));
+}
+
+void TestGuiEditing::exportsExpandedYamlDotAndImage() {
+    QVERIFY(w_->openFile(example("latch.yaml")));
+    QStringList asked;
+    QString target;
+    w_->setFileQuestion([&](const QString& title, const QString&, const QString&) {
+        asked << title;
+        return target;
+    });
+    target = dir_.filePath("expanded.yaml");
+    w_->action("exportExpanded")->trigger();
+    const QString expanded = readAll(target);
+    QVERIFY2(!expanded.contains("t/latch") && expanded.contains("_example_mask"), qPrintable(expanded));
+    QCOMPARE(trace(expanded, {"example", "c"}, 5), trace(text(), {"example", "c"}, 5));
+    target = dir_.filePath("tree.dot");
+    w_->action("exportDot")->trigger();
+    QVERIFY(readAll(target).startsWith("digraph"));
+    target = dir_.filePath("tree.svg");
+    w_->action("exportImage")->trigger();
+    QVERIFY(readAll(target).contains("<svg"));
+    target = dir_.filePath("tree.png");
+    w_->action("exportImage")->trigger();
+    QImage png(target);
+    QVERIFY(!png.isNull());
+    QCOMPARE(asked.size(), 4);
+}
+
+void TestGuiEditing::autosaveAndRestore() {
+    select("root");
+    QVERIFY(w_->editActions()->addChild("action"));
+    const QString edited = text();
+    const QString path = w_->session()->path();
+    w_->autosaveNow();
+    // The "crash": the window goes without saving or discarding.
+    w_->setSaveQuestion([](const QString&) { return QMessageBox::Discard; });
+    auto crashed = std::move(w_);
+    crashed->hide();
+    crashed.release()->deleteLater();        // not closed: no clean close, the copy stays
+    QCOMPARE(readAll(path), QString(kTree)); // the file on disk was never touched
+
+    w_ = std::make_unique<MainWindow>();
+    w_->setSaveQuestion([](const QString&) { return QMessageBox::Discard; });
+    QStringList offered;
+    w_->setRestoreQuestion([&](const AutosaveEntry& e) {
+        offered << e.originalPath;
+        return true;
+    });
+    QCOMPARE(w_->offerRestore(), 1);
+    QCOMPARE(offered, QStringList{QFileInfo(path).absoluteFilePath()});
+    QCOMPARE(text(), edited);
+    QCOMPARE(w_->session()->path(), QFileInfo(path).absoluteFilePath());
+    QVERIFY(w_->session()->isModified());
+    act("undo")->trigger(); // the restore is a change of the file on disk
+    QCOMPARE(text(), QString(kTree));
+    act("redo")->trigger();
+    act("save")->trigger();
+    QCOMPARE(readAll(path), edited);
+    // Saved: nothing is offered any more.
+    auto again = std::make_unique<MainWindow>();
+    again->setRestoreQuestion([&](const AutosaveEntry&) { return true; });
+    QCOMPARE(again->offerRestore(), 0);
+}
+
+QTEST_MAIN(TestGuiEditing)
+#include "test_gui_editing.moc"
