@@ -46,6 +46,13 @@ std::unique_ptr<Build> buildFromText(const std::string& text, const std::string&
     return b;
 }
 
+std::unique_ptr<Build> buildFromDocument(Document doc, const BuildOptions& opt) {
+    auto b = std::make_unique<Build>();
+    b->document = std::move(doc);
+    finish(*b, opt);
+    return b;
+}
+
 Document expandedDocument(const Build& build) {
     Document out;
     if (build.document) {

@@ -34,6 +34,8 @@ struct Build {
 std::unique_ptr<Build> buildFromFile(const std::string& path, const BuildOptions& opt = {});
 std::unique_ptr<Build> buildFromText(const std::string& text, const std::string& path,
                                      const BuildOptions& opt = {});
+// From a document already in memory (an edited one): no parsing. Its locations are those it carries.
+std::unique_ptr<Build> buildFromDocument(Document doc, const BuildOptions& opt = {});
 
 // A template-free document with the same nodes, variables and samples: it loads and runs with the same
 // trace as the original.

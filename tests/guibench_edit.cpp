@@ -109,6 +109,8 @@ void GuiBenchEdit::editCommand() {
         paint(w);
         ++i;
     }
+    // The places of the edited text are read off the UI thread after the repaint.
+    while (w.session()->isBuilding()) QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents, 5);
     QVERIFY(i > 0);
 }
 
@@ -136,6 +138,8 @@ void GuiBenchEdit::keystroke() {
         // One character more in a comment at the end: the text pane hands the text over and everything
         // is revalidated and redrawn.
         w.session()->setText(base + QStringLiteral("# %1\n").arg(i++));
+        // The text is read off the UI thread: wait for the new tree, then draw it.
+        while (w.session()->isBuilding()) QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents, 5);
         paint(w);
     }
 }

@@ -5,6 +5,7 @@
 // nothing, the question on close; exports; the autosave copy and its restore.
 #include "autosave_store.h"
 #include "build.h"
+#include "colors.h"
 #include "document_io.h"
 #include "document_session.h"
 #include "edit_actions.h"
@@ -141,6 +142,11 @@ void TestGuiEditing::addChildThenUndoRedo() {
     QVERIFY2(after.contains("  action:\n    type: action\n"), qPrintable(after));
     QCOMPARE(w_->session()->tree().nodes[w_->session()->selectedNode()].name, std::string("action"));
     QVERIFY(w_->canvas()->treeScene()->itemForNode(w_->session()->tree().find("action")));
+    // The edited document was built from memory; the places of the new text follow off the UI thread,
+    // and the text pane then marks the new node's lines.
+    QTRY_VERIFY(!w_->session()->isBuilding());
+    const int line = int(after.left(after.indexOf("  action:\n")).count('\n')) + 1;
+    QCOMPARE(w_->textEditor()->highlightedLines(), qMakePair(line, line + 2));
     QVERIFY(w_->isWindowModified());
     QCOMPARE(act("undo")->text(), QString("&Undo Add action"));
     act("undo")->trigger();
@@ -235,6 +241,11 @@ void TestGuiEditing::dropMovesASubtree() {
     QVERIFY2(text().contains("  selector:\n    type: selector\n    children: [check, go]\n"),
              qPrintable(text()));
     QVERIFY(text().contains("    children: [selector]\n"));
+    // Beside a sibling: reordered.
+    emit w_->canvas()->nodeDroppedBeside("go", w_->session()->tree().find("check"), false);
+    QVERIFY2(text().contains("    children: [go, check]\n"), qPrintable(text()));
+    emit w_->canvas()->nodeDroppedBeside("go", w_->session()->tree().find("check"), true);
+    QVERIFY2(text().contains("    children: [check, go]\n"), qPrintable(text()));
     // Onto its own subtree: refused, nothing changes.
     const QString before = text();
     emit w_->canvas()->nodeDropped("selector", w_->session()->tree().find("check"));
@@ -411,7 +422,17 @@ void TestGuiEditing::exportsExpandedYamlDotAndImage() {
     w_->action("exportImage")->trigger();
     QImage png(target);
     QVERIFY(!png.isNull());
-    QCOMPARE(asked.size(), 4);
+    // With states, the latch's border is green at tick 3; without, everything is drawn as not run yet.
+    for (int i = 0; i < 3; ++i) w_->session()->step();
+    target = dir_.filePath("states.svg");
+    w_->action("exportImage")->trigger();
+    const QString green = colors::state(State::Success).name();
+    QVERIFY(readAll(target).contains(green, Qt::CaseInsensitive));
+    target = dir_.filePath("plain.svg");
+    w_->action("exportImagePlain")->trigger();
+    QVERIFY(!readAll(target).contains(green, Qt::CaseInsensitive));
+    QCOMPARE(w_->session()->shownTick(), std::size_t(3)); // back where it was
+    QCOMPARE(asked.size(), 6);
 }
 
 void TestGuiEditing::autosaveAndRestore() {

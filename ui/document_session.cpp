@@ -50,7 +50,9 @@ DocumentSession::DocumentSession(QObject* parent) : QObject(parent), undo_(new Q
     connect(undo_, &QUndoStack::cleanChanged, this, [this](bool clean) { emit modifiedChanged(!clean); });
 }
 
-DocumentSession::~DocumentSession() = default;
+DocumentSession::~DocumentSession() {
+    joinWorkers(true);
+}
 
 const Tree& DocumentSession::tree() const {
     static const Tree empty;
@@ -109,6 +111,12 @@ bool DocumentSession::reload() {
 bool DocumentSession::startDocument(const QString& text, const QString& path, bool untitled) {
     samplesOverride_.reset();
     failed_.reset();
+    prepared_.reset();
+    spare_.reset();
+    ++generation_;
+    buildPending_ = false;
+    locationsStale_ = false;
+    builtText_ = text;
     untitled_ = untitled;
     text_ = text;
     undo_->clear();
@@ -139,6 +147,7 @@ bool DocumentSession::edit(const QString& name, const EditFn& fn, QString* error
         return false;
     };
     prepareChange();
+    if (buildPending_) applyText(text_); // typing still being read: the edit starts from its document
     if (failed_)
         return fail(tr("The YAML text has errors: fix them first (nothing you typed is overwritten)."));
     const Document* current = document();
@@ -148,26 +157,115 @@ bool DocumentSession::edit(const QString& name, const EditFn& fn, QString* error
     if (!fn(copy, why)) return fail(QString::fromStdString(why));
     const QString after = QString::fromStdString(saveDocument(copy));
     if (after == text_) return fail(tr("Nothing changed."));
+    prepared_ = buildFromDocument(std::move(copy));
+    preparedText_ = after;
     undo_->push(new TextCommand(this, name, text_, after, TextCommand::Structured));
     return true;
 }
 
 void DocumentSession::applyText(const QString& text) {
+    applyText(text, false);
+}
+
+void DocumentSession::applyText(const QString& text, bool background) {
     text_ = text;
-    auto b = buildFromText(text.toStdString(), path_.toStdString());
+    ++generation_;
+    std::unique_ptr<Build> b;
+    bool stale = false;
+    if (prepared_ && preparedText_ == text) {
+        b = std::move(prepared_); // the edited document itself: nothing to parse
+        stale = true;
+    } else if (spare_ && spareText_ == text) {
+        b = std::move(spare_); // undo/redo right after a change: the build it replaced
+        stale = spareStale_;
+    } else if (background) {
+        startBuild(text, generation_, false);
+        emit textChanged();
+        return;
+    } else {
+        b = buildFromText(text.toStdString(), path_.toStdString());
+    }
+    prepared_.reset();
+    take(std::move(b), text, stale);
+    emit textChanged();
+}
+
+void DocumentSession::take(std::unique_ptr<Build> b, const QString& text, bool stale) {
+    buildPending_ = false;
     if (!b->document) {
         // It does not read as YAML: keep showing the last good tree.
         failed_ = std::move(b);
-        emit textChanged();
         emit diagnosticsChanged();
         return;
     }
     failed_.reset();
-    adoptEdited(std::move(b));
-    emit textChanged();
+    const QString oldText = builtText_;
+    const bool oldStale = locationsStale_;
+    std::unique_ptr<Build> old = adoptEdited(std::move(b));
+    spare_ = std::move(old);
+    spareText_ = oldText;
+    spareStale_ = oldStale;
+    builtText_ = text;
+    locationsStale_ = stale;
+    // A document built from memory carries the old text's places: read the new text off the UI thread and
+    // take its places (for the error marks and the text pane) when it is done.
+    if (stale) startBuild(text, generation_, true);
 }
 
-void DocumentSession::adoptEdited(std::unique_ptr<Build> b) {
+void DocumentSession::startBuild(const QString& text, quint64 generation, bool placesOnly) {
+    joinWorkers(false);
+    buildPending_ = !placesOnly;
+    auto done = std::make_shared<std::atomic<bool>>(false);
+    std::thread t(
+        [this, done, generation, placesOnly, text = text.toStdString(), path = path_.toStdString()] {
+            std::shared_ptr<Build> b = buildFromText(text, path);
+            // Delivered on the session's thread; dropped with the session if it is gone by then.
+            QMetaObject::invokeMethod(
+                this, [this, generation, placesOnly, b] { finishBuild(generation, placesOnly, b); },
+                Qt::QueuedConnection);
+            *done = true;
+        });
+    workers_.push_back({std::move(t), done});
+}
+
+void DocumentSession::joinWorkers(bool all) {
+    // Finished threads are joined as new ones start; the destructor waits for the rest (a build is short).
+    std::erase_if(workers_, [all](Worker& w) {
+        if (!all && !*w.done) return false;
+        w.thread.join();
+        return true;
+    });
+}
+
+void DocumentSession::finishBuild(quint64 generation, bool placesOnly, const std::shared_ptr<Build>& b) {
+    if (generation != generation_) return; // the text changed again since: a newer build is coming
+    if (!placesOnly) {
+        take(std::make_unique<Build>(std::move(*b)), text_, false);
+        return;
+    }
+    if (!build_ || !b->document || !locationsStale_) return;
+    Tree& t = build_->tree;
+    const Tree& fresh = b->tree;
+    if (t.nodes.size() != fresh.nodes.size() || t.instances.size() != fresh.instances.size()) return;
+    // The same text built again: the same tree, now with the places where the text writes it.
+    for (std::size_t i = 0; i < t.nodes.size(); ++i) {
+        t.nodes[i].loc = fresh.nodes[i].loc;
+        t.nodes[i].fields = fresh.nodes[i].fields;
+    }
+    for (std::size_t i = 0; i < t.instances.size(); ++i) t.instances[i].loc = fresh.instances[i].loc;
+    if (t.variables.size() == fresh.variables.size()) t.variables = fresh.variables;
+    build_->document = std::move(b->document);
+    build_->diags = b->diags;
+    locationsStale_ = false;
+    emit diagnosticsChanged();
+    emit placesChanged();
+}
+
+bool DocumentSession::isBuilding() const {
+    return buildPending_ || locationsStale_;
+}
+
+std::unique_ptr<Build> DocumentSession::adoptEdited(std::unique_ptr<Build> b) {
     // The view, the selection and the breakpoints follow the nodes by name into the rebuilt tree.
     const Tree& old = tree();
     std::set<std::string> expanded, collapsed;
@@ -186,7 +284,7 @@ void DocumentSession::adoptEdited(std::unique_ptr<Build> b) {
         b->program.samples = compileSamples(*samplesOverride_, b->program, d);
     }
     editing_ = true;
-    adopt(std::move(b), path_, [&] {
+    std::unique_ptr<Build> replaced = adopt(std::move(b), path_, [&] {
         const Tree& now = tree();
         view_.expandAll = expandAll;
         view_.expanded.assign(now.instances.size(), 0);
@@ -203,6 +301,7 @@ void DocumentSession::adoptEdited(std::unique_ptr<Build> b) {
     });
     editing_ = false;
     emit selectionChanged(selected_);
+    return replaced;
 }
 
 void DocumentSession::selectByName(const std::string& name) {
@@ -257,16 +356,19 @@ bool DocumentSession::saveAs(const QString& path, QString* error) {
     undo_->setClean();
     if (moved) {
         // Imports and error places are relative to the file: read it again from its new place.
+        prepared_.reset();
+        spare_.reset();
         applyText(text_);
         emit pathChanged(path_);
     }
     return true;
 }
 
-void DocumentSession::adopt(std::unique_ptr<Build> b, const QString& path,
-                            const std::function<void()>& restore) {
+std::unique_ptr<Build> DocumentSession::adopt(std::unique_ptr<Build> b, const QString& path,
+                                              const std::function<void()>& restore) {
     setRunning(false);
     executor_.reset();
+    std::unique_ptr<Build> replaced = std::move(build_);
     build_ = std::move(b);
     path_ = path;
     if (build_->runnable()) executor_ = std::make_unique<Executor>(build_->program);
@@ -283,6 +385,7 @@ void DocumentSession::adopt(std::unique_ptr<Build> b, const QString& path,
     emit breakpointsChanged();
     emit samplesChanged();
     emit tickChanged();
+    return replaced;
 }
 
 void DocumentSession::rebuildView() {

@@ -12,9 +12,11 @@
 #include <QString>
 #include <QTimer>
 
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <optional>
+#include <thread>
 #include <vector>
 
 class QUndoStack;
@@ -66,7 +68,12 @@ class DocumentSession : public QObject {
     // over (the text pane) hand it over now, on aboutToChangeText.
     void prepareChange() { emit aboutToChangeText(); }
     // Makes `text` the document's text (what TextCommand does; use setText or edit to make it undoable).
+    // `background`: read it off the UI thread (typing); the tree follows when that is done.
     void applyText(const QString& text);
+    void applyText(const QString& text, bool background);
+    // A text is being read off the UI thread (typing), or the places of an edited document are (isBuilding
+    // turns false and placesChanged() follows).
+    bool isBuilding() const;
     // After an edit the tree is rebuilt and node indices change: select by name.
     void selectByName(const std::string& name);
     // The lines (1-based, inclusive) where the file declares `node` (a member of a templated node: the
@@ -148,8 +155,9 @@ class DocumentSession : public QObject {
     void diagnosticsChanged();
     void modifiedChanged(bool modified);
     void pathChanged(const QString& path);
-    void viewChanged(); // expanded/collapsed changed: relayout (the document is the same)
-    void tickChanged(); // the shown tick changed: repaint states and memory
+    void placesChanged(); // the lines and columns of the nodes and diagnostics were brought up to date
+    void viewChanged();   // expanded/collapsed changed: relayout (the document is the same)
+    void tickChanged();   // the shown tick changed: repaint states and memory
     void runningChanged(bool running);
     void breakpointHit(int node, qulonglong tick);
     void breakpointsChanged();
@@ -158,9 +166,16 @@ class DocumentSession : public QObject {
 
   private:
     // Takes `b` as the document; `restore` (optional) sets the view state before the views hear of it.
-    void adopt(std::unique_ptr<Build> b, const QString& path, const std::function<void()>& restore = {});
+    // Returns the build it replaced.
+    std::unique_ptr<Build> adopt(std::unique_ptr<Build> b, const QString& path,
+                                 const std::function<void()>& restore = {});
+    // The build of `text` becomes the document (or, when it does not read, the text's diagnostics).
+    void take(std::unique_ptr<Build> b, const QString& text, bool stale);
+    void startBuild(const QString& text, quint64 generation, bool placesOnly);
+    void finishBuild(quint64 generation, bool placesOnly, const std::shared_ptr<Build>& b);
+    void joinWorkers(bool all);
     bool startDocument(const QString& text, const QString& path, bool untitled);
-    void adoptEdited(std::unique_ptr<Build> b);
+    std::unique_ptr<Build> adoptEdited(std::unique_ptr<Build> b);
     void rebuildView();
     void runBatch();
     bool tickOnce(); // returns true when a breakpoint fired
@@ -176,6 +191,19 @@ class DocumentSession : public QObject {
     bool editing_ = false;
     QUndoStack* undo_;
     std::optional<Value> samplesOverride_; // samples set in the GUI, kept across edits
+    // Builds kept to skip reading a text again: the edited document of the command being pushed, and the
+    // build the last change replaced (what undo, or redo after it, goes back to).
+    std::unique_ptr<Build> prepared_, spare_;
+    QString preparedText_, spareText_, builtText_;
+    bool spareStale_ = false;
+    bool locationsStale_ = false; // build_ came from an edited document: its places are the old text's
+    bool buildPending_ = false;   // the text is being read off the UI thread
+    quint64 generation_ = 0;      // of the text: a background build of an older one is dropped
+    struct Worker {
+        std::thread thread;
+        std::shared_ptr<std::atomic<bool>> done;
+    };
+    std::vector<Worker> workers_;
     ViewOptions view_;
     ViewTree viewTree_;
     std::size_t shownTick_ = 0;

@@ -11,6 +11,8 @@
 #include <QMimeData>
 #include <QWidget>
 
+#include <algorithm>
+
 namespace tp::ui {
 
 namespace {
@@ -267,6 +269,29 @@ bool EditActions::moveNode(const QString& name, int targetTreeNode) {
         tr("Move %1 under %2").arg(name, qs(target)), node,
         [&](Document& d, const std::string& n, std::string& error) {
             return tp::moveNode(d, n, target, -1, &error);
+        },
+        node);
+}
+
+bool EditActions::moveNodeBeside(const QString& name, int targetTreeNode, bool after) {
+    const std::string node = name.toStdString();
+    const std::string target = declarationOf(targetTreeNode);
+    const Document* doc = session_->document();
+    if (!doc || node.empty() || target.empty() || node == target) return false;
+    const std::string parent = parentOf(doc->nodes, target);
+    if (parent.empty()) {
+        emit message(tr("Move: the root has no siblings; drop on the middle of a node to move under it."));
+        return false;
+    }
+    // The index it will have among the parent's children once it has left its place.
+    std::vector<std::string> siblings = childrenOf(doc->nodes, parent);
+    std::erase(siblings, node);
+    const auto at = std::find(siblings.begin(), siblings.end(), target) - siblings.begin();
+    const int index = static_cast<int>(at) + (after ? 1 : 0);
+    return run(
+        tr("Move %1 %2 %3").arg(name, after ? tr("after") : tr("before"), qs(target)), node,
+        [&](Document& d, const std::string& n, std::string& error) {
+            return tp::moveNode(d, n, parent, index, &error);
         },
         node);
 }

@@ -49,6 +49,8 @@ class EditActions : public QObject {
     bool changeSelectedType(const QString& type);
     bool moveNode(const QString& name, int targetTreeNode); // drag and drop: the last child of the target
     bool inlineSelected();                                  // a templated node becomes its expansion
+    // Drag and drop beside a node: `name` goes just before (or after) `targetTreeNode` in its parent.
+    bool moveNodeBeside(const QString& name, int targetTreeNode, bool after);
 
     // The editing entries of the canvas's context menu for `treeNode` (-1: the background).
     void populateMenu(QMenu* menu, int treeNode);

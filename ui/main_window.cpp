@@ -105,6 +105,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), session_(new Docu
         edit_->populateMenu(menu, node);
     });
     connect(canvas_, &TreeCanvas::nodeDropped, edit_, &EditActions::moveNode);
+    connect(canvas_, &TreeCanvas::nodeDroppedBeside, edit_, &EditActions::moveNodeBeside);
     connect(canvas_, &TreeCanvas::typeDropped, this, [this](const QString& type, int node) {
         if (node >= 0) session_->select(node);
         edit_->addChild(type);
@@ -154,7 +155,10 @@ void MainWindow::createActions() {
     make("save", tr("&Save"), QKeySequence::Save, [this] { saveFile(); });
     make("saveAs", tr("Save &As…"), QKeySequence::SaveAs, [this] { saveFileAs(); });
     make("exportExpanded", tr("&Expanded YAML…"), QKeySequence(), [this] { exportExpanded(); });
-    make("exportImage", tr("&Image (SVG or PNG)…"), QKeySequence(), [this] { exportImage(); });
+    make("exportImage", tr("&Image with States (SVG or PNG)…"), QKeySequence(),
+         [this] { exportImage(true); });
+    make("exportImagePlain", tr("Image &without States (SVG or PNG)…"), QKeySequence(),
+         [this] { exportImage(false); });
     make("exportDot", tr("Graphviz &DOT…"), QKeySequence(), [this] { exportDot(); });
     // Undo and Redo name the command they take back ("Undo Rename c to check"); typing not yet handed to
     // the document is handed over first, so it is what Undo takes back.
@@ -227,7 +231,8 @@ void MainWindow::createMenus() {
     file->addAction(action("saveAs"));
     QMenu* exportMenu = file->addMenu(tr("&Export"));
     exportMenu->setObjectName("exportMenu");
-    for (const char* n : {"exportExpanded", "exportImage", "exportDot"}) exportMenu->addAction(action(n));
+    for (const char* n : {"exportExpanded", "exportImage", "exportImagePlain", "exportDot"})
+        exportMenu->addAction(action(n));
     file->addSeparator();
     file->addAction(action("quit"));
     editMenu_ = menuBar()->addMenu(tr("&Edit"));
@@ -450,13 +455,18 @@ void MainWindow::exportDot() {
         statusBar()->showMessage(tr("Exported the tree as shown to %1").arg(path));
 }
 
-void MainWindow::exportImage() {
+void MainWindow::exportImage(bool withStates) {
     if (!session_->hasDocument()) return;
     const QString path = chooseFile(tr("Export Image"), siblingName(session_->path(), ".svg"),
                                     tr("SVG image (*.svg);;PNG image (*.png)"), true);
     if (path.isEmpty()) return;
+    // Without states: drawn as at tick 0, where nothing has run; then back to the shown tick.
+    const std::size_t shown = session_->shownTick();
+    if (!withStates && shown > 0) session_->jumpTo(0);
     QString error;
-    if (!exportSceneImage(*canvas_->treeScene(), path, &error))
+    const bool ok = exportSceneImage(*canvas_->treeScene(), path, &error);
+    if (!withStates && shown > 0) session_->jumpTo(shown);
+    if (!ok)
         QMessageBox::warning(this, tr("Export image"), error);
     else
         statusBar()->showMessage(tr("Exported the canvas as shown to %1").arg(path));

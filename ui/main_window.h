@@ -74,7 +74,7 @@ class MainWindow : public QMainWindow {
     bool maybeSave();
     void exportExpanded();
     void exportDot();
-    void exportImage();
+    void exportImage(bool withStates);
 
     // Autosave: every minute a modified document is copied to the user's data folder (AutosaveStore);
     // the copy goes when the document is saved or closed clean. After a crash, the next start offers it.

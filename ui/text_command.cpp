@@ -20,7 +20,9 @@ void TextCommand::undo() {
 }
 
 void TextCommand::redo() {
-    session_->applyText(after_);
+    // Typing is read off the UI thread the first time (the pane already shows it); redo is at once.
+    session_->applyText(after_, kind_ == Typing && firstRedo_);
+    firstRedo_ = false;
 }
 
 bool TextCommand::mergeWith(const QUndoCommand* other) {

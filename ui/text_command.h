@@ -31,6 +31,7 @@ class TextCommand : public QUndoCommand {
     QString before_, after_;
     Kind kind_;
     QElapsedTimer lastChange_;
+    bool firstRedo_ = true;
 };
 
 } // namespace tp::ui

@@ -14,6 +14,8 @@ TextSync::TextSync(DocumentSession* session, YamlEditor* editor, QObject* parent
     connect(session_, &DocumentSession::textChanged, this, &TextSync::showText);
     connect(session_, &DocumentSession::diagnosticsChanged, this, &TextSync::showDiagnostics);
     connect(session_, &DocumentSession::selectionChanged, this, &TextSync::showSelection);
+    connect(session_, &DocumentSession::placesChanged, this,
+            [this] { showSelection(session_->selectedNode()); });
     showText();
     showDiagnostics();
 }

@@ -490,7 +490,15 @@ void TreeCanvas::dropEvent(QDropEvent* e) {
     const int node = target ? target->treeNode() : -1;
     if (m->hasFormat(kNodeMime)) {
         if (node < 0) return e->ignore();
-        emit nodeDropped(QString::fromUtf8(m->data(kNodeMime)), node);
+        const QString name = QString::fromUtf8(m->data(kNodeMime));
+        const QRectF box = target->rect();
+        const double x = target->mapFromScene(mapToScene(e->position().toPoint())).x();
+        if (x < box.left() + box.width() / 4)
+            emit nodeDroppedBeside(name, node, false);
+        else if (x > box.right() - box.width() / 4)
+            emit nodeDroppedBeside(name, node, true);
+        else
+            emit nodeDropped(name, node);
     } else if (m->hasFormat(kTypeMime)) {
         emit typeDropped(QString::fromUtf8(m->data(kTypeMime)), node);
     } else {

@@ -55,8 +55,10 @@ class TreeCanvas : public QGraphicsView {
     void zoomChanged(double zoom);
     // Before the context menu shows: others add their entries (treeNode -1: the background).
     void contextMenuAboutToShow(QMenu* menu, int treeNode);
-    // A node (by name) or a new node of `type` was dropped on `targetNode` (-1: the background).
+    // A node (by name) or a new node of `type` was dropped on `targetNode` (-1: the background). A node
+    // dropped on the left or right quarter of a box goes beside it (reordering), elsewhere under it.
     void nodeDropped(const QString& name, int targetNode);
+    void nodeDroppedBeside(const QString& name, int targetNode, bool after);
     void typeDropped(const QString& type, int targetNode);
 
   protected:
