@@ -1,0 +1,42 @@
+// What the inspector and the Make Template dialog check as the user types, before anything is applied:
+// expressions (SPEC §4), states, variable and node names, and the `expr:` form of an action. Each check
+// gives the reason a text is refused (shown in red), or a warning for a text that is accepted.
+#pragma once
+
+#include <QString>
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace tp {
+struct Document;
+}
+
+namespace tp::ui {
+
+struct FieldCheck {
+    QString error;   // "" when the text can be applied
+    QString warning; // accepted, but worth saying (mixed `&` and `|`)
+    bool ok() const { return error.isEmpty(); }
+};
+
+// An expression, or `default`; every identifier is accepted (a name declared nowhere is a warning of the
+// document, not a typing mistake). `emptyAllowed`: an empty text removes the field. Messages say the column.
+FieldCheck checkExpression(const QString& text, bool emptyAllowed);
+// A state: S, F, R, U and their long forms (SPEC §1).
+FieldCheck checkState(const QString& text, bool emptyAllowed);
+// A variable an action assigns: an identifier [A-Za-z_][A-Za-z0-9_.]*.
+FieldCheck checkVariableName(const QString& text);
+// A new name for node `current` of `doc`: an identifier that no node of the document, of its templates or
+// of their expansion uses (the current name itself is fine).
+FieldCheck checkNodeName(const Document& doc, const QString& current, const QString& text);
+
+// An action's `expr: "a = b; c = d"` as (target, expression) pairs in order, both trimmed; nullopt when a
+// part is not `target = expression` (the reason in `*error`).
+using Assignments = std::vector<std::pair<std::string, std::string>>;
+std::optional<Assignments> splitAssignments(const std::string& expr, std::string* error = nullptr);
+std::string joinAssignments(const Assignments& a);
+
+} // namespace tp::ui
