@@ -8,7 +8,9 @@
 #include "edit_actions.h"
 #include "errors_panel.h"
 #include "find_bar.h"
+#include "inspector_panel.h"
 #include "library_panel.h"
+#include "make_template_dialog.h"
 #include "memory_panel.h"
 #include "samples_panel.h"
 #include "text_sync.h"
@@ -124,6 +126,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), session_(new Docu
             autosavedPath_ = QString();
         }
     });
+    auto updateMakeTemplate = [this] {
+        action("makeTemplate")
+            ->setEnabled(MakeTemplateDialog::cannotMakeFrom(session_, edit_->selectedDeclaration()).isEmpty());
+    };
+    connect(session_, &DocumentSession::selectionChanged, this, updateMakeTemplate);
+    connect(session_, &DocumentSession::documentChanged, this, updateMakeTemplate);
+    connect(session_, &DocumentSession::textChanged, this, updateMakeTemplate);
+    updateMakeTemplate();
     auto* autosaveTimer = new QTimer(this);
     autosaveTimer->setObjectName("autosaveTimer");
     autosaveTimer->setInterval(60 * 1000);
@@ -213,6 +223,15 @@ void MainWindow::createActions() {
                           [this](bool on) { text_->setVisible(on); });
     showText->setCheckable(true);
     showText->setChecked(true);
+    make("makeTemplate", tr("&Make Template from Selection…"), QKeySequence(Qt::CTRL | Qt::Key_T), [this] {
+        const std::string root = edit_->selectedDeclaration();
+        if (const QString why = MakeTemplateDialog::cannotMakeFrom(session_, root); !why.isEmpty()) {
+            statusBar()->showMessage(why, 6000);
+            return;
+        }
+        MakeTemplateDialog d(session_, root, this);
+        d.exec();
+    });
     make("find", tr("&Find…"), QKeySequence::Find, [this] {
         find_->show();
         find_->activate();
@@ -317,13 +336,17 @@ void MainWindow::createDocks() {
     errors_ = new ErrorsPanel(session_, this);
     samples_ = new SamplesPanel(session_, this);
     library_ = new LibraryPanel(session_, this);
+    inspector_ = new InspectorPanel(session_, this);
+    connect(inspector_, &InspectorPanel::message, this, [this](const QString& m) { statusBar()->showMessage(m, 6000); });
     connect(library_, &LibraryPanel::addRequested, edit_, &EditActions::addChild);
     QDockWidget* lib = dock("libraryDock", tr("Library"), library_, Qt::LeftDockWidgetArea);
     QDockWidget* mem = dock("memoryDock", tr("Memory"), memory_, Qt::RightDockWidgetArea);
     QDockWidget* det = dock("detailsDock", tr("Details"), details_, Qt::RightDockWidgetArea);
     QDockWidget* bp = dock("breakpointsDock", tr("Breakpoints"), breakpoints_, Qt::RightDockWidgetArea);
+    QDockWidget* ins = dock("inspectorDock", tr("Inspector"), inspector_, Qt::RightDockWidgetArea);
     tabifyDockWidget(det, bp);
-    det->raise();
+    tabifyDockWidget(det, ins);
+    ins->raise();
     QDockWidget* err = dock("errorsDock", tr("Errors"), errors_, Qt::BottomDockWidgetArea);
     QDockWidget* smp = dock("samplesDock", tr("Samples"), samples_, Qt::BottomDockWidgetArea);
     tabifyDockWidget(err, smp);

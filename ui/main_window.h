@@ -29,6 +29,7 @@ class DetailsPanel;
 class FindBar;
 class EditActions;
 class LibraryPanel;
+class InspectorPanel;
 class YamlEditor;
 class TextSync;
 class AutosaveStore;
@@ -51,6 +52,7 @@ class MainWindow : public QMainWindow {
     FindBar* findBar() const { return find_; }
     EditActions* editActions() const { return edit_; }
     LibraryPanel* libraryPanel() const { return library_; }
+    InspectorPanel* inspectorPanel() const { return inspector_; }
     YamlEditor* textEditor() const { return text_; }
     TextSync* textSync() const { return textSync_; }
     QSlider* timeline() const { return timeline_; }
@@ -127,6 +129,7 @@ class MainWindow : public QMainWindow {
     RestoreQuestion askRestore_;
     EditActions* edit_ = nullptr;
     LibraryPanel* library_ = nullptr;
+    InspectorPanel* inspector_ = nullptr;
     QSplitter* splitter_ = nullptr;
     YamlEditor* text_ = nullptr;
     TextSync* textSync_ = nullptr;
