@@ -28,10 +28,40 @@ std::string baseName(const std::string& type) {
     return type;
 }
 
+const NodeDecl* findIn(const std::vector<NodeDecl>& nodes, const std::string& name) {
+    for (const NodeDecl& n : nodes)
+        if (n.name == name) return &n;
+    return nullptr;
+}
+
+int templateIndex(const Document& doc, const std::string& name) {
+    for (std::size_t i = 0; i < doc.templates.size(); ++i)
+        if (doc.templates[i].name == name) return static_cast<int>(i);
+    return -1;
+}
+
 } // namespace
 
 EditActions::EditActions(DocumentSession* session, QWidget* window)
-    : QObject(window), session_(session), window_(window) {
+    : QObject(window), session_(session), display_(session), window_(window) {
+    createActions();
+}
+
+EditActions::EditActions(DocumentSession* session, DocumentSession* display, const QString& templateName,
+                         QWidget* window)
+    : QObject(window), session_(session), display_(display), scope_(templateName), window_(window) {
+    createActions();
+    auto* a = new QAction(tr("Rename &Template…"), window_);
+    a->setObjectName(QStringLiteral("renameTemplate"));
+    connect(a, &QAction::triggered, this, [this] { renameTemplateDialog(scope_); });
+    window_->addAction(a);
+    // The template's own state (read-only, gone) is the document's.
+    connect(session_, &DocumentSession::documentChanged, this, &EditActions::updateEnabled);
+    connect(session_, &DocumentSession::textChanged, this, &EditActions::updateEnabled);
+    updateEnabled();
+}
+
+void EditActions::createActions() {
     auto make = [this](const char* name, const QString& text, const QList<QKeySequence>& keys, auto slot) {
         auto* a = new QAction(text, window_);
         a->setObjectName(QString::fromLatin1(name));
@@ -56,10 +86,53 @@ EditActions::EditActions(DocumentSession* session, QWidget* window)
     make("moveDown", tr("Move Dow&n"), {QKeySequence(Qt::ALT | Qt::Key_Down)}, [this] { moveSelected(+1); });
     make("rename", tr("&Rename…"), {QKeySequence(Qt::Key_F2)}, [this] { renameDialog(); });
     make("inlineInstance", tr("&Inline Templated Node"), {}, [this] { inlineSelected(); });
-    connect(session_, &DocumentSession::selectionChanged, this, &EditActions::updateEnabled);
-    connect(session_, &DocumentSession::documentChanged, this, &EditActions::updateEnabled);
-    connect(session_, &DocumentSession::textChanged, this, &EditActions::updateEnabled);
+    connect(display_, &DocumentSession::selectionChanged, this, &EditActions::updateEnabled);
+    connect(display_, &DocumentSession::documentChanged, this, &EditActions::updateEnabled);
+    connect(display_, &DocumentSession::textChanged, this, &EditActions::updateEnabled);
     updateEnabled();
+}
+
+void EditActions::setTemplateScope(const QString& templateName) {
+    if (scope_.isEmpty() || templateName == scope_) return; // the document's scope stays the document's
+    scope_ = templateName;
+    updateEnabled();
+}
+
+bool EditActions::isReadOnly() const {
+    if (scope_.isEmpty()) return false;
+    const Document* doc = session_->document();
+    return !doc || !doc->findTemplate(scope_.toStdString());
+}
+
+QString EditActions::readOnlyReason() const {
+    const std::string name = scope_.toStdString();
+    const Build* b = session_->build();
+    if (const TemplateDecl* t = b ? b->library.templates.find(name) : nullptr) {
+        if (t->builtin) return tr("built-in templates are read-only: copy it into the document first");
+        return tr("template %1 comes from %2: edit it there, or copy it into the document first")
+            .arg(scope_, qs(b->library.templates.originOf(name)));
+    }
+    return tr("the document has no template %1").arg(scope_);
+}
+
+const std::vector<NodeDecl>& EditActions::scopeNodes() const {
+    static const std::vector<NodeDecl> none;
+    const Document* doc = session_->document();
+    if (!doc) return none;
+    if (scope_.isEmpty()) return doc->nodes;
+    const std::string name = scope_.toStdString();
+    const TemplateDecl* t = doc->findTemplate(name);
+    const Build* b = session_->build();
+    // Built in or imported: shown (and copied) as the library has it.
+    if (!t && b) t = b->library.templates.find(name);
+    templateNodes_ = t ? templateNodes(*t) : std::vector<NodeDecl>();
+    return templateNodes_;
+}
+
+std::string EditActions::newName(const std::string& base) const {
+    if (scope_.isEmpty()) return uniqueName(*session_->document(), base);
+    // A template's own node: each instance makes its own `_<instance>_base`.
+    return uniqueName(scopeNodes(), "~" + base);
 }
 
 QAction* EditActions::action(const QString& name) const {
@@ -67,62 +140,115 @@ QAction* EditActions::action(const QString& name) const {
 }
 
 std::string EditActions::declarationOf(int treeNode) const {
-    const Tree& t = session_->tree();
+    const Tree& t = display_->tree();
     if (treeNode < 0 || treeNode >= static_cast<int>(t.nodes.size())) return {};
     const TreeNode& n = t.nodes[treeNode];
-    if (n.instance < 0) return n.name;
-    // The `$name` node of a templated node the file declares is that templated node.
-    for (int i : t.instancesRootedAt(treeNode))
-        if (t.instances[i].parentInstance < 0) return t.instances[i].name;
+    std::string name;
+    if (n.instance < 0) {
+        name = n.name;
+    } else {
+        // The `$name` node of a templated node the file declares is that templated node.
+        for (int i : t.instancesRootedAt(treeNode))
+            if (t.instances[i].parentInstance < 0) name = t.instances[i].name;
+    }
+    // In a template, the drawn argument slots (`$child`) are not its nodes.
+    if (!scope_.isEmpty() && !name.empty() && !findIn(scopeNodes(), name)) return {};
+    return name;
+}
+
+std::string EditActions::editTarget() {
+    std::string target = selectedDeclaration();
+    if (!target.empty() || scope_.isEmpty()) return target;
+    const Tree& t = display_->tree();
+    const int node = display_->selectedNode();
+    if (scopeNodes().empty())
+        emit message(readOnlyReason()); // the template is gone
+    else if (node < 0 || node >= static_cast<int>(t.nodes.size()))
+        emit message(tr("Select a node of template %1.").arg(scope_));
+    else if (t.nodes[node].instance >= 0)
+        emit message(tr("%1 is made by a templated node of template %2: edit that node, or its template.")
+                         .arg(qs(t.nodes[node].name), scope_));
+    else
+        emit message(tr("%1 is an argument of template %2, not one of its nodes: each instance passes its "
+                        "own.")
+                         .arg(qs(t.nodes[node].name), scope_));
     return {};
 }
 
 std::string EditActions::selectedDeclaration() const {
-    return declarationOf(session_->selectedNode());
+    return declarationOf(display_->selectedNode());
 }
 
 void EditActions::updateEnabled() {
-    const bool editable = session_->document() && !session_->textHasErrors();
+    const bool editable = session_->document() && !session_->textHasErrors() && !isReadOnly();
     const std::string target = selectedDeclaration();
     const bool hasTarget = editable && !target.empty();
     const NodeDecl* decl = hasTarget ? session_->document()->findNode(target) : nullptr;
-    const bool templated = decl && decl->isTemplated();
+    const bool templated = scope_.isEmpty() && decl && decl->isTemplated();
     for (const char* n :
-         {"insertParent", "deleteSubtree", "deleteNode", "cut", "copy", "moveUp", "moveDown", "rename"})
+         {"insertParent", "deleteSubtree", "deleteNode", "cut", "moveUp", "moveDown", "rename"})
         action(n)->setEnabled(hasTarget);
-    const bool empty = editable && session_->document()->nodes.empty();
+    // A read-only template's nodes can still be copied.
+    action("copy")->setEnabled(hasTarget || (isReadOnly() && !target.empty()));
+    const bool empty = editable && scope_.isEmpty() && session_->document()->nodes.empty();
     action("addChild")->setEnabled(hasTarget || empty);
     action("paste")->setEnabled(hasTarget || empty);
     action("inlineInstance")->setEnabled(templated);
+    if (QAction* a = scope_.isEmpty() ? nullptr : action("renameTemplate"))
+        a->setEnabled(session_->document() && !session_->textHasErrors() && !isReadOnly());
 }
 
 bool EditActions::run(const QString& name, const std::string& target, const Op& op,
                       const std::string& select) {
-    QString why;
-    const bool ok = session_->edit(
-        name, [&](Document& doc, std::string& error) { return op(doc, target, error); }, &why);
-    if (!ok) {
-        emit message(tr("%1: %2").arg(name, why));
+    if (isReadOnly()) {
+        emit message(tr("%1: %2").arg(name, readOnlyReason()));
         return false;
     }
-    if (!select.empty()) session_->selectByName(select);
-    emit message(name);
+    const QString command = scope_.isEmpty() ? name : tr("%1 in template %2").arg(name, scope_);
+    const std::string templ = scope_.toStdString();
+    QString why;
+    const bool ok = session_->edit(
+        command,
+        [&](Document& doc, std::string& error) {
+            if (templ.empty()) {
+                Target t{doc, doc.nodes};
+                return op(t, target, error);
+            }
+            const int i = templateIndex(doc, templ);
+            if (i < 0) {
+                error = "the document has no template " + templ;
+                return false;
+            }
+            std::vector<NodeDecl> nodes = templateNodes(doc.templates[i]);
+            Target t{doc, nodes, i};
+            if (!op(t, target, error)) return false;
+            setTemplateNodes(doc.templates[i], std::move(nodes));
+            return true;
+        },
+        &why);
+    if (!ok) {
+        emit message(tr("%1: %2").arg(command, why));
+        return false;
+    }
+    if (!select.empty()) display_->selectByName(select);
+    emit message(command);
     return true;
 }
 
 bool EditActions::addChild(const QString& type) {
     const Document* doc = session_->document();
     if (!doc) return false;
-    std::string parent = selectedDeclaration();
-    if (parent.empty() && !doc->nodes.empty()) {
-        emit message(tr("Select the node to add a child to (a node of the file, not of a template)."));
+    std::string parent = scope_.isEmpty() ? selectedDeclaration() : editTarget();
+    if (parent.empty() && (!scope_.isEmpty() || !doc->nodes.empty())) {
+        if (scope_.isEmpty())
+            emit message(tr("Select the node to add a child to (a node of the file, not of a template)."));
         return false;
     }
     const std::string t = type.toStdString();
-    const std::string name = uniqueName(*doc, baseName(t));
+    const std::string name = newName(baseName(t));
     return run(
         tr("Add %1").arg(qs(name)), parent,
-        [&](Document& d, const std::string& p, std::string& error) {
+        [&](Target& d, const std::string& p, std::string& error) {
             return addNode(d.nodes, newNode(name, t), p, -1, &error);
         },
         name);
@@ -130,41 +256,44 @@ bool EditActions::addChild(const QString& type) {
 
 bool EditActions::insertParent(const QString& type) {
     const Document* doc = session_->document();
-    const std::string target = selectedDeclaration();
+    const std::string target = editTarget();
     if (!doc || target.empty()) return false;
     const std::string t = type.toStdString();
-    const std::string name = uniqueName(*doc, baseName(t));
+    const std::string name = newName(baseName(t));
     return run(
         tr("Insert %1 above %2").arg(qs(name), qs(target)), target,
-        [&](Document& d, const std::string& n, std::string& error) {
-            return tp::insertParent(d, n, newNode(name, t), &error);
+        [&](Target& d, const std::string& n, std::string& error) {
+            return d.templ < 0 ? tp::insertParent(d.doc, n, newNode(name, t), &error)
+                               : tp::insertParent(d.nodes, n, newNode(name, t), &error);
         },
         name);
 }
 
 bool EditActions::deleteSelected(bool keepChildren) {
-    const std::string target = selectedDeclaration();
+    const std::string target = editTarget();
     if (target.empty()) return false;
-    const Document* doc = session_->document();
-    const std::string parent = doc ? parentOf(doc->nodes, target) : std::string();
+    const std::string parent = parentOf(scopeNodes(), target);
     if (keepChildren)
         return run(
             tr("Delete %1 (keep children)").arg(qs(target)), target,
-            [](Document& d, const std::string& n, std::string& error) {
-                return deleteKeepChildren(d, n, &error);
+            [](Target& d, const std::string& n, std::string& error) {
+                return d.templ < 0 ? deleteKeepChildren(d.doc, n, &error)
+                                   : deleteKeepChildren(d.nodes, n, &error);
             },
             parent);
     return run(
         tr("Delete %1").arg(qs(target)), target,
-        [](Document& d, const std::string& n, std::string& error) { return deleteSubtree(d, n, &error); },
+        [](Target& d, const std::string& n, std::string& error) {
+            return d.templ < 0 ? deleteSubtree(d.doc, n, &error) : deleteSubtree(d.nodes, n, &error);
+        },
         parent);
 }
 
 bool EditActions::copySelected() {
-    const std::string target = selectedDeclaration();
+    const std::string target = editTarget();
     const Document* doc = session_->document();
     if (target.empty() || !doc) return false;
-    const QString yaml = qs(subtreeToYaml(doc->nodes, target));
+    const QString yaml = qs(subtreeToYaml(scopeNodes(), target));
     auto* mime = new QMimeData;
     mime->setText(yaml); // pastes into any text editor too
     mime->setData(kNodesMime, yaml.toUtf8());
@@ -174,13 +303,19 @@ bool EditActions::copySelected() {
 }
 
 bool EditActions::cutSelected() {
-    const std::string target = selectedDeclaration();
-    if (target.empty() || !copySelected()) return false;
-    const Document* doc = session_->document();
-    const std::string parent = doc ? parentOf(doc->nodes, target) : std::string();
+    const std::string target = editTarget();
+    if (target.empty()) return false;
+    if (isReadOnly()) {
+        emit message(tr("Cut %1: %2").arg(qs(target), readOnlyReason()));
+        return false;
+    }
+    if (!copySelected()) return false;
+    const std::string parent = parentOf(scopeNodes(), target);
     return run(
         tr("Cut %1").arg(qs(target)), target,
-        [](Document& d, const std::string& n, std::string& error) { return deleteSubtree(d, n, &error); },
+        [](Target& d, const std::string& n, std::string& error) {
+            return d.templ < 0 ? deleteSubtree(d.doc, n, &error) : deleteSubtree(d.nodes, n, &error);
+        },
         parent);
 }
 
@@ -194,42 +329,49 @@ bool EditActions::paste() {
         return false;
     }
     const Document* doc = session_->document();
-    const std::string parent = selectedDeclaration();
-    if (!doc || (parent.empty() && !doc->nodes.empty())) {
-        emit message(tr("Paste: select the node to paste under."));
+    const std::string parent = scope_.isEmpty() ? selectedDeclaration() : editTarget();
+    if (!doc || (parent.empty() && (!scope_.isEmpty() || !doc->nodes.empty()))) {
+        if (scope_.isEmpty()) emit message(tr("Paste: select the node to paste under."));
         return false;
     }
     std::string root;
-    const bool ok = run(tr("Paste"), parent, [&](Document& d, const std::string& p, std::string& error) {
-        return pasteSubtree(d.nodes, d, yaml, p, -1, &root, &error);
+    const bool ok = run(tr("Paste"), parent, [&](Target& d, const std::string& p, std::string& error) {
+        return pasteSubtree(d.nodes, d.doc, yaml, p, -1, &root, &error);
     });
-    if (ok) session_->selectByName(root);
+    if (ok) display_->selectByName(root);
     return ok;
 }
 
 bool EditActions::moveSelected(int delta) {
-    const std::string target = selectedDeclaration();
+    const std::string target = editTarget();
     if (target.empty()) return false;
     return run(
         delta < 0 ? tr("Move %1 up").arg(qs(target)) : tr("Move %1 down").arg(qs(target)), target,
-        [delta](Document& d, const std::string& n, std::string& error) {
+        [delta](Target& d, const std::string& n, std::string& error) {
             return moveAmongSiblings(d.nodes, n, delta, &error);
         },
         target);
 }
 
 bool EditActions::renameSelected(const QString& newName) {
-    const std::string target = selectedDeclaration();
+    const std::string target = editTarget();
     const std::string to = newName.trimmed().toStdString();
     if (target.empty() || to.empty() || to == target) return false;
+    const std::string templ = scope_.toStdString();
     return run(
         tr("Rename %1 to %2").arg(qs(target), qs(to)), target,
-        [&](Document& d, const std::string& n, std::string& error) { return renameNode(d, n, to, &error); },
+        [&](Target& d, const std::string& n, std::string& error) {
+            if (d.templ < 0) return renameNode(d.doc, n, to, &error);
+            // The document's references to what the instances make of the name follow too.
+            if (!renameInTemplate(d.doc, templ, n, to, &error)) return false;
+            d.nodes = templateNodes(d.doc.templates[d.templ]);
+            return true;
+        },
         to);
 }
 
 void EditActions::renameDialog() {
-    const std::string target = selectedDeclaration();
+    const std::string target = editTarget();
     if (target.empty()) return;
     QString name;
     if (askName_) {
@@ -245,12 +387,12 @@ void EditActions::renameDialog() {
 }
 
 bool EditActions::changeSelectedType(const QString& type) {
-    const std::string target = selectedDeclaration();
+    const std::string target = editTarget();
     if (target.empty()) return false;
     const std::string t = type.toStdString();
     return run(
         tr("Make %1 a %2").arg(qs(target), type), target,
-        [&](Document& d, const std::string& n, std::string& error) {
+        [&](Target& d, const std::string& n, std::string& error) {
             return changeType(d.nodes, n, t, &error);
         },
         target);
@@ -260,29 +402,73 @@ bool EditActions::moveNode(const QString& name, int targetTreeNode) {
     const std::string node = name.toStdString();
     const std::string target = declarationOf(targetTreeNode);
     if (node.empty() || target.empty()) {
-        emit message(tr("Move: drop it on a node of the file."));
+        emit message(scope_.isEmpty() ? tr("Move: drop it on a node of the file.")
+                                      : tr("Move: drop it on a node of template %1.").arg(scope_));
         return false;
     }
     return run(
         tr("Move %1 under %2").arg(name, qs(target)), node,
-        [&](Document& d, const std::string& n, std::string& error) {
-            return tp::moveNode(d, n, target, -1, &error);
+        [&](Target& d, const std::string& n, std::string& error) {
+            return d.templ < 0 ? tp::moveNode(d.doc, n, target, -1, &error)
+                               : tp::moveNode(d.nodes, n, target, -1, &error);
         },
         node);
 }
 
 bool EditActions::inlineSelected() {
-    const std::string target = selectedDeclaration();
+    const std::string target = editTarget();
     if (target.empty()) return false;
+    if (!scope_.isEmpty()) {
+        emit message(tr("Inline works on the document's templated nodes, not inside a template."));
+        return false;
+    }
     return run(
         tr("Inline %1").arg(qs(target)), target,
-        [](Document& d, const std::string& n, std::string& error) { return inlineInstance(d, n, &error); },
+        [](Target& d, const std::string& n, std::string& error) { return inlineInstance(d.doc, n, &error); },
         target);
+}
+
+bool EditActions::renameTemplate(const QString& oldName, const QString& newName) {
+    const std::string from = oldName.toStdString();
+    const std::string to = newName.trimmed().toStdString();
+    if (from.empty() || to.empty() || to == from) return false;
+    const QString command = tr("Rename template %1 to %2").arg(oldName, qs(to));
+    // Set before the edit: views rebuilt by it (a TemplateTab) already see the new scope.
+    const bool follow = scope_ == oldName;
+    if (follow) scope_ = qs(to);
+    QString why;
+    const bool ok = session_->edit(
+        command, [&](Document& d, std::string& error) { return tp::renameTemplate(d, from, to, &error); },
+        &why);
+    if (!ok && follow) scope_ = oldName;
+    updateEnabled();
+    emit message(ok ? command : tr("%1: %2").arg(command, why));
+    return ok;
+}
+
+void EditActions::renameTemplateDialog(const QString& templateName) {
+    if (templateName.isEmpty()) return;
+    QString name;
+    if (askName_) {
+        name = askName_(templateName);
+    } else {
+        bool ok = false;
+        name = QInputDialog::getText(
+            window_, tr("Rename template"),
+            tr("New name of template %1 (every templated node follows):").arg(templateName),
+            QLineEdit::Normal, templateName, &ok);
+        if (!ok) return;
+    }
+    renameTemplate(templateName, name);
 }
 
 void EditActions::populateMenu(QMenu* menu, int treeNode) {
     if (treeNode >= 0 && declarationOf(treeNode).empty()) {
-        QAction* a = menu->addAction(tr("Part of a templated node: edit its template to change it"));
+        const Tree& t = display_->tree();
+        const bool slot = !scope_.isEmpty() && treeNode < static_cast<int>(t.nodes.size()) &&
+                          t.nodes[treeNode].instance < 0;
+        QAction* a = menu->addAction(slot ? tr("An argument of the template: each instance passes its own")
+                                          : tr("Part of a templated node: edit its template to change it"));
         a->setEnabled(false);
         return;
     }
@@ -294,8 +480,10 @@ void EditActions::populateMenu(QMenu* menu, int treeNode) {
     above->setObjectName("insertParentMenu");
     for (const char* t : {"sequence", "selector", "skipper", "parallel"})
         above->addAction(QString::fromLatin1(t), this, [this, t] { insertParent(QString::fromLatin1(t)); });
-    const Document* doc = session_->document();
-    const NodeDecl* decl = doc ? doc->findNode(declarationOf(treeNode)) : nullptr;
+    add->setEnabled(!isReadOnly());
+    above->setEnabled(!isReadOnly());
+    const std::string name = declarationOf(treeNode);
+    const NodeDecl* decl = findIn(scopeNodes(), name);
     if (decl && !decl->isTemplated()) {
         const auto type = parseNodeType(decl->type());
         if (type && isControl(*type)) {
@@ -304,7 +492,7 @@ void EditActions::populateMenu(QMenu* menu, int treeNode) {
             for (const char* t : {"sequence", "selector", "skipper", "parallel"}) {
                 QAction* a = change->addAction(QString::fromLatin1(t), this,
                                                [this, t] { changeSelectedType(QString::fromLatin1(t)); });
-                a->setEnabled(nodeTypeName(*type) != t);
+                a->setEnabled(nodeTypeName(*type) != t && !isReadOnly());
             }
         }
     }
@@ -312,6 +500,10 @@ void EditActions::populateMenu(QMenu* menu, int treeNode) {
     for (const char* n : {"cut", "copy", "paste", "deleteSubtree", "deleteNode", "moveUp", "moveDown",
                           "rename", "inlineInstance"})
         menu->addAction(action(n));
+    if (!scope_.isEmpty()) {
+        menu->addSeparator();
+        menu->addAction(action("renameTemplate"));
+    }
 }
 
 } // namespace tp::ui
