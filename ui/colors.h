@@ -50,6 +50,14 @@ inline QColor frameBorder() {
     return {146, 98, 209, 150};
 }
 
+// An argument slot of a template (`$child`): a stand-in, drawn faint.
+inline QColor placeholderFill() {
+    return {244, 244, 244};
+}
+inline QColor placeholderText() {
+    return {120, 120, 120};
+}
+
 inline QColor selection() {
     return {30, 110, 230};
 }

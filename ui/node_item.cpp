@@ -51,7 +51,8 @@ NodeStyle::NodeStyle(const QFont& base)
     : name(derived(base, 1.0, true, false)), detail(derived(base, 0.9, false, false)),
       templ(derived(base, 0.9, false, true)), namePen(colors::text()), detailPen(colors::detailText()),
       templatePen(colors::templateAccent().darker(130)), highlightPen(colors::selection(), 2.5),
-      badgePen(Qt::white, 1.8) {
+      badgePen(Qt::white, 1.8), placeholderPen(colors::placeholderText(), 1.6, Qt::DashLine),
+      placeholderTextPen(colors::placeholderText()) {
     badgePen.setCapStyle(Qt::RoundCap);
     for (int i = 0; i < 8; ++i) {
         QPen& p = borderPens[i];
@@ -102,6 +103,7 @@ NodeItem::NodeItem(const NodeStyle* style, Content content) : style_(style), c_(
     else
         fill_ = colors::controlFill();
     if (c_.viewChild) fill_ = colors::viewChildFill();
+    if (c_.placeholder) fill_ = colors::placeholderFill();
     buildLines();
     pen_ = style_->borderPen(State::Undefined, false);
 }
@@ -113,7 +115,11 @@ const NodeFont& NodeItem::font(LineStyle s) const {
 void NodeItem::buildLines() {
     const NodeStyle& st = *style_;
     const double maxW = st.maxTextWidth;
-    if (c_.kind == Kind::Instance) {
+    if (c_.placeholder) {
+        // What the instance passes goes here: its name and what it is, not the stand-in's fields.
+        lines_.push_back({st.name.fit(c_.name, Qt::ElideMiddle, maxW), LineStyle::Name, {}});
+        lines_.push_back({QStringLiteral("(argument)"), LineStyle::Detail, {}});
+    } else if (c_.kind == Kind::Instance) {
         const QString t = QLatin1Char('<') + c_.templateName + QLatin1Char('>');
         lines_.push_back({st.templ.fit(t, Qt::ElideRight, maxW), LineStyle::Template, {}});
         lines_.push_back({st.name.fit(c_.name, Qt::ElideMiddle, maxW), LineStyle::Name, {}});
@@ -123,8 +129,9 @@ void NodeItem::buildLines() {
         const QString head = sym.isEmpty() ? c_.name : sym + QStringLiteral("  ") + c_.name;
         lines_.push_back({st.name.fit(head, Qt::ElideMiddle, maxW), LineStyle::Name, {}});
     }
-    for (const QString& l : wrapParts(c_.details, st.detail, maxW, kMaxDetailLines))
-        lines_.push_back({l, LineStyle::Detail, {}});
+    if (!c_.placeholder)
+        for (const QString& l : wrapParts(c_.details, st.detail, maxW, kMaxDetailLines))
+            lines_.push_back({l, LineStyle::Detail, {}});
 
     // Width: the widest line; the first line of a templated node keeps clear of the badge on both sides,
     // so it stays centred.
@@ -217,7 +224,7 @@ void NodeItem::paint(QPainter* p, const QStyleOptionGraphicsItem* option, QWidge
     const NodeStyle& st = *style_;
     const double lod = option->levelOfDetailFromTransform(p->worldTransform());
     if (dimmed_) p->setOpacity(colors::kDimmedOpacity);
-    p->setPen(pen_);
+    p->setPen(c_.placeholder ? st.placeholderPen : pen_);
     p->setBrush(fill_);
     // Tiny boxes: no antialiasing, no rounding, no text (the view restores nothing: every item sets it).
     p->setRenderHint(QPainter::Antialiasing, lod >= kTextLod);
@@ -232,7 +239,8 @@ void NodeItem::paint(QPainter* p, const QStyleOptionGraphicsItem* option, QWidge
         if (dimmed_) p->setOpacity(0.7);
         for (const Line& l : lines_) {
             p->setFont(font(l.style).font);
-            p->setPen(l.style == LineStyle::Name     ? st.namePen
+            p->setPen(c_.placeholder                 ? st.placeholderTextPen
+                      : l.style == LineStyle::Name   ? st.namePen
                       : l.style == LineStyle::Detail ? st.detailPen
                                                      : st.templatePen);
             p->drawText(l.baseline, l.text);

@@ -37,6 +37,7 @@ struct NodeStyle {
 
     NodeFont name, detail, templ;
     QPen namePen, detailPen, templatePen, highlightPen, badgePen;
+    QPen placeholderPen, placeholderTextPen; // an argument slot: dashed grey box, grey text
     // The border in a state colour, solid or (not ticked in the shown tick) dashed; shared by the items.
     const QPen& borderPen(State s, bool dimmed) const { return borderPens[static_cast<int>(s) * 2 + dimmed]; }
     std::array<QPen, 8> borderPens;
@@ -60,8 +61,9 @@ class NodeItem : public QGraphicsItem {
         int treeNode = -1; // the node whose state it shows (an instance's `$name` node)
         int instance = -1; // Instance: the templated node; Node: -1
         NodeType type = NodeType::Sequence;
-        bool viewChild = false; // a view child of an expanded instance (yellow)
-        bool collapsed = false; // nothing below it is drawn
+        bool viewChild = false;   // a view child of an expanded instance (yellow)
+        bool placeholder = false; // an argument slot (`$child`) drawn on a template's tab (TemplateTab)
+        bool collapsed = false;   // nothing below it is drawn
         int hiddenCount = 0;
         QString name;
         QString templateName; // Instance only
@@ -83,6 +85,7 @@ class NodeItem : public QGraphicsItem {
     int instance() const { return c_.instance; }
     NodeType nodeType() const { return c_.type; }
     bool isViewChild() const { return c_.viewChild; }
+    bool isPlaceholder() const { return c_.placeholder; }
     bool isCollapsed() const { return c_.collapsed; }
     int hiddenCount() const { return c_.hiddenCount; }
     const std::array<int, 4>& hiddenStates() const { return hiddenStates_; }

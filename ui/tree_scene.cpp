@@ -74,6 +74,8 @@ NodeItem::Content contentOf(const Tree& tree, const ViewItem& v, int viewIndex) 
         c.name = qs(n.name);
         const QString summary = qs(leafSummary(n));
         if (!summary.isEmpty()) c.details = summary.split(QStringLiteral(" | "));
+        const Value* cls = n.fields.find("class");
+        c.placeholder = cls && cls->isScalar() && cls->text() == "placeholder"; // see TemplateTab
     }
     return c;
 }
