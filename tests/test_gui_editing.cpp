@@ -6,6 +6,7 @@
 #include "autosave_store.h"
 #include "build.h"
 #include "colors.h"
+#include "document_edit.h"
 #include "document_io.h"
 #include "document_session.h"
 #include "edit_actions.h"
@@ -13,7 +14,9 @@
 #include "executor.h"
 #include "library_panel.h"
 #include "main_window.h"
+#include "make_template_dialog.h"
 #include "node_item.h"
+#include "template_tab.h"
 #include "text_sync.h"
 #include "tree_canvas.h"
 #include "tree_scene.h"
@@ -27,6 +30,7 @@
 #include <QMenu>
 #include <QMimeData>
 #include <QStandardPaths>
+#include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTreeWidget>
 #include <QUndoStack>
@@ -103,6 +107,9 @@ class TestGuiEditing : public QObject {
     void closingAsksAboutUnsavedChanges();
     void exportsExpandedYamlDotAndImage();
     void autosaveAndRestore();
+    void templateTabFromTheLibrary();
+    void makeTemplateThroughTheWindow();
+    void screenshots();
 
   private:
     QString text() const { return w_->session()->text(); }
@@ -469,6 +476,60 @@ void TestGuiEditing::autosaveAndRestore() {
     auto again = std::make_unique<MainWindow>();
     again->setRestoreQuestion([&](const AutosaveEntry&) { return true; });
     QCOMPARE(again->offerRestore(), 0);
+}
+
+void TestGuiEditing::templateTabFromTheLibrary() {
+    QVERIFY(w_->openFile(example("latch.yaml")));
+    emit w_->libraryPanel()->openTemplateRequested("latch");
+    QCOMPARE(w_->tabs()->count(), 2);
+    auto* tab = qobject_cast<TemplateTab*>(w_->tabs()->currentWidget());
+    QVERIFY(tab);
+    QCOMPARE(tab->templateName(), QString("latch"));
+    // An edit on the tab changes the template in the file, and the instance follows at once.
+    tab->preview()->selectByName("~mask");
+    QVERIFY(tab->editActions()->insertParent("sequence"));
+    QVERIFY2(text().contains("~sequence"), qPrintable(text()));
+    QVERIFY(w_->session()->tree().find("_example_sequence") >= 0);
+    QCOMPARE(w_->action("undo")->text(), QString("&Undo Insert ~sequence above ~mask in template latch"));
+    // Opening it again shows the same tab; opening another file closes it.
+    w_->openTemplate("latch");
+    QCOMPARE(w_->tabs()->count(), 2);
+    w_->setSaveQuestion([](const QString&) { return QMessageBox::Discard; });
+    QVERIFY(w_->openFile(example("latch.yaml")));
+    QCOMPARE(w_->tabs()->count(), 1);
+}
+
+void TestGuiEditing::makeTemplateThroughTheWindow() {
+    const auto was = trace(text(), {"root", "go"}, 2);
+    select("root");
+    QVERIFY(act("makeTemplate")->isEnabled());
+    MakeTemplateSpec spec;
+    spec.templateName = "guarded";
+    spec.root = "root";
+    spec.nodeArgs = {{"go", "child"}};
+    QString error;
+    QVERIFY2(MakeTemplateDialog::apply(w_->session(), spec, &error), qPrintable(error));
+    QVERIFY2(text().contains("  guarded:\n"), qPrintable(text()));
+    QVERIFY(text().contains("type: t/guarded"));
+    QCOMPARE(trace(text(), {"root", "go"}, 2), was);
+    act("undo")->trigger();
+    QCOMPARE(text(), QString(kTree));
+}
+
+void TestGuiEditing::screenshots() {
+    // The README's pictures: the editor with the text pane, the library and the inspector.
+    QVERIFY(w_->openFile(example("latch.yaml")));
+    w_->resize(1400, 820);
+    w_->session()->expandAll();
+    select("c");
+    QCoreApplication::processEvents();
+    const QString dir =
+        qEnvironmentVariable("TREEPLATE_ARTIFACTS", QDir::tempPath() + "/treeplate-artifacts");
+    QDir().mkpath(dir);
+    QVERIFY(w_->grab().save(dir + "/editing.png"));
+    w_->openTemplate("latch");
+    QCoreApplication::processEvents();
+    QVERIFY(w_->grab().save(dir + "/template-tab.png"));
 }
 
 QTEST_MAIN(TestGuiEditing)

@@ -13,6 +13,7 @@
 #include "make_template_dialog.h"
 #include "memory_panel.h"
 #include "samples_panel.h"
+#include "template_tab.h"
 #include "text_sync.h"
 #include "tree_canvas.h"
 #include "tree_scene.h"
@@ -42,6 +43,8 @@
 #include <QSlider>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QTabBar>
+#include <QTabWidget>
 #include <QTimer>
 #include <QToolBar>
 #include <QUndoStack>
@@ -71,9 +74,23 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), session_(new Docu
     splitter_->addWidget(text_);
     splitter_->setStretchFactor(0, 3);
     splitter_->setStretchFactor(1, 2);
+    splitter_->setChildrenCollapsible(false);
+    canvas_->setMinimumWidth(240);
+    text_->setMinimumWidth(200);
+    splitter_->setSizes({600, 400}); // the canvas first: the text's size hint would take it all
     textSync_ = new TextSync(session_, text_, this);
+    // The tree, then one tab per template opened for editing.
+    tabs_ = new QTabWidget(central);
+    tabs_->setObjectName("canvasTabs");
+    tabs_->setDocumentMode(true);
+    tabs_->setTabsClosable(true);
+    tabs_->addTab(splitter_, tr("Tree"));
+    tabs_->tabBar()->setTabButton(0, QTabBar::RightSide, nullptr); // the tree's tab stays
+    connect(tabs_, &QTabWidget::tabCloseRequested, this, [this](int i) {
+        if (i > 0) delete tabs_->widget(i);
+    });
     layout->addWidget(find_);
-    layout->addWidget(splitter_, 1);
+    layout->addWidget(tabs_, 1);
     setCentralWidget(central);
     find_->hide();
     edit_ = new EditActions(session_, canvas_);
@@ -128,7 +145,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), session_(new Docu
     });
     auto updateMakeTemplate = [this] {
         action("makeTemplate")
-            ->setEnabled(MakeTemplateDialog::cannotMakeFrom(session_, edit_->selectedDeclaration()).isEmpty());
+            ->setEnabled(
+                MakeTemplateDialog::cannotMakeFrom(session_, edit_->selectedDeclaration()).isEmpty());
     };
     connect(session_, &DocumentSession::selectionChanged, this, updateMakeTemplate);
     connect(session_, &DocumentSession::documentChanged, this, updateMakeTemplate);
@@ -337,8 +355,11 @@ void MainWindow::createDocks() {
     samples_ = new SamplesPanel(session_, this);
     library_ = new LibraryPanel(session_, this);
     inspector_ = new InspectorPanel(session_, this);
-    connect(inspector_, &InspectorPanel::message, this, [this](const QString& m) { statusBar()->showMessage(m, 6000); });
+    connect(inspector_, &InspectorPanel::message, this,
+            [this](const QString& m) { statusBar()->showMessage(m, 6000); });
     connect(library_, &LibraryPanel::addRequested, edit_, &EditActions::addChild);
+    connect(library_, &LibraryPanel::openTemplateRequested, this, &MainWindow::openTemplate);
+    connect(library_, &LibraryPanel::renameTemplateRequested, edit_, &EditActions::renameTemplateDialog);
     QDockWidget* lib = dock("libraryDock", tr("Library"), library_, Qt::LeftDockWidgetArea);
     QDockWidget* mem = dock("memoryDock", tr("Memory"), memory_, Qt::RightDockWidgetArea);
     QDockWidget* det = dock("detailsDock", tr("Details"), details_, Qt::RightDockWidgetArea);
@@ -369,6 +390,7 @@ bool MainWindow::openFile(const QString& path) {
         QMessageBox::warning(this, tr("Open"), tr("%1: no such file.").arg(path));
         return false;
     }
+    closeTemplateTabs();
     bool ok = session_->open(path);
     addRecent(QFileInfo(path).absoluteFilePath());
     return ok;
@@ -376,6 +398,7 @@ bool MainWindow::openFile(const QString& path) {
 
 void MainWindow::newFile() {
     if (!maybeSave()) return;
+    closeTemplateTabs();
     session_->newDocument();
     statusBar()->showMessage(tr("A new tree: edit it, then save it with Ctrl+S."));
 }
@@ -493,6 +516,29 @@ void MainWindow::exportImage(bool withStates) {
         QMessageBox::warning(this, tr("Export image"), error);
     else
         statusBar()->showMessage(tr("Exported the canvas as shown to %1").arg(path));
+}
+
+void MainWindow::closeTemplateTabs() {
+    while (tabs_->count() > 1) delete tabs_->widget(1);
+}
+
+TemplateTab* MainWindow::openTemplate(const QString& name) {
+    for (int i = 1; i < tabs_->count(); ++i)
+        if (auto* t = qobject_cast<TemplateTab*>(tabs_->widget(i)); t && t->templateName() == name) {
+            tabs_->setCurrentIndex(i);
+            return t;
+        }
+    auto* tab = new TemplateTab(session_, name, tabs_);
+    const int i = tabs_->addTab(tab, tab->title());
+    tabs_->setTabToolTip(i, tr("Template %1: edits change every instance at once").arg(name));
+    tabs_->setCurrentIndex(i);
+    connect(tab, &TemplateTab::templateRemoved, tab, &QObject::deleteLater);
+    connect(tab, &TemplateTab::titleChanged, this, [this, tab](const QString& title) {
+        if (int at = tabs_->indexOf(tab); at >= 0) tabs_->setTabText(at, title);
+    });
+    connect(tab->editActions(), &EditActions::message, this,
+            [this](const QString& m) { statusBar()->showMessage(m, 6000); });
+    return tab;
 }
 
 void MainWindow::autosaveNow() {

@@ -16,6 +16,7 @@ class QSlider;
 class QDoubleSpinBox;
 class QMenu;
 class QSplitter;
+class QTabWidget;
 
 namespace tp::ui {
 
@@ -30,6 +31,7 @@ class FindBar;
 class EditActions;
 class LibraryPanel;
 class InspectorPanel;
+class TemplateTab;
 class YamlEditor;
 class TextSync;
 class AutosaveStore;
@@ -53,6 +55,10 @@ class MainWindow : public QMainWindow {
     EditActions* editActions() const { return edit_; }
     LibraryPanel* libraryPanel() const { return library_; }
     InspectorPanel* inspectorPanel() const { return inspector_; }
+    QTabWidget* tabs() const { return tabs_; }
+    // Opens (or shows) the tab editing template `name`.
+    TemplateTab* openTemplate(const QString& name);
+    void closeTemplateTabs();
     YamlEditor* textEditor() const { return text_; }
     TextSync* textSync() const { return textSync_; }
     QSlider* timeline() const { return timeline_; }
@@ -131,6 +137,7 @@ class MainWindow : public QMainWindow {
     LibraryPanel* library_ = nullptr;
     InspectorPanel* inspector_ = nullptr;
     QSplitter* splitter_ = nullptr;
+    QTabWidget* tabs_ = nullptr;
     YamlEditor* text_ = nullptr;
     TextSync* textSync_ = nullptr;
     std::unique_ptr<AutosaveStore> autosave_;
