@@ -121,10 +121,26 @@ DetailsPanel::DetailsPanel(DocumentSession* session, QWidget* parent)
 }
 
 QString DetailsPanel::text() const {
+    ensureFresh();
     return browser_->toPlainText();
 }
 
 void DetailsPanel::refresh() {
+    dirty_ = true;
+    if (isVisible()) rebuild();
+}
+
+void DetailsPanel::ensureFresh() const {
+    if (dirty_) const_cast<DetailsPanel*>(this)->rebuild();
+}
+
+void DetailsPanel::showEvent(QShowEvent* event) {
+    QWidget::showEvent(event);
+    ensureFresh();
+}
+
+void DetailsPanel::rebuild() {
+    dirty_ = false;
     const int n = session_->hasDocument() ? session_->selectedNode() : -1;
     if (n < 0 || n >= static_cast<int>(session_->tree().nodes.size())) {
         html_ = QStringLiteral("<p style=\"color:#777;\">%1</p>")

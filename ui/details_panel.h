@@ -23,11 +23,22 @@ class DetailsPanel : public QWidget {
 
     // The details as plain text (what the panel shows, without colours), for tests and copying.
     QString text() const;
-    QString html() const { return html_; }
+    QString html() const {
+        ensureFresh();
+        return html_;
+    }
     QTextBrowser* browser() const { return browser_; }
 
+  protected:
+    void showEvent(QShowEvent* event) override;
+
   private:
+    // Hidden (another dock tab is in front), the panel only notes that it is out of date: an edit of a big
+    // tree does not wait for it. Showing it, or reading it, brings it up to date.
     void refresh();
+    void rebuild();
+    void ensureFresh() const;
+    mutable bool dirty_ = true;
 
     DocumentSession* session_;
     QTextBrowser* browser_;

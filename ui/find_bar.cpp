@@ -92,11 +92,14 @@ FindBar::FindBar(DocumentSession* session, QWidget* parent)
         hide();
         emit closed();
     });
+    // The index is made when searching: an edit of a big tree need not wait for it while the bar is closed.
     connect(session_, &DocumentSession::documentChanged, this, [this] {
-        rebuildIndex();
-        search(false);
+        indexDirty_ = true;
+        if (!edit_->text().trimmed().isEmpty())
+            search(false); // keeps the search
+        else
+            matches_.clear();
     });
-    rebuildIndex();
     updateStatus();
 }
 
@@ -108,6 +111,7 @@ std::vector<int> FindBar::matches() const {
 }
 
 void FindBar::rebuildIndex() {
+    indexDirty_ = false;
     index_.clear();
     if (!session_->hasDocument()) return;
     const Tree& tree = session_->tree();
@@ -147,6 +151,7 @@ void FindBar::rebuildIndex() {
 }
 
 void FindBar::search(bool jump) {
+    if (indexDirty_) rebuildIndex();
     matches_.clear();
     current_ = -1;
     const QString needle = edit_->text().trimmed().toLower();

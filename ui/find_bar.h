@@ -80,6 +80,7 @@ class FindBar : public QWidget {
         QStringList vars, varsLower;
     };
     std::vector<Entry> index_;
+    bool indexDirty_ = true; // the document changed since the index was made
     std::vector<Match> matches_;
     int current_ = -1;
 };
