@@ -2,6 +2,7 @@
 // one structured edit command with its rebuild, relayout and repaint; its undo; and the revalidation after
 // a keystroke in the YAML text pane (the text becomes the document: parse, expand, compile, redraw).
 // Built, never run by ctest:  QT_QPA_PLATFORM=offscreen build/tests/guibench_edit
+#include "bench_trees.h"
 #include "document_session.h"
 #include "edit_actions.h"
 #include "main_window.h"
@@ -41,25 +42,6 @@ std::string plainTree(int nodes) {
     return y;
 }
 
-// The same size with templates: sequence_star instances over conditions (3k + 1 nodes per instance).
-std::string templatedTree(int nodes) {
-    const int perStar = 6;
-    const int stars = std::max(1, nodes / (3 * perStar + 1));
-    std::string y = "nodes:\n  root:\n    type: parallel\n    children: [";
-    for (int s = 0; s < stars; ++s) y += (s ? ", s" : "s") + std::to_string(s);
-    y += "]\n";
-    for (int s = 0; s < stars; ++s) {
-        y += "  s" + std::to_string(s) + ":\n    type: t/sequence_star\n    children: [";
-        for (int k = 0; k < perStar; ++k)
-            y += (k ? ", c" : "c") + std::to_string(s) + "_" + std::to_string(k);
-        y += "]\n";
-        for (int k = 0; k < perStar; ++k)
-            y += "  c" + std::to_string(s) + "_" + std::to_string(k) + ": {type: condition, S: t > " +
-                 std::to_string(k + s % 5) + ", R: default}\n";
-    }
-    return y;
-}
-
 void paint(MainWindow& w) {
     w.canvas()->viewport()->repaint();
     QCoreApplication::processEvents();
@@ -87,7 +69,7 @@ void GuiBenchEdit::editCommand_data() {
 static void openTree(MainWindow& w, bool templated) {
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
-    const std::string y = templated ? templatedTree(2000) : plainTree(2000);
+    const std::string y = templated ? benchtrees::templatedTree(2000, false) : plainTree(2000);
     QVERIFY(w.session()->loadText(QString::fromStdString(y), "/tmp/bench.yaml"));
     if (templated) w.session()->expandAll();
     paint(w);

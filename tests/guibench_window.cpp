@@ -1,6 +1,7 @@
 // GUI speed on the real window (offscreen): opening a file to the first paint, one Step (tick + repaint
 // of the changed items) and toggling a templated node, on trees of 2,000 and 20,000 nodes.
 // Built, never run by ctest:  QT_QPA_PLATFORM=offscreen build/tests/guibench_window
+#include "bench_trees.h"
 #include "document_session.h"
 #include "main_window.h"
 #include "tree_canvas.h"
@@ -17,26 +18,8 @@ using namespace tp::ui;
 
 namespace {
 
-// A tree of about `nodes` primary nodes: a parallel of sequence_star instances over conditions, so it has
-// templated nodes to toggle and changes state every tick. Each instance of k children makes 3k + 1 nodes.
 std::string treeYaml(int nodes) {
-    const int perStar = 6;
-    const int stars = std::max(1, nodes / (3 * perStar + 1));
-    std::string y = "nodes:\n  root:\n    type: parallel\n    children: [";
-    for (int s = 0; s < stars; ++s) y += (s ? ", s" : "s") + std::to_string(s);
-    y += "]\n";
-    for (int s = 0; s < stars; ++s) {
-        y += "  s" + std::to_string(s) + ":\n    type: t/sequence_star\n    children: [";
-        for (int k = 0; k < perStar; ++k)
-            y += (k ? ", c" : "c") + std::to_string(s) + "_" + std::to_string(k);
-        y += "]\n";
-        for (int k = 0; k < perStar; ++k)
-            y += "  c" + std::to_string(s) + "_" + std::to_string(k) + ": {type: condition, S: t > " +
-                 std::to_string(k + s % 5) + ", R: default}\n";
-    }
-    y += "  clock: {type: action, assign: {t: t + 1}}\n";
-    y.replace(y.find("children: [s0"), 11, "children: [clock, ");
-    return y;
+    return benchtrees::templatedTree(nodes, true);
 }
 
 QString writeTree(QTemporaryDir& dir, int nodes) {

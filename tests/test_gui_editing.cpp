@@ -12,6 +12,7 @@
 #include "edit_actions.h"
 #include "errors_panel.h"
 #include "executor.h"
+#include "gui_test_util.h"
 #include "library_panel.h"
 #include "main_window.h"
 #include "make_template_dialog.h"
@@ -38,6 +39,7 @@
 
 using namespace tp;
 using namespace tp::ui;
+using namespace tp::testutil;
 
 namespace {
 
@@ -63,22 +65,6 @@ const char* kTree = R"(nodes:
   go: {type: action, assign: {y: __STATE__check + 1}}
 samples: [{x: 0}, {x: 1}]
 )";
-
-// The root's state in each of `ticks` ticks.
-std::vector<std::string> trace(const QString& yaml, const std::vector<std::string>& nodes, int ticks) {
-    auto b = buildFromText(yaml.toStdString(), "/tmp/trace.yaml");
-    std::vector<std::string> out;
-    if (!b->runnable()) return {"not runnable: " + b->diags.formatAll()};
-    Executor ex(b->program);
-    for (int t = 0; t < ticks; ++t) {
-        ex.tick();
-        std::string line;
-        for (const std::string& n : nodes)
-            line += n + "=" + std::to_string(int(ex.state(b->tree.find(n)))) + " ";
-        out.push_back(line);
-    }
-    return out;
-}
 
 } // namespace
 

@@ -11,6 +11,7 @@
 #include "document_edit.h"
 #include "document_session.h"
 #include "executor.h"
+#include "gui_test_util.h"
 #include "inspector_panel.h"
 #include "list_editor.h"
 #include "make_template_dialog.h"
@@ -34,39 +35,13 @@
 
 using namespace tp;
 using namespace tp::ui;
+using namespace tp::testutil;
 
 namespace {
 
 QString readResource(const char* rel) {
     QFile f(QStringLiteral(TREEPLATE_RESOURCES "/") + QString::fromLatin1(rel));
     return f.open(QIODevice::ReadOnly) ? QString::fromUtf8(f.readAll()) : QString();
-}
-
-QString artifactsDir() {
-    QString dir = qEnvironmentVariable("TREEPLATE_ARTIFACTS", QDir::tempPath() + "/treeplate-artifacts");
-    QDir().mkpath(dir);
-    return dir;
-}
-
-bool savePng(QWidget* w, const QString& name) {
-    QApplication::processEvents();
-    return w->grab().save(artifactsDir() + "/" + name + ".png");
-}
-
-// The states of `nodes` in each of `ticks` ticks.
-std::vector<std::string> trace(const QString& yaml, const std::vector<std::string>& nodes, int ticks) {
-    auto b = buildFromText(yaml.toStdString(), "/tmp/trace.yaml");
-    std::vector<std::string> out;
-    if (!b->runnable()) return {"not runnable: " + b->diags.formatAll()};
-    Executor ex(b->program);
-    for (int t = 0; t < ticks; ++t) {
-        ex.tick();
-        std::string line;
-        for (const std::string& n : nodes)
-            line += n + "=" + std::to_string(int(ex.state(b->tree.find(n)))) + " ";
-        out.push_back(line);
-    }
-    return out;
 }
 
 const char* kTree = R"(nodes:

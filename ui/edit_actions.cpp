@@ -2,6 +2,7 @@
 
 #include "document_edit.h"
 #include "document_session.h"
+#include "tree_canvas.h"
 
 #include <QAction>
 #include <QApplication>
@@ -500,6 +501,19 @@ void EditActions::renameTemplateDialog(const QString& templateName) {
         if (!ok) return;
     }
     renameTemplate(templateName, name);
+}
+
+void EditActions::attach(TreeCanvas* canvas) {
+    connect(canvas, &TreeCanvas::contextMenuAboutToShow, this, [this](QMenu* menu, int node) {
+        menu->addSeparator();
+        populateMenu(menu, node);
+    });
+    connect(canvas, &TreeCanvas::nodeDropped, this, &EditActions::moveNode);
+    connect(canvas, &TreeCanvas::nodeDroppedBeside, this, &EditActions::moveNodeBeside);
+    connect(canvas, &TreeCanvas::typeDropped, this, [this](const QString& type, int node) {
+        if (node >= 0) display_->select(node);
+        addChild(type);
+    });
 }
 
 void EditActions::populateMenu(QMenu* menu, int treeNode) {

@@ -28,6 +28,7 @@ class QWidget;
 namespace tp::ui {
 
 class DocumentSession;
+class TreeCanvas;
 
 class EditActions : public QObject {
     Q_OBJECT
@@ -71,6 +72,8 @@ class EditActions : public QObject {
 
     // The editing entries of the canvas's context menu for `treeNode` (-1: the background).
     void populateMenu(QMenu* menu, int treeNode);
+    // Gives `canvas` (drawing the display session) these commands: its context menu and drag and drop.
+    void attach(TreeCanvas* canvas);
 
     // Answers the rename questions (node and template) without a dialog (tests).
     using NameQuestion = std::function<QString(const QString& current)>;

@@ -119,16 +119,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), session_(new Docu
             });
     connect(edit_, &EditActions::message, this,
             [this](const QString& m) { statusBar()->showMessage(m, 6000); });
-    connect(canvas_, &TreeCanvas::contextMenuAboutToShow, this, [this](QMenu* menu, int node) {
-        menu->addSeparator();
-        edit_->populateMenu(menu, node);
-    });
-    connect(canvas_, &TreeCanvas::nodeDropped, edit_, &EditActions::moveNode);
-    connect(canvas_, &TreeCanvas::nodeDroppedBeside, edit_, &EditActions::moveNodeBeside);
-    connect(canvas_, &TreeCanvas::typeDropped, this, [this](const QString& type, int node) {
-        if (node >= 0) session_->select(node);
-        edit_->addChild(type);
-    });
+    edit_->attach(canvas_);
     connect(this, &MainWindow::saved, this, [this] {
         if (!autosavedPath_.isNull()) autosave_->discard(autosavedPath_);
         autosavedPath_ = QString();

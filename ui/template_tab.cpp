@@ -50,16 +50,7 @@ TemplateTab::TemplateTab(DocumentSession* mainSession, const QString& templateNa
 
     connect(copy_, &QPushButton::clicked, this, &TemplateTab::copyIntoDocument);
     connect(edit_, &EditActions::message, this, &TemplateTab::showStatus);
-    connect(canvas_, &TreeCanvas::contextMenuAboutToShow, this, [this](QMenu* menu, int node) {
-        menu->addSeparator();
-        edit_->populateMenu(menu, node);
-    });
-    connect(canvas_, &TreeCanvas::nodeDropped, edit_, &EditActions::moveNode);
-    connect(canvas_, &TreeCanvas::nodeDroppedBeside, edit_, &EditActions::moveNodeBeside);
-    connect(canvas_, &TreeCanvas::typeDropped, this, [this](const QString& type, int node) {
-        if (node >= 0) preview_->select(node);
-        edit_->addChild(type);
-    });
+    edit_->attach(canvas_);
     connect(main_, &DocumentSession::documentChanged, this, &TemplateTab::refresh);
     refresh();
 }
