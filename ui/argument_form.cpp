@@ -17,27 +17,11 @@ QString qs(const std::string& s) {
     return QString::fromStdString(s);
 }
 
-// A value as one line: `x = 1`, `[a, b]`.
-QString flow(const Value& v) {
-    if (v.isScalar()) return qs(v.text());
-    if (v.isList()) {
-        QStringList parts;
-        for (const Value& i : v.items()) parts << flow(i);
-        return QLatin1Char('[') + parts.join(QStringLiteral(", ")) + QLatin1Char(']');
-    }
-    if (v.isMap()) {
-        QStringList parts;
-        for (const auto& e : v.entries()) parts << qs(e.key) + QStringLiteral(": ") + flow(e.value);
-        return QLatin1Char('{') + parts.join(QStringLiteral(", ")) + QLatin1Char('}');
-    }
-    return {};
-}
-
 QStringList itemsOf(const Value* v) {
     QStringList out;
     if (!v) return out;
     if (v->isScalar() && !v->text().empty()) out << qs(v->text());
-    for (const Value& i : v->items()) out << flow(i);
+    for (const Value& i : v->items()) out << flowText(i);
     return out;
 }
 
@@ -125,10 +109,10 @@ QWidget* ArgumentForm::lineField(const Row& row, const Value* value, const QStri
     });
     edit->setObjectName(QStringLiteral("arg:%1").arg(name));
     if (!row.arg.required && !row.arg.defaultValue.isNull())
-        edit->setPlaceholderText(flow(row.arg.defaultValue));
+        edit->setPlaceholderText(flowText(row.arg.defaultValue));
     else if (!row.arg.required && row.known)
         edit->setPlaceholderText(tr("(optional)"));
-    edit->setCommittedText(value ? flow(*value) : QString());
+    edit->setCommittedText(value ? flowText(*value) : QString());
     lines_[name] = edit;
     connect(edit, &CheckedLineEdit::committed, this, [this, name](const QString& text) {
         if (text.trimmed().isEmpty())
@@ -184,7 +168,7 @@ QWidget* ArgumentForm::listField(const Row& row, const Value* value, const QStri
             });
     QLabel* dflt = nullptr;
     if (!row.arg.required && !row.arg.defaultValue.isNull() && !value)
-        dflt = note(tr("default: %1").arg(flow(row.arg.defaultValue)), "#6b6b6b", this);
+        dflt = note(tr("default: %1").arg(flowText(row.arg.defaultValue)), "#6b6b6b", this);
     QLabel* unknown =
         row.known
             ? nullptr

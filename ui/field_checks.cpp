@@ -3,6 +3,9 @@
 #include "document_edit.h"
 #include "expression.h"
 #include "state.h"
+#include "value.h"
+
+#include <QStringList>
 
 #include <QCoreApplication>
 
@@ -103,6 +106,20 @@ std::string joinAssignments(const Assignments& a) {
         s += target + " = " + value;
     }
     return s;
+}
+
+QString flowText(const Value& v) {
+    if (v.isScalar()) return QString::fromStdString(v.text());
+    QStringList parts;
+    if (v.isList())
+        for (const Value& i : v.items()) parts << flowText(i);
+    else if (v.isMap())
+        for (const auto& e : v.entries())
+            parts << QString::fromStdString(e.key) + QStringLiteral(": ") + flowText(e.value);
+    else
+        return {};
+    return (v.isList() ? QStringLiteral("[") : QStringLiteral("{")) + parts.join(QStringLiteral(", ")) +
+           (v.isList() ? QStringLiteral("]") : QStringLiteral("}"));
 }
 
 } // namespace tp::ui

@@ -12,9 +12,13 @@
 
 namespace tp {
 struct Document;
-}
+class Value;
+} // namespace tp
 
 namespace tp::ui {
+
+// A value as one line, as the forms show it: `x = 1`, `[a, b]`, `{k: v}`.
+QString flowText(const Value& v);
 
 struct FieldCheck {
     QString error;   // "" when the text can be applied

@@ -2,6 +2,7 @@
 
 #include "checked_line_edit.h"
 #include "document_session.h"
+#include "field_checks.h"
 #include "make_template_preview.h"
 
 #include <QDialogButtonBox>
@@ -25,13 +26,6 @@ namespace {
 
 QString qs(const std::string& s) {
     return QString::fromStdString(s);
-}
-
-QString flow(const Value& v) {
-    if (v.isScalar()) return qs(v.text());
-    QStringList parts;
-    for (const Value& i : v.items()) parts << flow(i);
-    return QLatin1Char('[') + parts.join(QStringLiteral(", ")) + QLatin1Char(']');
 }
 
 QLabel* hint(const QString& text, QWidget* parent) {
@@ -250,7 +244,7 @@ void MakeTemplateDialog::fillFields() {
             auto* item = new QTreeWidgetItem(fields_);
             const QString key = fieldKey(m, e->key);
             item->setText(0, qs(m) + QLatin1Char('.') + qs(e->key));
-            item->setText(1, QStringLiteral("= ") + flow(e->value));
+            item->setText(1, QStringLiteral("= ") + flowText(e->value));
             item->setToolTip(0, fieldLabel(m, *e));
             item->setToolTip(1, fieldLabel(m, *e));
             item->setData(0, NameRole, key);
