@@ -76,6 +76,8 @@ class TestGuiEditing : public QObject {
     void cleanup();
 
     void addChildThenUndoRedo();
+    void everyCommandUndoesToTheExactText_data();
+    void everyCommandUndoesToTheExactText();
     void insertParentAndDeleteKeepingChildren();
     void deleteSubtreeFromTheContextMenu();
     void renameFollowsEveryReference();
@@ -149,6 +151,75 @@ void TestGuiEditing::addChildThenUndoRedo() {
     act("redo")->trigger();
     QCOMPARE(text(), after);
     QVERIFY(w_->canvas()->treeScene()->itemForNode(w_->session()->tree().find("action")));
+}
+
+void TestGuiEditing::everyCommandUndoesToTheExactText_data() {
+    QTest::addColumn<QString>("command");
+    for (const char* c : {"addChild", "insertParent", "deleteSubtree", "deleteNode", "moveUp", "moveDown",
+                          "rename", "changeType", "cutPaste", "drop", "inspectorS", "makeTemplate"})
+        QTest::newRow(c) << QString(c);
+}
+
+void TestGuiEditing::everyCommandUndoesToTheExactText() {
+    QFETCH(QString, command);
+    // A file written by hand (comments, its own layout): undo must give back these very bytes.
+    const QString path = dir_.filePath("hand.yaml");
+    const QByteArray hand =
+        "# by hand\nnodes:\n  root:   {type: sequence, children: [check, go]}  # the root\n"
+        "  check: {type: condition, S: x > 0, R: default}\n"
+        "  go:    {type: action, assign: {y: __STATE__check + 1}}\n"
+        "samples: [{x: 0}, {x: 1}]\n";
+    writeFile(path, hand);
+    QVERIFY(w_->openFile(path));
+    const QString before = text();
+    EditActions* e = w_->editActions();
+    w_->editActions()->setNameQuestion([](const QString&) { return QString("ready"); });
+    bool ok = false;
+    if (command == "addChild") {
+        select("root"), ok = e->addChild("condition");
+    } else if (command == "insertParent") {
+        select("go"), ok = e->insertParent("selector");
+    } else if (command == "deleteSubtree") {
+        select("go"), ok = e->deleteSelected(false);
+    } else if (command == "deleteNode") {
+        select("check"), ok = e->insertParent("parallel");
+        select("parallel"), ok = ok && e->deleteSelected(true);
+    } else if (command == "moveUp") {
+        select("go"), ok = e->moveSelected(-1);
+    } else if (command == "moveDown") {
+        select("check"), ok = e->moveSelected(+1);
+    } else if (command == "rename") {
+        select("check"), act("rename")->trigger(), ok = text() != before;
+    } else if (command == "changeType") {
+        select("root"), ok = e->changeSelectedType("parallel");
+    } else if (command == "cutPaste") {
+        select("go"), ok = e->cutSelected();
+        select("root"), ok = ok && e->paste();
+    } else if (command == "drop") {
+        emit w_->canvas()->nodeDroppedBeside("go", w_->session()->tree().find("check"), false);
+        ok = text() != before;
+    } else if (command == "inspectorS") {
+        select("check");
+        ok = w_->session()->edit("Set S of check", [](Document& d, std::string& error) {
+            return setField(d.nodes, "check", "S", Value::scalar("x > 5"), &error);
+        });
+    } else if (command == "makeTemplate") {
+        select("root");
+        MakeTemplateSpec spec{"guard", "root", {{"go", "child"}}, {}};
+        QString error;
+        ok = MakeTemplateDialog::apply(w_->session(), spec, &error);
+    }
+    QVERIFY2(ok, qPrintable(command));
+    const QString after = text();
+    QVERIFY(after != before);
+    QVERIFY2(buildFromText(after.toStdString(), "x.yaml")->runnable(), qPrintable(after)); // it still runs
+    QUndoStack* undo = w_->session()->undoStack();
+    while (undo->canUndo()) act("undo")->trigger();
+    QCOMPARE(text(), before);
+    QCOMPARE(w_->textEditor()->toPlainText(), before); // what the text pane shows, too
+    QVERIFY(!w_->isWindowModified());
+    while (undo->canRedo()) act("redo")->trigger();
+    QCOMPARE(text(), after);
 }
 
 void TestGuiEditing::insertParentAndDeleteKeepingChildren() {
