@@ -15,9 +15,22 @@ namespace {
 class Builder {
   public:
     Builder(const Tree& t, const ViewOptions& o, const std::vector<double>* m)
-        : tree_(t), opt_(o), memory_(m) {}
+        : tree_(t), opt_(o), memory_(m), onPath_(t.nodes.size(), 0) {}
 
     int visit(int node, int parent) {
+        // A broken file (a templated node passing itself as its child, two nodes naming each other) can make
+        // a cycle; the loader reports it, and here the node that comes back is drawn once more, as a leaf.
+        if (onPath_[node]) return add(ViewItem::Kind::Node, node, node, parent);
+        onPath_[node] = 1;
+        const int id = visitOnce(node, parent);
+        onPath_[node] = 0;
+        return id;
+    }
+
+    std::vector<ViewItem> take() { return std::move(items_); }
+
+  private:
+    int visitOnce(int node, int parent) {
         for (int inst : tree_.instancesRootedAt(node))
             if (!opt_.isExpanded(inst)) return addInstance(inst, node, parent);
         int id = add(ViewItem::Kind::Node, node, node, parent);
@@ -31,9 +44,6 @@ class Builder {
         return id;
     }
 
-    std::vector<ViewItem> take() { return std::move(items_); }
-
-  private:
     int add(ViewItem::Kind k, int index, int node, int parent) {
         ViewItem it;
         it.kind = k;
@@ -63,9 +73,12 @@ class Builder {
         ViewItem& it = items_[id];
         it.collapsed = true;
         std::vector<int> stack(tree_.nodes[node].children.begin(), tree_.nodes[node].children.end());
+        std::vector<char> seen(tree_.nodes.size(), 0);
         while (!stack.empty()) {
             int n = stack.back();
             stack.pop_back();
+            if (seen[n]) continue; // a cycle of a broken file
+            seen[n] = 1;
             ++it.hiddenCount;
             if (memory_) ++it.hiddenStates[static_cast<int>(stateFromValue((*memory_)[n]))];
             for (int c : tree_.nodes[n].children) stack.push_back(c);
@@ -95,6 +108,7 @@ class Builder {
     const ViewOptions& opt_;
     const std::vector<double>* memory_;
     std::vector<ViewItem> items_;
+    std::vector<char> onPath_; // nodes on the path from the root to the one being visited
 };
 
 } // namespace

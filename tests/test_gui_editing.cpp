@@ -97,6 +97,12 @@ class TestGuiEditing : public QObject {
     void autosaveAndRestore();
     void templateTabFromTheLibrary();
     void makeTemplateThroughTheWindow();
+    void selfReferenceDoesNotCrash();
+    void pasteThatBreaksTheTreeIsRefused();
+    void menuClipboardGoesToTheFocusedText();
+    void templateTabSuspendsTheTreeCommands();
+    void typingKeepsLineEndsAndNoBreakSpaces();
+    void autosaveTakesTypingNotYetHandedOver();
     void screenshots();
 
   private:
@@ -571,6 +577,77 @@ void TestGuiEditing::makeTemplateThroughTheWindow() {
     QCOMPARE(trace(text(), {"root", "go"}, 2), was);
     act("undo")->trigger();
     QCOMPARE(text(), QString(kTree));
+}
+
+void TestGuiEditing::selfReferenceDoesNotCrash() {
+    // A templated node passing itself as its child (one keystroke away while typing) makes a cycle.
+    w_->session()->setText(
+        "nodes:\n  root: {type: sequence, children: [x]}\n  x: {type: t/latch, child: x}\n");
+    QTRY_VERIFY(!w_->session()->isBuilding());
+    QVERIFY(w_->session()->diagnostics().hasErrors());
+    QVERIFY(!w_->canvas()->treeScene()->nodeItems().empty());
+    QVERIFY(w_->errorsPanel()->rowCount() > 0);
+}
+
+void TestGuiEditing::pasteThatBreaksTheTreeIsRefused() {
+    const QString before = text();
+    QApplication::clipboard()->setText("x: {type: t/latch, child: root}\n");
+    select("check");
+    QVERIFY(!w_->editActions()->paste()); // root -> check -> x -> root would be a cycle
+    QCOMPARE(text(), before);
+    QApplication::clipboard()->setText("x: {type: sequence, children: [x]}\n");
+    select("root");
+    QVERIFY(!w_->editActions()->paste());
+    QCOMPARE(text(), before);
+}
+
+void TestGuiEditing::menuClipboardGoesToTheFocusedText() {
+    const std::size_t nodes = w_->session()->tree().nodes.size();
+    YamlEditor* ed = w_->textEditor();
+    ed->setFocus();
+    QTRY_VERIFY(ed->hasFocus());
+    ed->moveCursor(QTextCursor::End);
+    QApplication::clipboard()->setText("# pasted\n");
+    select("root");
+    act("paste")->trigger(); // Edit ▸ Paste, with the text pane focused
+    QVERIFY(ed->toPlainText().contains("# pasted"));
+    QCOMPARE(w_->session()->tree().nodes.size(), nodes); // no node was pasted into the tree
+}
+
+void TestGuiEditing::templateTabSuspendsTheTreeCommands() {
+    QVERIFY(w_->openFile(example("latch.yaml")));
+    select("example");
+    QVERIFY(act("deleteSubtree")->isEnabled());
+    w_->openTemplate("latch");
+    QVERIFY(!act("deleteSubtree")->isEnabled()); // it would delete what is not shown
+    w_->tabs()->setCurrentIndex(0);
+    QVERIFY(act("deleteSubtree")->isEnabled());
+}
+
+void TestGuiEditing::typingKeepsLineEndsAndNoBreakSpaces() {
+    const QString path = dir_.filePath("crlf.yaml");
+    const QString original =
+        QString::fromUtf8("# a\u00a0b\r\nnodes:\r\n  a: {type: action, assign: {x: 1}}\r\n");
+    writeFile(path, original.toUtf8());
+    QVERIFY(w_->openFile(path));
+    YamlEditor* ed = w_->textEditor();
+    ed->setFocus();
+    ed->moveCursor(QTextCursor::End);
+    QTest::keyClicks(ed, "#");
+    w_->textSync()->flush();
+    QCOMPARE(text(), original + "#");
+}
+
+void TestGuiEditing::autosaveTakesTypingNotYetHandedOver() {
+    YamlEditor* ed = w_->textEditor();
+    ed->setFocus();
+    ed->moveCursor(QTextCursor::End);
+    QTest::keyClicks(ed, "# typed");
+    w_->autosaveNow(); // before the pause hands the typing over
+    AutosaveStore other;
+    const auto pending = other.pending();
+    QCOMPARE(pending.size(), 1);
+    QVERIFY(other.restoreText(pending.first()).endsWith("# typed"));
 }
 
 void TestGuiEditing::screenshots() {

@@ -127,7 +127,12 @@ QString DetailsPanel::text() const {
 
 void DetailsPanel::refresh() {
     dirty_ = true;
-    if (isVisible()) rebuild();
+    // A dock behind another tab may still count as visible: what matters is whether any of it is on screen.
+    if (isVisible() && !visibleRegion().isEmpty()) rebuild();
+}
+
+void DetailsPanel::catchUp() {
+    ensureFresh();
 }
 
 void DetailsPanel::ensureFresh() const {

@@ -28,6 +28,8 @@ class DetailsPanel : public QWidget {
         return html_;
     }
     QTextBrowser* browser() const { return browser_; }
+    // Brings a panel that was hidden (behind another dock tab) up to date, when it comes to the front.
+    void catchUp();
 
   protected:
     void showEvent(QShowEvent* event) override;

@@ -146,8 +146,7 @@ bool DocumentSession::edit(const QString& name, const EditFn& fn, QString* error
         if (error) *error = why;
         return false;
     };
-    prepareChange();
-    if (buildPending_) applyText(text_); // typing still being read: the edit starts from its document
+    settle(); // typing still being read: the edit starts from its document
     if (failed_)
         return fail(tr("The YAML text has errors: fix them first (nothing you typed is overwritten)."));
     const Document* current = document();
@@ -259,6 +258,11 @@ void DocumentSession::finishBuild(quint64 generation, bool placesOnly, const std
     locationsStale_ = false;
     emit diagnosticsChanged();
     emit placesChanged();
+}
+
+void DocumentSession::settle() {
+    prepareChange();
+    if (buildPending_) applyText(text_);
 }
 
 bool DocumentSession::isBuilding() const {

@@ -74,6 +74,8 @@ class DocumentSession : public QObject {
     // A text is being read off the UI thread (typing), or the places of an edited document are (isBuilding
     // turns false and placesChanged() follows).
     bool isBuilding() const;
+    // Hands typing over and reads it now if it is still being read: tree() is the text's afterwards.
+    void settle();
     // After an edit the tree is rebuilt and node indices change: select by name.
     void selectByName(const std::string& name);
     // The lines (1-based, inclusive) where the file declares `node` (a member of a templated node: the

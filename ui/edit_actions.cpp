@@ -1,5 +1,6 @@
 #include "edit_actions.h"
 
+#include "build.h"
 #include "document_edit.h"
 #include "document_session.h"
 #include "tree_canvas.h"
@@ -8,8 +9,10 @@
 #include <QApplication>
 #include <QClipboard>
 #include <QInputDialog>
+#include <QLineEdit>
 #include <QMenu>
 #include <QMimeData>
+#include <QPlainTextEdit>
 #include <QWidget>
 
 #include <algorithm>
@@ -79,12 +82,20 @@ void EditActions::createActions() {
     make("addChild", tr("Add &Child Action"), {QKeySequence(Qt::Key_Insert)}, [this] { addChild("action"); });
     make("insertParent", tr("Insert &Parent Sequence"), {QKeySequence(Qt::CTRL | Qt::Key_Insert)},
          [this] { insertParent("sequence"); });
-    make("deleteSubtree", tr("&Delete Subtree"), {QKeySequence::Delete}, [this] { deleteSelected(false); });
+    make("deleteSubtree", tr("&Delete Subtree"), {QKeySequence::Delete}, [this] {
+        if (!forwardToText("delete")) deleteSelected(false);
+    });
     make("deleteNode", tr("Delete Node, &Keep Children"), {QKeySequence(Qt::SHIFT | Qt::Key_Delete)},
          [this] { deleteSelected(true); });
-    make("cut", tr("Cu&t"), {QKeySequence::Cut}, [this] { cutSelected(); });
-    make("copy", tr("&Copy"), {QKeySequence::Copy}, [this] { copySelected(); });
-    make("paste", tr("&Paste"), {QKeySequence::Paste}, [this] { paste(); });
+    make("cut", tr("Cu&t"), {QKeySequence::Cut}, [this] {
+        if (!forwardToText("cut")) cutSelected();
+    });
+    make("copy", tr("&Copy"), {QKeySequence::Copy}, [this] {
+        if (!forwardToText("copy")) copySelected();
+    });
+    make("paste", tr("&Paste"), {QKeySequence::Paste}, [this] {
+        if (!forwardToText("paste")) paste();
+    });
     make("moveUp", tr("Move &Up"), {QKeySequence(Qt::ALT | Qt::Key_Up)}, [this] { moveSelected(-1); });
     make("moveDown", tr("Move Dow&n"), {QKeySequence(Qt::ALT | Qt::Key_Down)}, [this] { moveSelected(+1); });
     make("rename", tr("&Rename…"), {QKeySequence(Qt::Key_F2)}, [this] { renameDialog(); });
@@ -196,8 +207,43 @@ std::string EditActions::selectedDeclaration() const {
     return declarationOf(display_->selectedNode());
 }
 
+bool EditActions::forwardToText(const char* what) {
+    // From the Edit menu while a text field has the focus (the YAML pane, a form field), Cut, Copy, Paste
+    // and Delete are the text's, as in any editor.
+    QWidget* w = QApplication::focusWidget();
+    const QString op = QString::fromLatin1(what);
+    if (auto* t = qobject_cast<QPlainTextEdit*>(w)) {
+        if (op == "cut")
+            t->cut();
+        else if (op == "copy")
+            t->copy();
+        else if (op == "paste")
+            t->paste();
+        else
+            t->textCursor().deleteChar();
+        return true;
+    }
+    if (auto* t = qobject_cast<QLineEdit*>(w)) {
+        if (op == "cut")
+            t->cut();
+        else if (op == "copy")
+            t->copy();
+        else if (op == "paste")
+            t->paste();
+        else
+            t->del();
+        return true;
+    }
+    return false;
+}
+
+void EditActions::setSuspended(bool suspended) {
+    suspended_ = suspended;
+    updateEnabled();
+}
+
 void EditActions::updateEnabled() {
-    const bool editable = session_->document() && !session_->textHasErrors() && !isReadOnly();
+    const bool editable = !suspended_ && session_->document() && !session_->textHasErrors() && !isReadOnly();
     const std::string target = selectedDeclaration();
     const bool hasTarget = editable && !target.empty();
     const NodeDecl* decl = hasTarget ? session_->document()->findNode(target) : nullptr;
@@ -206,13 +252,12 @@ void EditActions::updateEnabled() {
          {"insertParent", "deleteSubtree", "deleteNode", "cut", "moveUp", "moveDown", "rename"})
         action(n)->setEnabled(hasTarget);
     // A read-only template's nodes can still be copied.
-    action("copy")->setEnabled(hasTarget || (isReadOnly() && !target.empty()));
+    action("copy")->setEnabled(!suspended_ && (hasTarget || (isReadOnly() && !target.empty())));
     const bool empty = editable && scope_.isEmpty() && session_->document()->nodes.empty();
     action("addChild")->setEnabled(hasTarget || empty);
     action("paste")->setEnabled(hasTarget || empty);
     action("inlineInstance")->setEnabled(templated);
-    if (QAction* a = scope_.isEmpty() ? nullptr : action("renameTemplate"))
-        a->setEnabled(session_->document() && !session_->textHasErrors() && !isReadOnly());
+    if (QAction* a = scope_.isEmpty() ? nullptr : action("renameTemplate")) a->setEnabled(editable);
 }
 
 bool EditActions::run(const QString& name, const std::string& target, const Op& op,
@@ -352,8 +397,19 @@ bool EditActions::paste() {
         return false;
     }
     std::string root;
+    const int errorsBefore = session_->diagnostics().errorCount();
     const bool ok = run(tr("Paste"), parent, [&](Target& d, const std::string& p, std::string& error) {
-        return pasteSubtree(d.nodes, d.doc, yaml, p, -1, &root, &error);
+        if (!pasteSubtree(d.nodes, d.doc, yaml, p, -1, &root, &error)) return false;
+        if (d.templ >= 0) return true; // a template is checked when an instance uses it
+        // Pasted nodes may name nodes of the tree (a templated node's argument) and make a cycle or a second
+        // parent: refused, with the first new error.
+        Document check = d.doc;
+        check.nodes = d.nodes;
+        auto b = buildFromDocument(std::move(check));
+        if (b->diags.errorCount() <= errorsBefore) return true;
+        for (const Diagnostic& e : b->diags.all())
+            if (e.severity == Severity::Error) error = "the pasted nodes would break the tree: " + e.message;
+        return false;
     });
     if (ok) display_->selectByName(root);
     return ok;

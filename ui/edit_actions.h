@@ -74,6 +74,8 @@ class EditActions : public QObject {
     void populateMenu(QMenu* menu, int treeNode);
     // Gives `canvas` (drawing the display session) these commands: its context menu and drag and drop.
     void attach(TreeCanvas* canvas);
+    // While another tab is in front, the commands are off (they would edit what is not shown).
+    void setSuspended(bool suspended);
 
     // Answers the rename questions (node and template) without a dialog (tests).
     using NameQuestion = std::function<QString(const QString& current)>;
@@ -105,6 +107,8 @@ class EditActions : public QObject {
     QString readOnlyReason() const;
     void createActions();
     void updateEnabled();
+    // Cut/Copy/Paste/Delete of a focused text field instead (true when there was one).
+    bool forwardToText(const char* what);
     void renameDialog();
 
     DocumentSession* session_; // the document: every edit goes to its undo stack
@@ -112,6 +116,7 @@ class EditActions : public QObject {
     QString scope_;            // the template edited, "" for the document's nodes
     QWidget* window_;
     NameQuestion askName_;
+    bool suspended_ = false;
     mutable std::vector<NodeDecl> templateNodes_; // scopeNodes() of a template
 };
 

@@ -89,6 +89,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), session_(new Docu
     connect(tabs_, &QTabWidget::tabCloseRequested, this, [this](int i) {
         if (i > 0) delete tabs_->widget(i);
     });
+    // The Edit menu's node commands are the tree's: off while a template tab is in front (its own canvas
+    // has the same commands in its context menu and keys).
+    connect(tabs_, &QTabWidget::currentChanged, this, [this](int i) { edit_->setSuspended(i != 0); });
     layout->addWidget(find_);
     layout->addWidget(tabs_, 1);
     setCentralWidget(central);
@@ -157,7 +160,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), session_(new Docu
 MainWindow::~MainWindow() = default;
 
 QAction* MainWindow::action(const QString& name) const {
-    return findChild<QAction*>(name);
+    // The window's own, then the tree canvas's commands (template tabs have commands of the same names).
+    if (auto* a = findChild<QAction*>(name, Qt::FindDirectChildrenOnly)) return a;
+    return canvas_->findChild<QAction*>(name);
 }
 
 void MainWindow::createActions() {
@@ -348,7 +353,11 @@ void MainWindow::createDocks() {
     inspector_ = new InspectorPanel(session_, this);
     connect(inspector_, &InspectorPanel::message, this,
             [this](const QString& m) { statusBar()->showMessage(m, 6000); });
-    connect(library_, &LibraryPanel::addRequested, edit_, &EditActions::addChild);
+    connect(library_, &LibraryPanel::addRequested, this, [this](const QString& type) {
+        // Into what is in front: the tree, or the template of the current tab.
+        auto* tab = qobject_cast<TemplateTab*>(tabs_->currentWidget());
+        (tab ? tab->editActions() : edit_)->addChild(type);
+    });
     connect(library_, &LibraryPanel::openTemplateRequested, this, &MainWindow::openTemplate);
     connect(library_, &LibraryPanel::renameTemplateRequested, edit_, &EditActions::renameTemplateDialog);
     QDockWidget* lib = dock("libraryDock", tr("Library"), library_, Qt::LeftDockWidgetArea);
@@ -359,6 +368,9 @@ void MainWindow::createDocks() {
     tabifyDockWidget(det, bp);
     tabifyDockWidget(det, ins);
     ins->raise();
+    connect(det, &QDockWidget::visibilityChanged, this, [this](bool visible) {
+        if (visible) details_->catchUp();
+    });
     QDockWidget* err = dock("errorsDock", tr("Errors"), errors_, Qt::BottomDockWidgetArea);
     QDockWidget* smp = dock("samplesDock", tr("Samples"), samples_, Qt::BottomDockWidgetArea);
     tabifyDockWidget(err, smp);
@@ -460,8 +472,9 @@ QString siblingName(const QString& path, const QString& suffix) {
 } // namespace
 
 void MainWindow::exportExpanded() {
+    session_->settle();
     const Build* b = session_->build();
-    if (!b || !b->document || b->diags.hasErrors()) {
+    if (!b || !b->document || b->diags.hasErrors() || session_->textHasErrors()) {
         QMessageBox::warning(this, tr("Export expanded YAML"),
                              tr("The tree has errors: fix them first (see the Errors panel)."));
         return;
@@ -478,6 +491,7 @@ void MainWindow::exportExpanded() {
 }
 
 void MainWindow::exportDot() {
+    session_->settle();
     if (!session_->hasDocument()) return;
     const QString path = chooseFile(tr("Export Graphviz DOT"), siblingName(session_->path(), ".dot"),
                                     tr("Graphviz (*.dot *.gv)"), true);
@@ -493,6 +507,7 @@ void MainWindow::exportDot() {
 }
 
 void MainWindow::exportImage(bool withStates) {
+    session_->settle();
     if (!session_->hasDocument()) return;
     const QString path = chooseFile(tr("Export Image"), siblingName(session_->path(), ".svg"),
                                     tr("SVG image (*.svg);;PNG image (*.png)"), true);
@@ -533,6 +548,7 @@ TemplateTab* MainWindow::openTemplate(const QString& name) {
 }
 
 void MainWindow::autosaveNow() {
+    session_->prepareChange(); // typing not yet handed over is part of the copy
     if (!session_->isModified() || !session_->hasDocument()) return;
     const QString original =
         session_->isUntitled() ? QString() : QFileInfo(session_->path()).absoluteFilePath();

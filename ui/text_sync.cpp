@@ -3,6 +3,8 @@
 #include "document_session.h"
 #include "yaml_editor.h"
 
+#include <QTextBlock>
+
 namespace tp::ui {
 
 TextSync::TextSync(DocumentSession* session, YamlEditor* editor, QObject* parent)
@@ -20,17 +22,30 @@ TextSync::TextSync(DocumentSession* session, YamlEditor* editor, QObject* parent
     showDiagnostics();
 }
 
+QString TextSync::editorText() const {
+    // The blocks' own text: toPlainText() would turn no-break spaces into spaces. Lines end as the
+    // document's did (the editor reads \r\n as \n).
+    const QString eol =
+        session_->text().contains(QStringLiteral("\r\n")) ? QStringLiteral("\r\n") : QStringLiteral("\n");
+    QString out;
+    for (QTextBlock b = editor_->document()->begin(); b.isValid(); b = b.next()) {
+        if (b != editor_->document()->begin()) out += eol;
+        out += b.text();
+    }
+    return out;
+}
+
 void TextSync::flush() {
     if (!pending_) return;
     pending_ = false;
-    session_->setText(editor_->toPlainText());
+    session_->setText(editorText());
 }
 
 void TextSync::showText() {
     // Typing is handed over on aboutToChangeText, before anything else changes the text; what the session
     // has now is the truth.
     pending_ = false;
-    if (editor_->toPlainText() != session_->text()) editor_->setTextKeepingView(session_->text());
+    if (editorText() != session_->text()) editor_->setTextKeepingView(session_->text());
     showSelection(session_->selectedNode());
 }
 

@@ -20,6 +20,9 @@ class TextSync : public QObject {
     // that nothing typed is lost or overwritten.
     void flush();
 
+    // What the pane shows, exactly (no-break spaces kept, the document's line ends).
+    QString editorText() const;
+
   private:
     void showText();
     void showDiagnostics();
