@@ -114,6 +114,7 @@ class TestCli : public QObject {
     void validateExamples_data();
     void validateExamples();
     void validateBrokenFile();
+    void dotOfACycleDoesNotCrash();
     void validateStrict();
     void validateDirectory();
     void expandRoundTrip_data();
@@ -349,6 +350,22 @@ void TestCli::validateExamples() {
     QVERIFY2(!out.contains(QStringLiteral(": error: ")), qPrintable(out));
     QVERIFY2(out.contains(file + QStringLiteral(": 0 errors")), qPrintable(out));
     QVERIFY(out.endsWith(QLatin1Char('\n')));
+}
+
+void TestCli::dotOfACycleDoesNotCrash() {
+    // A templated node passing itself (or two passing each other) as the child: an error, drawn, no crash.
+    QTemporaryDir dir;
+    const QString file = dir.filePath(QStringLiteral("cycle.yaml"));
+    for (const QByteArray& contents :
+         {QByteArray("nodes:\n  root: {type: sequence, children: [x]}\n  x: {type: t/latch, child: x}\n"),
+          QByteArray("nodes:\n  root: {type: sequence, children: [a]}\n  a: {type: t/latch, child: b}\n"
+                     "  b: {type: t/latch, child: a}\n")}) {
+        QVERIFY(writeFile(file, contents));
+        const Result r = cli({"dot", file});
+        QVERIFY(r.finished);
+        QVERIFY2(r.code >= 0 && r.out.startsWith("digraph"), qPrintable(describe(r)));
+        QVERIFY2(r.err.contains("has two parents"), qPrintable(describe(r)));
+    }
 }
 
 void TestCli::validateBrokenFile() {
