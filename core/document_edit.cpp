@@ -463,16 +463,19 @@ void addTemplateNames(const TemplateDecl& t, NameSet& out) {
 }
 
 // Every name a document uses for a node: its own, its templates' (as written) and its expansion's.
-NameSet takenNames(const Document& doc) {
+NameSet takenNames(const Document& doc, const Tree& expanded) {
     NameSet out;
     for (const auto& n : doc.nodes) out.insert(n.name);
     for (const auto& t : doc.templates) addTemplateNames(t, out);
+    for (const auto& n : expanded.nodes) out.insert(n.name);
+    for (const auto& in : expanded.instances) out.insert(in.name);
+    return out;
+}
+
+NameSet takenNames(const Document& doc) {
     Library lib = localLibrary(doc);
     Diagnostics ignored;
-    Tree tree = expandDocument(doc, lib, ignored);
-    for (const auto& n : tree.nodes) out.insert(n.name);
-    for (const auto& in : tree.instances) out.insert(in.name);
-    return out;
+    return takenNames(doc, expandDocument(doc, lib, ignored));
 }
 
 // The primary nodes every instance of the document's expansion makes, in order, by instance name.
@@ -580,6 +583,11 @@ bool isValidNodeName(std::string_view name, bool inTemplate) {
 
 std::string uniqueName(const Document& doc, std::string_view base) {
     NameSet taken = takenNames(doc);
+    return nextFree(base, [&](const std::string& s) { return taken.count(s) > 0; });
+}
+
+std::string uniqueName(const Document& doc, const Tree& expanded, std::string_view base) {
+    NameSet taken = takenNames(doc, expanded);
     return nextFree(base, [&](const std::string& s) { return taken.count(s) > 0; });
 }
 

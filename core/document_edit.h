@@ -25,6 +25,7 @@
 #pragma once
 
 #include "document.h"
+#include "tree.h"
 
 #include <string>
 #include <string_view>
@@ -54,6 +55,8 @@ bool isValidNodeName(std::string_view name, bool inTemplate);
 // Free in a document: no node of the document, no node of any of its templates (as written: `~x`,
 // `$name`, plain names) and no node its expansion makes (`_inst_x`, with the built-in and own templates).
 std::string uniqueName(const Document& doc, std::string_view base);
+// The same with the document's expansion already at hand (the editor's tree): no expanding again.
+std::string uniqueName(const Document& doc, const Tree& expanded, std::string_view base);
 // Free in a collection: not declared in `list`.
 std::string uniqueName(const NodeList& list, std::string_view base);
 

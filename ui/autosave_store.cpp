@@ -1,5 +1,7 @@
 #include "autosave_store.h"
 
+#include "atomic_file.h"
+
 #include <QCoreApplication>
 #include <QCryptographicHash>
 #include <QDir>
@@ -8,7 +10,6 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QRandomGenerator>
-#include <QSaveFile>
 #include <QStandardPaths>
 
 #include <algorithm>
@@ -93,9 +94,7 @@ QString AutosaveStore::save(const QString& originalPath, const QString& text, QS
     // Compact JSON escapes newlines: the header stays one line whatever the path.
     const QByteArray data =
         QByteArray(kHeader) + QJsonDocument(header).toJson(QJsonDocument::Compact) + '\n' + text.toUtf8();
-    QSaveFile f(copy);
-    if (!f.open(QIODevice::WriteOnly)) return failed(f.errorString());
-    if (f.write(data) != data.size() || !f.commit()) return failed(f.errorString());
+    if (QString reason; !writeFileAtomically(copy, data, &reason)) return failed(reason);
     own_.insert(copy);
     return copy;
 }

@@ -1,5 +1,7 @@
 #include "canvas_export.h"
 
+#include "atomic_file.h"
+
 #include "svg_paint_device.h"
 
 #include <QDir>
@@ -8,7 +10,6 @@
 #include <QGuiApplication>
 #include <QImage>
 #include <QPainter>
-#include <QSaveFile>
 #include <QScreen>
 
 #include <cmath>
@@ -51,18 +52,10 @@ QByteArray renderSvg(QGraphicsScene& scene, QSize size, const QRectF& source, co
 }
 
 // The commit either replaces the file whole or leaves the old one.
-template <typename Write> bool writeAtomically(const QString& path, QString* error, Write write) {
-    QSaveFile file(path);
-    const QString where = QDir::toNativeSeparators(path);
-    if (!file.open(QIODevice::WriteOnly))
-        return fail(error, QStringLiteral("Cannot write %1: %2").arg(where, file.errorString()));
-    if (!write(file)) {
-        file.cancelWriting();
-        return fail(error, QStringLiteral("Cannot write %1: %2").arg(where, file.errorString()));
-    }
-    if (!file.commit())
-        return fail(error, QStringLiteral("Cannot write %1: %2").arg(where, file.errorString()));
-    return true;
+bool writeImage(const QString& path, QString* error, const std::function<bool(QIODevice&)>& write) {
+    QString reason;
+    if (writeFileAtomically(path, write, &reason)) return true;
+    return fail(error, QStringLiteral("Cannot write %1: %2").arg(QDir::toNativeSeparators(path), reason));
 }
 
 } // namespace
@@ -89,7 +82,7 @@ bool exportSceneImage(QGraphicsScene& scene, const QString& path, QString* error
 
     if (suffix == QLatin1String("svg")) {
         const QByteArray svg = renderSvg(scene, size, source, QFileInfo(path).completeBaseName());
-        return writeAtomically(path, error, [&](QSaveFile& f) { return f.write(svg) == svg.size(); });
+        return writeImage(path, error, [&](QIODevice& f) { return f.write(svg) == svg.size(); });
     }
 
     const int scale = fitsPng(size * kPngScale) ? kPngScale : 1;
@@ -115,7 +108,7 @@ bool exportSceneImage(QGraphicsScene& scene, const QString& path, QString* error
         render(scene, p, image.size(), source);
     }
     setDpi(96.0 * scale);
-    return writeAtomically(path, error, [&](QSaveFile& f) { return image.save(&f, "PNG"); });
+    return writeImage(path, error, [&](QIODevice& f) { return image.save(&f, "PNG"); });
 }
 
 } // namespace tp::ui

@@ -1,12 +1,12 @@
 #include "document_session.h"
 
+#include "atomic_file.h"
 #include "document_io.h"
 #include "text_command.h"
 #include "yaml_reader.h"
 
 #include <QElapsedTimer>
 #include <QFileInfo>
-#include <QSaveFile>
 #include <QUndoStack>
 
 #include <algorithm>
@@ -347,11 +347,8 @@ bool DocumentSession::save(QString* error) {
 
 bool DocumentSession::saveAs(const QString& path, QString* error) {
     prepareChange();
-    QSaveFile file(path);
-    const QByteArray bytes = text_.toUtf8();
-    if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit()) {
-        if (error) *error = tr("Could not save %1: %2").arg(path, file.errorString());
-        file.cancelWriting();
+    if (QString reason; !writeFileAtomically(path, text_.toUtf8(), &reason)) {
+        if (error) *error = tr("Could not save %1: %2").arg(path, reason);
         return false;
     }
     const bool moved = path != path_;

@@ -144,21 +144,8 @@ const std::vector<NodeDecl>& EditActions::scopeNodes() const {
 }
 
 std::string EditActions::newName(const std::string& base) const {
-    if (scope_.isEmpty()) {
-        // uniqueName(doc) expands the document to see the names it generates; the session's tree has them
-        // already: free here means free there (declarations, generated names, template nodes as written).
-        const Document& doc = *session_->document();
-        const Tree& tree = session_->tree();
-        auto taken = [&](const std::string& n) {
-            if (tree.byName.count(n) || tree.instanceByName.count(n) || doc.findNode(n)) return true;
-            for (const TemplateDecl& t : doc.templates)
-                if (const Value* nodes = t.body.find("nodes"); nodes && nodes->find(n)) return true;
-            return false;
-        };
-        if (!taken(base)) return base;
-        for (int i = 2;; ++i)
-            if (std::string n = base + "_" + std::to_string(i); !taken(n)) return n;
-    }
+    // The session's tree is the document's expansion: uniqueName need not expand it again.
+    if (scope_.isEmpty()) return uniqueName(*session_->document(), session_->tree(), base);
     // A template's own node: each instance makes its own `_<instance>_base`.
     return uniqueName(scopeNodes(), "~" + base);
 }

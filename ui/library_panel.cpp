@@ -3,6 +3,7 @@
 #include "colors.h"
 #include "document_session.h"
 #include "template_signature.h"
+#include "tree_canvas.h"
 
 #include <QHeaderView>
 #include <QKeyEvent>
@@ -27,13 +28,13 @@ class TypeList : public QTreeWidget {
     using QTreeWidget::QTreeWidget;
 
   protected:
-    QStringList mimeTypes() const override { return {QStringLiteral("application/x-treeplate-type")}; }
+    QStringList mimeTypes() const override { return {QString::fromLatin1(TreeCanvas::kTypeMime)}; }
     QMimeData* mimeData(const QList<QTreeWidgetItem*>& items) const override {
         if (items.isEmpty() || items.first()->data(0, LibraryPanel::TypeRole).toString().isEmpty())
             return nullptr;
         auto* m = new QMimeData;
         const QString type = items.first()->data(0, LibraryPanel::TypeRole).toString();
-        m->setData(QStringLiteral("application/x-treeplate-type"), type.toUtf8());
+        m->setData(QString::fromLatin1(TreeCanvas::kTypeMime), type.toUtf8());
         m->setText(type);
         return m;
     }

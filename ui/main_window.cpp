@@ -1,5 +1,6 @@
 #include "main_window.h"
 
+#include "atomic_file.h"
 #include "autosave_store.h"
 #include "breakpoints_panel.h"
 #include "canvas_export.h"
@@ -38,7 +39,6 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
-#include <QSaveFile>
 #include <QSettings>
 #include <QSlider>
 #include <QSplitter>
@@ -457,11 +457,11 @@ QString MainWindow::chooseFile(const QString& title, const QString& start, const
 namespace {
 
 bool writeAtomically(const QString& path, const QByteArray& bytes, QString* error) {
-    QSaveFile file(path);
-    if (file.open(QIODevice::WriteOnly) && file.write(bytes) == bytes.size() && file.commit()) return true;
-    *error = QObject::tr("Could not write %1: %2").arg(path, file.errorString());
-    file.cancelWriting();
-    return false;
+    if (QString reason; !writeFileAtomically(path, bytes, &reason)) {
+        *error = QObject::tr("Could not write %1: %2").arg(path, reason);
+        return false;
+    }
+    return true;
 }
 
 QString siblingName(const QString& path, const QString& suffix) {

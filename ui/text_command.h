@@ -23,9 +23,6 @@ class TextCommand : public QUndoCommand {
     int id() const override { return kind_ == Typing ? 1 : -1; }
     bool mergeWith(const QUndoCommand* other) override;
 
-    const QString& before() const { return before_; }
-    const QString& after() const { return after_; }
-
   private:
     DocumentSession* session_;
     QString before_, after_;
