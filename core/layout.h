@@ -9,6 +9,7 @@ namespace tp {
 
 struct LayoutPoint {
     double x = 0, y = 0; // scene units (points), y grows downwards
+    bool operator==(const LayoutPoint&) const = default;
 };
 
 struct LayoutInput {

@@ -79,6 +79,11 @@ void GuiBenchEdit::editCommand() {
     QFETCH(bool, templated);
     MainWindow w;
     openTree(w, templated);
+    // The first structured edit of a hand-written file rewrites it in canonical style, once: the text pane
+    // lays out every line then. What is measured is the edits after it, each touching a few lines.
+    w.session()->selectByName(templated ? "c50_3" : "g100");
+    QVERIFY(templated ? w.editActions()->insertParent("sequence") : w.editActions()->addChild("action"));
+    paint(w);
     int i = 0;
     QBENCHMARK {
         // Add a child under a node in the middle, then draw: the whole command as a user waits for it.
@@ -100,8 +105,12 @@ void GuiBenchEdit::undo() {
     QFETCH(bool, templated);
     MainWindow w;
     openTree(w, templated);
+    // As in editCommand, a first edit puts the file in canonical style; then the rename is undone and redone.
+    w.session()->selectByName(templated ? "c50_3" : "g100");
+    QVERIFY(templated ? w.editActions()->insertParent("sequence") : w.editActions()->addChild("action"));
     w.session()->selectByName(templated ? "c50_3" : "g100");
     QVERIFY(w.editActions()->renameSelected("renamed"));
+    paint(w);
     QBENCHMARK {
         w.session()->undoStack()->undo();
         paint(w);

@@ -141,7 +141,7 @@ void DocumentSession::setText(const QString& text) {
     undo_->push(new TextCommand(this, tr("Edit YAML text"), text_, text, TextCommand::Typing));
 }
 
-bool DocumentSession::edit(const QString& name, const EditFn& fn, QString* error) {
+bool DocumentSession::edit(const QString& name, const EditFn& fn, QString* error, const std::string& select) {
     auto fail = [&](const QString& why) {
         if (error) *error = why;
         return false;
@@ -158,7 +158,9 @@ bool DocumentSession::edit(const QString& name, const EditFn& fn, QString* error
     if (after == text_) return fail(tr("Nothing changed."));
     prepared_ = buildFromDocument(std::move(copy));
     preparedText_ = after;
+    selectAfterEdit_ = select;
     undo_->push(new TextCommand(this, name, text_, after, TextCommand::Structured));
+    selectAfterEdit_.clear();
     return true;
 }
 
@@ -200,8 +202,7 @@ void DocumentSession::take(std::unique_ptr<Build> b, const QString& text, bool s
     failed_.reset();
     const QString oldText = builtText_;
     const bool oldStale = locationsStale_;
-    std::unique_ptr<Build> old = adoptEdited(std::move(b));
-    spare_ = std::move(old);
+    discard(std::exchange(spare_, adoptEdited(std::move(b))));
     spareText_ = oldText;
     spareStale_ = oldStale;
     builtText_ = text;
@@ -224,6 +225,18 @@ void DocumentSession::startBuild(const QString& text, quint64 generation, bool p
                 Qt::QueuedConnection);
             *done = true;
         });
+    workers_.push_back({std::move(t), done});
+}
+
+void DocumentSession::discard(std::unique_ptr<Build> b) {
+    if (!b) return;
+    // Freeing a large tree's build takes milliseconds: a worker does it (a Build is plain data).
+    joinWorkers(false);
+    auto done = std::make_shared<std::atomic<bool>>(false);
+    std::thread t([b = std::move(b), done]() mutable {
+        b.reset();
+        *done = true;
+    });
     workers_.push_back({std::move(t), done});
 }
 
@@ -256,6 +269,7 @@ void DocumentSession::finishBuild(quint64 generation, bool placesOnly, const std
     build_->document = std::move(b->document);
     build_->diags = b->diags;
     locationsStale_ = false;
+    discard(std::make_unique<Build>(std::move(*b)));
     emit diagnosticsChanged();
     emit placesChanged();
 }
@@ -278,7 +292,9 @@ std::unique_ptr<Build> DocumentSession::adoptEdited(std::unique_ptr<Build> b) {
     for (std::size_t i = 0; i < old.nodes.size(); ++i)
         if (view_.isCollapsed(static_cast<int>(i))) collapsed.insert(old.nodes[i].name);
     const bool expandAll = view_.expandAll;
-    const std::string selected = selected_ >= 0 ? old.nodes[selected_].name : std::string();
+    const std::string selected = !selectAfterEdit_.empty() ? std::exchange(selectAfterEdit_, std::string())
+                                 : selected_ >= 0          ? old.nodes[selected_].name
+                                                           : std::string();
     std::vector<std::pair<std::string, Breakpoint::Kind>> marks;
     for (const Breakpoint& bp : breakpoints_) marks.emplace_back(old.nodes[bp.node].name, bp.kind);
 

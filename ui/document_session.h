@@ -62,8 +62,11 @@ class DocumentSession : public QObject {
     // A structured edit: `fn` changes a copy of document(); on success the copy is written as YAML and
     // pushed as one command called `name`. Returns false with the reason when `fn` refuses, when the text
     // does not read (fix it first: nothing typed is overwritten) or when nothing changed.
+    // `select`: the node selected in the edited tree (by name) when the views first hear of it, so that
+    // they refresh once; otherwise the selection stays on the node it was on.
     using EditFn = std::function<bool(Document& doc, std::string& error)>;
-    bool edit(const QString& name, const EditFn& fn, QString* error = nullptr);
+    bool edit(const QString& name, const EditFn& fn, QString* error = nullptr,
+              const std::string& select = {});
     // Before anything replaces the text (an edit, undo, redo, save): views holding typing not yet handed
     // over (the text pane) hand it over now, on aboutToChangeText.
     void prepareChange() { emit aboutToChangeText(); }
@@ -176,6 +179,7 @@ class DocumentSession : public QObject {
     void startBuild(const QString& text, quint64 generation, bool placesOnly);
     void finishBuild(quint64 generation, bool placesOnly, const std::shared_ptr<Build>& b);
     void joinWorkers(bool all);
+    void discard(std::unique_ptr<Build> b); // deleted off the UI thread
     bool startDocument(const QString& text, const QString& path, bool untitled);
     std::unique_ptr<Build> adoptEdited(std::unique_ptr<Build> b);
     void rebuildView();
@@ -191,6 +195,7 @@ class DocumentSession : public QObject {
     QString text_;
     bool untitled_ = false;
     bool editing_ = false;
+    std::string selectAfterEdit_; // see edit()
     QUndoStack* undo_;
     std::optional<Value> samplesOverride_; // samples set in the GUI, kept across edits
     // Builds kept to skip reading a text again: the edited document of the command being pushed, and the

@@ -1,6 +1,7 @@
 #include "edge_item.h"
 
 #include "colors.h"
+#include "node_item.h"
 
 #include <QPainter>
 
@@ -34,12 +35,21 @@ const QPen& edgePen(State s, bool dimmed, bool cosmetic = false) {
 EdgeItem::EdgeItem(NodeItem* from, NodeItem* to, const std::vector<LayoutPoint>& points)
     : from_(from), to_(to), pen_(edgePen(State::Undefined, false)) {
     setAcceptedMouseButtons(Qt::NoButton);
+    setPoints(points);
+}
+
+void EdgeItem::setPoints(const std::vector<LayoutPoint>& points) {
+    if (points == points_ && !path_.isEmpty()) return;
+    points_ = points;
+    QPainterPath path;
     if (!points.empty()) {
-        path_.moveTo(points[0].x, points[0].y);
+        path.moveTo(points[0].x, points[0].y);
         for (std::size_t i = 1; i + 2 < points.size(); i += 3)
-            path_.cubicTo(points[i].x, points[i].y, points[i + 1].x, points[i + 1].y, points[i + 2].x,
-                          points[i + 2].y);
+            path.cubicTo(points[i].x, points[i].y, points[i + 1].x, points[i + 1].y, points[i + 2].x,
+                         points[i + 2].y);
     }
+    prepareGeometryChange();
+    path_ = std::move(path);
     // Control points bound the curve, so the path's control-point rect is a safe and cheap bound.
     bounds_ = path_.controlPointRect().adjusted(-kWidth, -kWidth, kWidth, kWidth);
 }
@@ -58,7 +68,7 @@ void EdgeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, 
     // Zoomed far out a curve is not worth its cost: a straight, aliased, one-pixel line (as the nodes do).
     const double lod = option->levelOfDetailFromTransform(painter->worldTransform());
     if (lod < 0.05) return; // a rank gap of two pixels: the nodes alone show the shape
-    const bool detailed = lod >= 0.3;
+    const bool detailed = lod >= kTextLod;
     painter->setRenderHint(QPainter::Antialiasing, detailed);
     if (detailed) {
         painter->setPen(pen_);

@@ -23,6 +23,9 @@ class EdgeItem : public QGraphicsItem {
     EdgeItem(NodeItem* from, NodeItem* to, const std::vector<LayoutPoint>& points);
 
     int type() const override { return Type; }
+    // A rebuild keeps the edge to a kept child: its parent's item and the new layout's curve.
+    void setFrom(NodeItem* from) { from_ = from; }
+    void setPoints(const std::vector<LayoutPoint>& points);
     QRectF boundingRect() const override { return bounds_; }
     QPainterPath shape() const override { return {}; } // never hit: clicks go to nodes or the canvas
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
@@ -40,6 +43,7 @@ class EdgeItem : public QGraphicsItem {
   private:
     NodeItem* from_;
     NodeItem* to_;
+    std::vector<LayoutPoint> points_;
     QPainterPath path_;
     QRectF bounds_;
     QPen pen_;

@@ -274,7 +274,7 @@ bool EditActions::run(const QString& name, const std::string& target, const Op& 
             setTemplateNodes(doc.templates[i], std::move(nodes));
             return true;
         },
-        &why);
+        &why, display_ == session_ ? select : std::string());
     if (!ok) {
         emit message(tr("%1: %2").arg(command, why));
         return false;

@@ -4,6 +4,7 @@
 #include "node_item.h"
 
 #include <QPainter>
+#include <QStyleOptionGraphicsItem>
 
 #include <algorithm>
 #include <cmath>
@@ -106,6 +107,17 @@ FrameItem::FrameItem(const NodeStyle* style, int instance, const QString& label,
                      const std::vector<QRectF>& memberRects, const Margins& m)
     : style_(style), instance_(instance), label_(label) {
     setAcceptedMouseButtons(Qt::LeftButton);
+    setMembers(memberRects, m);
+}
+
+void FrameItem::setMembers(const std::vector<QRectF>& memberRects, const Margins& m) {
+    const bool sameMargins = m.side == margins_.side && m.top == margins_.top && m.bottom == margins_.bottom;
+    if (!outline_.isEmpty() && sameMargins && memberRects == memberRects_) return;
+    prepareGeometryChange();
+    memberRects_ = memberRects;
+    margins_ = m;
+    outline_ = QPainterPath();
+    bounds_ = labelRect_ = badge_ = QRectF();
     const std::vector<Band> ranks = bandsOf(memberRects);
     if (ranks.empty()) return;
     // One rect per rank, from the bottom of the one above (the first: the label's room above the root).
@@ -118,13 +130,14 @@ FrameItem::FrameItem(const NodeStyle* style, int instance, const QString& label,
     }
     outline_ = roundedPolygon(staircase(bands), kRadius);
     const QRectF first = bands.front();
-    const double lh = labelHeight(*style);
-    labelRect_ = QRectF(first.left() + kLabelGap, first.top() + kLabelGap / 2, labelWidth(*style, label), lh);
-    const double s = style->badgeSize;
+    const double lh = labelHeight(*style_);
+    labelRect_ =
+        QRectF(first.left() + kLabelGap, first.top() + kLabelGap / 2, labelWidth(*style_, label_), lh);
+    const double s = style_->badgeSize;
     badge_ = QRectF(labelRect_.right() - kLabelGap - s, labelRect_.center().y() - s / 2, s, s);
     labelBaseline_ =
-        QPointF(labelRect_.left() + kLabelGap, labelRect_.center().y() + style->templ.metrics.ascent() / 2 -
-                                                   style->templ.metrics.descent() / 2);
+        QPointF(labelRect_.left() + kLabelGap, labelRect_.center().y() + style_->templ.metrics.ascent() / 2 -
+                                                   style_->templ.metrics.descent() / 2);
     bounds_ = outline_.boundingRect().adjusted(-1, -1, 1, 1);
 }
 
@@ -134,11 +147,15 @@ QPainterPath FrameItem::shape() const {
     return p;
 }
 
-void FrameItem::paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) {
-    p->setRenderHint(QPainter::Antialiasing);
-    p->setPen(QPen(colors::frameBorder(), 1.5));
+void FrameItem::paint(QPainter* p, const QStyleOptionGraphicsItem* option, QWidget*) {
+    // Zoomed out as far as the nodes draw no text, the label is unreadable too: the tinted outline alone,
+    // aliased (hundreds of frames in a fitted view of a large tree).
+    const bool detailed = option->levelOfDetailFromTransform(p->worldTransform()) >= kTextLod;
+    p->setRenderHint(QPainter::Antialiasing, detailed);
+    p->setPen(detailed ? QPen(colors::frameBorder(), 1.5) : QPen(colors::frameBorder(), 0));
     p->setBrush(colors::frameFill());
     p->drawPath(outline_);
+    if (!detailed) return;
     p->setFont(style_->templ.font);
     p->setPen(style_->templatePen);
     p->drawText(labelBaseline_, label_);

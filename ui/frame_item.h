@@ -27,6 +27,10 @@ class FrameItem : public QGraphicsItem {
               const std::vector<QRectF>& memberRects, const Margins& margins);
 
     int type() const override { return Type; }
+    // A rebuild keeps the frame of an instance still expanded (by label): it takes the new index and, when
+    // they changed, the new rects.
+    void setInstance(int instance) { instance_ = instance; }
+    void setMembers(const std::vector<QRectF>& memberRects, const Margins& margins);
     QRectF boundingRect() const override { return bounds_; }
     // Only the label tab is hit: a click on the frame's empty inside pans the canvas like the background.
     QPainterPath shape() const override;
@@ -47,6 +51,8 @@ class FrameItem : public QGraphicsItem {
     const NodeStyle* style_;
     int instance_;
     QString label_;
+    std::vector<QRectF> memberRects_;
+    Margins margins_;
     QPainterPath outline_;
     QRectF bounds_, labelRect_, badge_;
     QPointF labelBaseline_;

@@ -85,7 +85,31 @@ LibraryPanel::LibraryPanel(DocumentSession* session, QWidget* parent)
     rebuild();
 }
 
+std::vector<LibraryPanel::Row> LibraryPanel::templateRows() const {
+    std::vector<Row> rows;
+    const Build* b = session_->build();
+    if (!b) return rows;
+    const Document* doc = session_->document();
+    for (const TemplateDecl* t : b->library.templates.all()) {
+        Row r;
+        r.own = doc && doc->findTemplate(t->name) && !t->builtin;
+        r.builtin = t->builtin;
+        r.name = qs(t->name);
+        r.signature = qs(signatureText(templateArguments(*t)));
+        r.tip = QStringLiteral("<b>t/%1</b>").arg(r.name.toHtmlEscaped());
+        if (!t->comment.empty()) r.tip += "<br>" + qs(t->comment).toHtmlEscaped().replace('\n', "<br>");
+        r.tip += "<br>" + tr("from %1").arg(qs(b->library.templates.originOf(t->name)).toHtmlEscaped());
+        rows.push_back(std::move(r));
+    }
+    return rows;
+}
+
 void LibraryPanel::rebuild() {
+    // Most edits leave the templates as they were: then the list stays (its scroll place, selection and
+    // search with it) and costs nothing to redraw.
+    std::vector<Row> rows = templateRows();
+    if (list_->topLevelItemCount() > 0 && rows == shown_) return;
+    shown_ = rows;
     list_->clear();
     auto group = [this](const QString& title) {
         auto* g = new QTreeWidgetItem(list_, {title});
@@ -114,32 +138,23 @@ void LibraryPanel::rebuild() {
         it->setData(0, TypeRole, QString::fromLatin1(p.type));
         it->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable | Qt::ItemIsDragEnabled);
     }
-    const Build* b = session_->build();
-    if (b) {
-        const Document* doc = session_->document();
-        QTreeWidgetItem* own = nullptr;
-        QTreeWidgetItem* other = nullptr;
-        QTreeWidgetItem* builtin = nullptr;
-        for (const TemplateDecl* t : b->library.templates.all()) {
-            const bool isOwn = doc && doc->findTemplate(t->name) && !t->builtin;
-            QTreeWidgetItem*& g = isOwn ? own : t->builtin ? builtin : other;
-            if (!g)
-                g = group(isOwn        ? tr("Templates of this file")
-                          : t->builtin ? tr("Built-in templates")
-                                       : tr("Imported templates"));
-            const auto args = templateArguments(*t);
-            auto* it = new QTreeWidgetItem(g, {qs(t->name), qs(signatureText(args))});
-            it->setIcon(0, swatch(colors::templateFill(), colors::templateAccent()));
-            it->setData(0, TypeRole, qs("t/" + t->name));
-            it->setData(0, TemplateRole, qs(t->name));
-            it->setData(0, OwnRole, isOwn);
-            QString tip = QStringLiteral("<b>t/%1</b>").arg(qs(t->name).toHtmlEscaped());
-            if (!t->comment.empty()) tip += "<br>" + qs(t->comment).toHtmlEscaped().replace('\n', "<br>");
-            tip += "<br>" + tr("from %1").arg(qs(b->library.templates.originOf(t->name)).toHtmlEscaped());
-            it->setToolTip(0, tip);
-            it->setToolTip(1, tip);
-            it->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable | Qt::ItemIsDragEnabled);
-        }
+    QTreeWidgetItem* own = nullptr;
+    QTreeWidgetItem* other = nullptr;
+    QTreeWidgetItem* builtin = nullptr;
+    for (const Row& r : rows) {
+        QTreeWidgetItem*& g = r.own ? own : r.builtin ? builtin : other;
+        if (!g)
+            g = group(r.own       ? tr("Templates of this file")
+                      : r.builtin ? tr("Built-in templates")
+                                  : tr("Imported templates"));
+        auto* it = new QTreeWidgetItem(g, {r.name, r.signature});
+        it->setIcon(0, swatch(colors::templateFill(), colors::templateAccent()));
+        it->setData(0, TypeRole, "t/" + r.name);
+        it->setData(0, TemplateRole, r.name);
+        it->setData(0, OwnRole, r.own);
+        it->setToolTip(0, r.tip);
+        it->setToolTip(1, r.tip);
+        it->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable | Qt::ItemIsDragEnabled);
     }
     list_->expandAll();
     applyFilter();

@@ -6,6 +6,8 @@
 
 #include <QWidget>
 
+#include <vector>
+
 class QLineEdit;
 class QTreeWidget;
 class QTreeWidgetItem;
@@ -36,6 +38,12 @@ class LibraryPanel : public QWidget {
     void renameTemplateRequested(const QString& name);
 
   private:
+    struct Row { // one template as listed
+        QString name, signature, tip;
+        bool own = false, builtin = false;
+        bool operator==(const Row&) const = default;
+    };
+    std::vector<Row> templateRows() const;
     void rebuild();
     void applyFilter();
     void showMenu(const QPoint& pos);
@@ -43,6 +51,7 @@ class LibraryPanel : public QWidget {
     DocumentSession* session_;
     QLineEdit* search_;
     QTreeWidget* list_;
+    std::vector<Row> shown_;
 };
 
 } // namespace tp::ui

@@ -10,8 +10,6 @@
 namespace tp::ui {
 namespace {
 
-// Below this zoom the text is unreadable anyway: draw boxes only, which keeps 20,000 nodes fluid.
-constexpr double kTextLod = 0.3;
 constexpr double kDotSize = 8;
 constexpr double kDotGap = 2, kCountGap = 6;
 constexpr int kMaxDetailLines = 3;
@@ -90,10 +88,29 @@ QStringList wrapParts(const QStringList& parts, const NodeFont& font, double wid
     return lines;
 }
 
-NodeItem::NodeItem(const NodeStyle* style, Content content) : style_(style), c_(std::move(content)) {
+bool NodeItem::Content::looksLike(const Content& o) const {
+    return kind == o.kind && type == o.type && viewChild == o.viewChild && placeholder == o.placeholder &&
+           collapsed == o.collapsed && hiddenCount == o.hiddenCount && name == o.name &&
+           templateName == o.templateName && details == o.details;
+}
+
+NodeItem::NodeItem(const NodeStyle* style, Content content)
+    : style_(style), pen_(style->borderPen(State::Undefined, false)) {
     setAcceptedMouseButtons(Qt::LeftButton | Qt::RightButton);
     // No item cache: measured, DeviceCoordinateCache doubles the cost of a fitted 2,000-node view (every
     // zoom step re-renders every pixmap) and gains nothing at 100 %.
+    setContent(std::move(content));
+}
+
+void NodeItem::setContent(Content c) {
+    if (c.looksLike(c_) && !lines_.empty()) {
+        c_.viewIndex = c.viewIndex;
+        c_.treeNode = c.treeNode;
+        c_.instance = c.instance;
+        return;
+    }
+    prepareGeometryChange();
+    c_ = std::move(c);
     if (c_.kind == Kind::Instance)
         fill_ = colors::templateFill();
     else if (c_.type == NodeType::Action)
@@ -104,8 +121,8 @@ NodeItem::NodeItem(const NodeStyle* style, Content content) : style_(style), c_(
         fill_ = colors::controlFill();
     if (c_.viewChild) fill_ = colors::viewChildFill();
     if (c_.placeholder) fill_ = colors::placeholderFill();
+    lines_.clear();
     buildLines();
-    pen_ = style_->borderPen(State::Undefined, false);
 }
 
 const NodeFont& NodeItem::font(LineStyle s) const {

@@ -17,6 +17,9 @@
 
 namespace tp::ui {
 
+// Below this zoom the text is unreadable anyway: items draw boxes only, which keeps 20,000 nodes fluid.
+inline constexpr double kTextLod = 0.3;
+
 // A font with a fast width: text is measured for every node of every rebuild (20,000 nodes), and shaping
 // costs microseconds per string. With kerning off, the sum of the ASCII advances is exact or, with
 // ligatures, a little wider: a safe size for a box.
@@ -68,11 +71,18 @@ class NodeItem : public QGraphicsItem {
         QString name;
         QString templateName; // Instance only
         QStringList details;  // leaf expressions or instance arguments, one entry each
+
+        // The same look: kind, type, colours and text (the indices may differ).
+        bool looksLike(const Content& o) const;
     };
 
     NodeItem(const NodeStyle* style, Content content);
 
     int type() const override { return Type; }
+    // A rebuild keeps the items of the nodes still drawn: the same look takes only the new indices, another
+    // look is laid out again (state, highlight and position stay).
+    void setContent(Content c);
+    bool looksLike(const Content& c) const { return c_.looksLike(c); }
     QRectF boundingRect() const override;
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
 

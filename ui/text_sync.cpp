@@ -38,14 +38,17 @@ QString TextSync::editorText() const {
 void TextSync::flush() {
     if (!pending_) return;
     pending_ = false;
-    session_->setText(editorText());
+    shown_ = editorText();
+    session_->setText(shown_);
 }
 
 void TextSync::showText() {
     // Typing is handed over on aboutToChangeText, before anything else changes the text; what the session
     // has now is the truth.
+    if (pending_ ? editorText() != session_->text() : shown_ != session_->text())
+        editor_->setTextKeepingView(session_->text());
     pending_ = false;
-    if (editorText() != session_->text()) editor_->setTextKeepingView(session_->text());
+    shown_ = session_->text();
     showSelection(session_->selectedNode());
 }
 

@@ -32,6 +32,9 @@ class TextSync : public QObject {
     DocumentSession* session_;
     YamlEditor* editor_;
     bool pending_ = false; // typed since the last flush
+    // The session's text the pane shows when nothing is pending (reading the pane back costs a pass over
+    // every block).
+    QString shown_;
 };
 
 } // namespace tp::ui

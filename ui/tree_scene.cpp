@@ -5,11 +5,13 @@
 #include "edge_item.h"
 #include "frame_item.h"
 #include "layout.h"
+#include <optional>
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QGraphicsSceneHelpEvent>
 #include <QGraphicsSceneMouseEvent>
+#include <QHash>
 #include <QToolTip>
 
 #include <algorithm>
@@ -201,6 +203,58 @@ void collectFrameRects(FramePlan& plan, const std::vector<NodeItem*>& items, con
 
 } // namespace
 
+// The items of the last rebuild while the next one runs: it keeps the item of every node, instance and frame
+// still drawn (found by name) and the edge to every kept child; what is left over is deleted.
+struct TreeScene::Reuse {
+    QMultiHash<QString, NodeItem*> nodes;    // by kind and name
+    QHash<const NodeItem*, EdgeItem*> edges; // by the child's item
+    QMultiHash<QString, FrameItem*> frames;  // by label
+
+    static QString key(NodeItem::Kind kind, const QString& name) {
+        return (kind == NodeItem::Kind::Instance ? QLatin1Char('<') : QLatin1Char(' ')) + name;
+    }
+    // The kept item for `c` (one that looks the same when a name is drawn twice), nullptr when none.
+    NodeItem* take(const NodeItem::Content& c) {
+        const QString k = key(c.kind, c.name);
+        auto found = nodes.end();
+        for (auto it = nodes.find(k); it != nodes.end() && it.key() == k; ++it) {
+            found = it;
+            if (it.value()->looksLike(c)) break;
+        }
+        if (found == nodes.end()) return nullptr;
+        NodeItem* item = found.value();
+        nodes.erase(found);
+        item->setContent(c);
+        return item;
+    }
+    EdgeItem* takeEdge(NodeItem* from, const NodeItem* to) {
+        EdgeItem* e = edges.take(to);
+        if (e) e->setFrom(from);
+        return e;
+    }
+    FrameItem* takeFrame(const QString& label) {
+        const auto it = frames.find(label);
+        if (it == frames.end()) return nullptr;
+        FrameItem* f = it.value();
+        frames.erase(it);
+        return f;
+    }
+    qsizetype size() const { return nodes.size() + edges.size() + frames.size(); }
+    // Deletes what was not kept (the edges first: they point at nodes). They are few (see rebuildItems):
+    // no need to deliver the scene's queued calls first as clearItems does, which would repaint here.
+    void destroy() {
+        qDeleteAll(edges);
+        qDeleteAll(frames);
+        qDeleteAll(nodes);
+        forget();
+    }
+    void forget() {
+        edges.clear();
+        frames.clear();
+        nodes.clear();
+    }
+};
+
 TreeScene::TreeScene(DocumentSession* session, QObject* parent)
     : QGraphicsScene(parent), session_(session), style_(std::make_unique<NodeStyle>(font())) {
     // Items never move between rebuilds and a tick only repaints, so the BSP index is built once per
@@ -276,6 +330,38 @@ void TreeScene::clearItems() {
     content_ = QRectF();
 }
 
+TreeScene::Reuse TreeScene::takeItems() {
+    if (highlighted_) highlighted_->setHighlighted(false);
+    highlighted_ = nullptr;
+    Reuse r;
+    for (NodeItem* item : nodes_) r.nodes.insert(Reuse::key(item->kind(), item->name()), item);
+    for (EdgeItem* e : edges_)
+        if (e) r.edges.insert(e->to(), e);
+    for (FrameItem* f : frames_) r.frames.insert(f->label(), f);
+    nodes_.clear();
+    edges_.clear();
+    byNode_.clear();
+    byInstance_.clear();
+    frames_.clear();
+    frameByInstance_.clear();
+    collapsed_.clear();
+    content_ = QRectF();
+    return r;
+}
+
+void TreeScene::fitIndexArea() {
+    // Every change of the scene rect rebuilds the BSP index of every item (as long as a repaint of them all):
+    // it grows with slack and shrinks only when far too big, so that most edits leave it as it is.
+    const auto area = [](const QRectF& r) { return r.width() * r.height(); };
+    if (content_.isNull()) {
+        indexArea_ = QRectF();
+    } else if (!indexArea_.contains(content_) || area(indexArea_) > 4 * area(content_)) {
+        const double dx = content_.width() / 4, dy = content_.height() / 4;
+        indexArea_ = content_.adjusted(-dx, -dy, dx, dy);
+    }
+    setSceneRect(indexArea_);
+}
+
 void TreeScene::rebuild() {
     rebuildItems(false);
 }
@@ -284,22 +370,28 @@ void TreeScene::rebuildItems(bool newDocument) {
     QElapsedTimer clock;
     clock.start();
     emit aboutToRelayout();
-    clearItems();
     const Tree& tree = session_->tree();
     const ViewTree& view = session_->viewTree();
     const int n = static_cast<int>(view.items.size());
-    byNode_.assign(tree.nodes.size(), nullptr);
-    byInstance_.assign(tree.instances.size(), nullptr);
-    frameByInstance_.assign(tree.instances.size(), nullptr);
+    std::vector<NodeItem::Content> contents;
+    contents.reserve(n);
+    for (int i = 0; i < n; ++i) contents.push_back(contentOf(tree, view.items[i], i));
 
-    nodes_.reserve(n);
-    for (int i = 0; i < n; ++i) {
-        const ViewItem& v = view.items[i];
-        auto* item = new NodeItem(style_.get(), contentOf(tree, v, i));
-        nodes_.push_back(item);
-        byNode_[v.node] = item;
-        if (v.kind == ViewItem::Kind::Instance) byInstance_[v.index] = item;
-        if (v.collapsed) collapsed_.push_back(item);
+    // An edit or a view change keeps the items of what is still drawn, so that a small change of a large
+    // tree costs little more than its layout. Qt deletes items one at a time in time proportional to all
+    // the items of the scene, though: when many go (a large subtree hidden), it is cheaper to start afresh.
+    constexpr qsizetype kMostDeletions = 100; // nodes, as many edges again
+    Reuse old;
+    if (newDocument)
+        clearItems();
+    else
+        old = takeItems();
+    std::vector<NodeItem*> added = makeNodeItems(contents, old);
+    if (old.nodes.size() > kMostDeletions) {
+        qDeleteAll(added);
+        old.forget(); // clear() deletes them
+        clearItems();
+        added = makeNodeItems(contents, old);
     }
 
     FramePlan plan(tree, session_->viewOptions(), view, *style_);
@@ -318,6 +410,7 @@ void TreeScene::rebuildItems(bool newDocument) {
 
     QRectF bounds;
     edges_.assign(n, nullptr);
+    std::vector<QGraphicsItem*> addedOthers; // edges and frames
     if (lay.ok) {
         for (int i = 0; i < n; ++i) {
             nodes_[i]->setPos(lay.centers[i].x, lay.centers[i].y);
@@ -326,35 +419,73 @@ void TreeScene::rebuildItems(bool newDocument) {
         std::size_t edge = 0;
         for (int i = 0; i < n; ++i)
             for (int c : view.items[i].children) {
-                auto* e = new EdgeItem(nodes_[i], nodes_[c], lay.edges[edge++]);
-                e->setZValue(-1);
+                EdgeItem* e = old.takeEdge(nodes_[i], nodes_[c]);
+                if (e) {
+                    e->setPoints(lay.edges[edge]);
+                } else {
+                    e = new EdgeItem(nodes_[i], nodes_[c], lay.edges[edge]);
+                    e->setZValue(-1);
+                    addedOthers.push_back(e);
+                }
+                ++edge;
                 edges_[c] = e;
             }
         collectFrameRects(plan, nodes_, view, tree);
         for (int f = 0; f < static_cast<int>(plan.frames.size()); ++f) {
             const FramePlan::Frame& fr = plan.frames[f];
             const double side = plan.side(f);
-            auto* item = new FrameItem(style_.get(), fr.instance, fr.label, fr.rects,
-                                       {side, fr.height * (labelH + kFramePad / 2), side});
+            const FrameItem::Margins margins{side, fr.height * (labelH + kFramePad / 2), side};
+            FrameItem* item = old.takeFrame(fr.label);
+            if (item) {
+                item->setInstance(fr.instance);
+                item->setMembers(fr.rects, margins);
+            } else {
+                item = new FrameItem(style_.get(), fr.instance, fr.label, fr.rects, margins);
+                addedOthers.push_back(item);
+            }
             item->setZValue(-10 - fr.height); // outer frames behind inner ones
             frames_.push_back(item);
             frameByInstance_[fr.instance] = item;
             bounds |= item->boundingRect();
         }
     }
-    for (FrameItem* f : frames_) addItem(f);
-    for (EdgeItem* e : edges_)
-        if (e) addItem(e);
-    for (NodeItem* item : nodes_) addItem(item);
+    old.destroy(); // what is no longer drawn
+    for (QGraphicsItem* item : addedOthers) addItem(item);
+    for (NodeItem* item : added) addItem(item);
     content_ = bounds.isNull()
                    ? QRectF()
                    : bounds.adjusted(-kContentMargin, -kContentMargin, kContentMargin, kContentMargin);
-    setSceneRect(content_);
+    fitIndexArea();
 
     updateStates();
     updateHighlight(session_->selectedNode());
     rebuildMs_ = clock.nsecsElapsed() / 1e6;
     emit relayouted(newDocument);
+}
+
+std::vector<NodeItem*> TreeScene::makeNodeItems(const std::vector<NodeItem::Content>& contents, Reuse& old) {
+    const Tree& tree = session_->tree();
+    const ViewTree& view = session_->viewTree();
+    byNode_.assign(tree.nodes.size(), nullptr);
+    byInstance_.assign(tree.instances.size(), nullptr);
+    frameByInstance_.assign(tree.instances.size(), nullptr);
+    nodes_.clear();
+    collapsed_.clear();
+    nodes_.reserve(contents.size());
+    std::vector<NodeItem*> added;
+    for (std::size_t i = 0; i < contents.size(); ++i) {
+        const ViewItem& v = view.items[i];
+        NodeItem* item = old.take(contents[i]);
+        if (!item) {
+            item = new NodeItem(style_.get(), contents[i]);
+            added.push_back(item);
+        }
+        nodes_.push_back(item);
+        byNode_[v.node] = item;
+        if (v.kind == ViewItem::Kind::Instance) byInstance_[v.index] = item;
+        if (v.collapsed) collapsed_.push_back(item);
+    }
+    return added;
 }
 
 void TreeScene::updateStates() {

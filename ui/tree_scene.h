@@ -82,8 +82,13 @@ class TreeScene : public QGraphicsScene {
     void helpEvent(QGraphicsSceneHelpEvent* event) override;
 
   private:
+    struct Reuse;
     void rebuildItems(bool newDocument);
     void clearItems();
+    Reuse takeItems(); // the drawn items, out of the indexes, for the next rebuild to keep or delete
+    // The node items of `contents` (by view index), kept from `old` or new; returns the new ones.
+    std::vector<NodeItem*> makeNodeItems(const std::vector<NodeItem::Content>& contents, Reuse& old);
+    void fitIndexArea(); // the scene rect: where the BSP index expects items
     void updateHighlight(int treeNode);
     std::array<int, 4> hiddenStatesBelow(int treeNode) const;
     FrameItem* frameBadgeAt(const QPointF& scenePos) const;
@@ -97,7 +102,7 @@ class TreeScene : public QGraphicsScene {
     std::vector<FrameItem*> frames_;
     std::vector<FrameItem*> frameByInstance_;
     std::vector<NodeItem*> collapsed_; // the collapsed items, whose counts change with the tick
-    QRectF content_;
+    QRectF content_, indexArea_;
     NodeItem* highlighted_ = nullptr;
     int anchorNode_ = -1;
     bool pressedBadge_ = false; // the last press toggled through a badge

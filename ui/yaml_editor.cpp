@@ -1,6 +1,7 @@
 #include "yaml_editor.h"
 
 #include "colors.h"
+#include "line_diff.h"
 #include "yaml_highlighter.h"
 
 #include <QApplication>
@@ -148,22 +149,9 @@ void YamlEditor::setTextKeepingView(const QString& newText) {
     const int line = was.blockNumber(), column = was.positionInBlock();
     const int vertical = verticalScrollBar()->value(), horizontal = horizontalScrollBar()->value();
 
-    // Replace only the middle that differs: the unchanged blocks keep their layout and highlighting.
+    // Replace only the lines that differ: the unchanged blocks keep their layout and highlighting.
     const QString old = toPlainText();
-    if (old != text) {
-        const qsizetype common = std::min(old.size(), text.size());
-        qsizetype prefix = 0;
-        while (prefix < common && old[prefix] == text[prefix]) ++prefix;
-        qsizetype suffix = 0;
-        while (suffix < common - prefix && old[old.size() - 1 - suffix] == text[text.size() - 1 - suffix])
-            ++suffix;
-        QTextCursor edit(document());
-        edit.beginEditBlock();
-        edit.setPosition(static_cast<int>(prefix));
-        edit.setPosition(static_cast<int>(old.size() - suffix), QTextCursor::KeepAnchor);
-        edit.insertText(text.mid(prefix, text.size() - suffix - prefix));
-        edit.endEditBlock();
-    }
+    if (old != text) replaceChangedLines(old, text);
 
     auto positionOf = [this](int blockNumber, int col) {
         const QTextBlock b = document()->findBlockByNumber(std::min(blockNumber, blockCount() - 1));
@@ -180,6 +168,61 @@ void YamlEditor::setTextKeepingView(const QString& newText) {
     placeDiagnostics();
     placeHighlight();
     updateExtraSelections();
+}
+
+void YamlEditor::replaceChangedLines(const QString& old, const QString& text) {
+    const QList<QStringView> a = QStringView(old).split(u'\n'), b = QStringView(text).split(u'\n');
+    // Where each old line starts (line i ends at starts[i + 1] - 1, its newline).
+    std::vector<qsizetype> starts{0};
+    for (const QStringView& l : a) starts.push_back(starts.back() + l.size() + 1);
+    const auto hunks = diffLines(
+        static_cast<int>(a.size()), static_cast<int>(b.size()), [&](int i, int j) { return a[i] == b[j]; },
+        kMaxDiffLines);
+    QTextCursor edit(document());
+    edit.beginEditBlock();
+    if (!hunks) {
+        // Too much differs for a line diff: the middle between the common ends, as one replacement.
+        const qsizetype common = std::min(old.size(), text.size());
+        qsizetype prefix = 0;
+        while (prefix < common && old[prefix] == text[prefix]) ++prefix;
+        qsizetype suffix = 0;
+        while (suffix < common - prefix && old[old.size() - 1 - suffix] == text[text.size() - 1 - suffix])
+            ++suffix;
+        edit.setPosition(static_cast<int>(prefix));
+        edit.setPosition(static_cast<int>(old.size() - suffix), QTextCursor::KeepAnchor);
+        edit.insertText(text.mid(prefix, text.size() - suffix - prefix));
+    } else {
+        // Last to first, so that the positions of the earlier ones stay true. Lines after a hunk are the
+        // same in both texts, so a hunk reaches the old end exactly when it reaches the new one.
+        for (auto h = hunks->rbegin(); h != hunks->rend(); ++h) {
+            QString lines;
+            qsizetype from = starts[h->aBegin], to = starts[h->aEnd];
+            if (h->aEnd < a.size()) {
+                for (int j = h->bBegin; j < h->bEnd; ++j) {
+                    lines += b[j];
+                    lines += u'\n';
+                }
+            } else if (h->aBegin > 0) {
+                // At the end there is no newline after the last line: take the one before the first.
+                from = starts[h->aBegin] - 1;
+                to = old.size();
+                for (int j = h->bBegin; j < h->bEnd; ++j) {
+                    lines += u'\n';
+                    lines += b[j];
+                }
+            } else {
+                to = old.size();
+                for (int j = h->bBegin; j < h->bEnd; ++j) {
+                    if (j > h->bBegin) lines += u'\n';
+                    lines += b[j];
+                }
+            }
+            edit.setPosition(static_cast<int>(from));
+            edit.setPosition(static_cast<int>(to), QTextCursor::KeepAnchor);
+            edit.insertText(lines);
+        }
+    }
+    edit.endEditBlock();
 }
 
 void YamlEditor::setPauseMs(int ms) {

@@ -92,6 +92,9 @@ class YamlEditor : public QPlainTextEdit {
     void changeEvent(QEvent* event) override;
 
   private:
+    // A line diff goes this far (inserted plus deleted lines); beyond, the middle is replaced at once.
+    static constexpr int kMaxDiffLines = 400;
+    void replaceChangedLines(const QString& old, const QString& text);
     class Gutter;
     struct Placed { // a diagnostic as the document now places it (the cursor follows later edits)
         QTextCursor range;

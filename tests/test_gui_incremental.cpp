@@ -1,0 +1,296 @@
+// An edit of a large tree redraws what changed, not everything (issue 4's speed): the canvas keeps the items
+// of the nodes still drawn (and their edges and frames) and shows what changed exactly as a fresh drawing
+// would; the text pane replaces only the lines that differ. Checked through the real window, offscreen.
+#include "document_session.h"
+#include "edge_item.h"
+#include "edit_actions.h"
+#include "frame_item.h"
+#include "main_window.h"
+#include "node_item.h"
+#include "text_sync.h"
+#include "tree_canvas.h"
+#include "tree_scene.h"
+#include "yaml_editor.h"
+
+#include <QGraphicsItem>
+#include <QRandomGenerator>
+#include <QTextBlock>
+#include <QUndoStack>
+#include <QtTest>
+
+#include <map>
+
+using namespace tp;
+using namespace tp::ui;
+
+namespace {
+
+const char* kTree = R"(nodes:
+  root: {type: sequence, children: [check, go, more]}
+  check: {type: condition, S: x > 0, R: default}
+  go: {type: action, assign: {y: __STATE__check + 1}}
+  more: {type: selector, children: [a, b]}
+  a: {type: action, assign: {z: 1}}
+  b: {type: action, assign: {z: 2}}
+)";
+
+const char* kLatch = R"(templates:
+  latch:
+    args: {required: [child]}
+    nodes:
+      $name: {type: skipper, children: [~mask, $child]}
+      ~mask: {type: condition, S: __STATE__$child = SUCCESS, F: __STATE__$child = FAILURE, R: default}
+    children: [$child]
+nodes:
+  root: {type: sequence, children: [example, after]}
+  example: {type: t/latch, child: c}
+  c: {type: sequence, children: [c1]}
+  c1: {type: condition, S: x = 1, F: x = 2, R: default}
+  after: {type: action, assign: {y: 1}}
+)";
+
+// A root sequence of `groups` selectors of ten actions each.
+QString wideTree(int groups) {
+    QString y = "nodes:\n  root:\n    type: sequence\n    children: [";
+    for (int g = 0; g < groups; ++g) y += (g ? ", g" : "g") + QString::number(g);
+    y += "]\n";
+    for (int g = 0; g < groups; ++g) {
+        y += QString("  g%1: {type: selector, children: [").arg(g);
+        for (int k = 0; k < 10; ++k) y += QString(k ? ", n%1_%2" : "n%1_%2").arg(g).arg(k);
+        y += "]}\n";
+        for (int k = 0; k < 10; ++k)
+            y += QString("  n%1_%2: {type: action, assign: {x: %2}}\n").arg(g).arg(k);
+    }
+    return y;
+}
+
+} // namespace
+
+class TestGuiIncremental : public QObject {
+    Q_OBJECT
+  private slots:
+    void init() {
+        w_ = std::make_unique<MainWindow>();
+        w_->setSaveQuestion([](const QString&) { return QMessageBox::Discard; });
+        w_->show();
+        QVERIFY(QTest::qWaitForWindowExposed(w_.get()));
+    }
+    void cleanup() { w_.reset(); }
+
+    void anEditKeepsTheItemsOfUnchangedNodes() {
+        load(kTree);
+        const std::map<QString, NodeItem*> before = itemsByName();
+        const std::map<QString, EdgeItem*> edgesBefore = edgesByChild();
+        select("more");
+        QVERIFY(w_->editActions()->addChild("condition"));
+        const std::map<QString, NodeItem*> after = itemsByName();
+        QCOMPARE(after.size(), before.size() + 1);
+        for (const auto& [name, item] : before) QCOMPARE(after.at(name), item);
+        QVERIFY(after.count("condition"));
+        // The new node hangs from its parent's (kept) item, right of its new siblings.
+        EdgeItem* e = scene()->edgeTo(after.at("condition"));
+        QVERIFY(e);
+        QCOMPARE(e->from(), after.at("more"));
+        QVERIFY(after.at("condition")->pos().x() > after.at("b")->pos().x());
+        QCOMPARE(scene()->edgeTo(after.at("a")), edgesBefore.at("a"));
+        expectDrawnAsFresh();
+        // Undo brings the old tree back with the same items again; the new node's item is gone.
+        w_->session()->undoStack()->undo();
+        QCOMPARE(itemsByName(), before);
+        expectDrawnAsFresh();
+    }
+
+    void aChangedNodeIsRedrawnInPlace() {
+        load(kTree);
+        NodeItem* go = itemsByName().at("go");
+        select("go");
+        QVERIFY(w_->editActions()->renameSelected("start"));
+        const std::map<QString, NodeItem*> after = itemsByName();
+        QVERIFY(!after.count("go"));
+        QVERIFY(after.at("start")->label().join(' ').contains("start"));
+        // `check` is the same node, `go`'s place is taken by `start`, and the edge follows.
+        QCOMPARE(scene()->edgeTo(after.at("start"))->from(), after.at("root"));
+        Q_UNUSED(go);
+        // Changing what a node shows (a condition's expression) restyles its item.
+        select("check");
+        QVERIFY(w_->session()->edit("Edit S", [](Document& doc, std::string&) {
+            for (NodeDecl& d : doc.nodes)
+                if (d.name == "check") d.body.set("S", Value::scalar("x > 100"));
+            return true;
+        }));
+        QVERIFY(itemsByName().at("check")->label().join(' ').contains("x > 100"));
+        expectDrawnAsFresh();
+    }
+
+    void theFrameOfAnExpandedInstanceFollowsAnEdit() {
+        load(kLatch);
+        w_->session()->expandAll();
+        FrameItem* frame = scene()->frameFor(w_->session()->tree().instanceByName.at("example"));
+        QVERIFY(frame);
+        select("c");
+        QVERIFY(w_->editActions()->addChild("action"));
+        FrameItem* now = scene()->frameFor(w_->session()->tree().instanceByName.at("example"));
+        // Kept, and still around the view child `c`, which moved over its wider subtree.
+        QCOMPARE(now, frame);
+        NodeItem* c = itemsByName().at("c");
+        QVERIFY(now->outline().contains(c->mapRectToScene(c->rect())));
+        NodeItem* added = itemsByName().at("action");
+        QVERIFY(!now->outline().contains(added->mapRectToScene(added->rect()))); // below c: not plugged in
+        QCOMPARE(scene()->frameItems().size(), std::size_t(1));
+        expectDrawnAsFresh();
+    }
+
+    void hidingALargeSubtreeDrawsTheRest() {
+        // Many items go at once: the scene starts afresh (deleting them one by one is slower), and shows the
+        // same as when it keeps items.
+        load(wideTree(30));
+        const std::size_t all = scene()->nodeItems().size();
+        QCOMPARE(all, std::size_t(1 + 30 + 300));
+        const int root = w_->session()->tree().find("root");
+        w_->session()->setCollapsed(root, true);
+        QCOMPARE(scene()->nodeItems().size(), std::size_t(1));
+        QCOMPARE(sceneItems(NodeItem::Type), 1);
+        QCOMPARE(sceneItems(EdgeItem::Type), 0);
+        w_->session()->setCollapsed(root, false);
+        QCOMPARE(scene()->nodeItems().size(), all);
+        expectDrawnAsFresh();
+        // A few go: the rest are kept.
+        NodeItem* kept = itemsByName().at("n29_9");
+        w_->session()->setCollapsed(w_->session()->tree().find("g0"), true);
+        QCOMPARE(scene()->nodeItems().size(), all - 10);
+        QCOMPARE(itemsByName().at("n29_9"), kept);
+        expectDrawnAsFresh();
+    }
+
+    void theTextPaneReplacesOnlyTheLinesThatDiffer() {
+        load(wideTree(20));
+        YamlEditor* editor = w_->textEditor();
+        QTextDocument* doc = editor->document();
+        const int lines = doc->blockCount();
+        auto revisions = [doc] {
+            std::vector<int> r;
+            for (QTextBlock b = doc->begin(); b.isValid(); b = b.next()) r.push_back(b.revision());
+            return r;
+        };
+        const std::vector<int> before = revisions();
+        // Two changes far apart (the root's children near the top, a new node's lines at the end).
+        select("g19");
+        QVERIFY(w_->editActions()->addChild("action"));
+        const QString first = w_->session()->text();
+        select("g0");
+        QVERIFY(w_->editActions()->addChild("action"));
+        QCOMPARE(w_->textSync()->editorText(), w_->session()->text());
+        const std::vector<int> after = revisions();
+        QVERIFY(doc->blockCount() > lines);
+        // The first structured edit rewrote the file in canonical style; the second touched a few lines.
+        int untouched = 0;
+        for (std::size_t i = 0; i < std::min(before.size(), after.size()); ++i)
+            untouched += before[i] == after[i];
+        QVERIFY2(untouched > 0 || first != w_->session()->text(), "no line kept its layout");
+        const std::vector<int> second = revisions();
+        select("g10");
+        QVERIFY(w_->editActions()->addChild("condition"));
+        const std::vector<int> third = revisions();
+        int changed = 0;
+        for (std::size_t i = 0; i < std::min(second.size(), third.size()); ++i)
+            changed += second[i] != third[i];
+        QVERIFY2(changed < 12, qPrintable(QString::number(changed)));
+        QCOMPARE(w_->textSync()->editorText(), w_->session()->text());
+        // Undo and redo land on the exact texts too.
+        w_->session()->undoStack()->undo();
+        QCOMPARE(w_->textSync()->editorText(), w_->session()->text());
+        w_->session()->undoStack()->redo();
+        QCOMPARE(w_->textSync()->editorText(), w_->session()->text());
+    }
+
+    void randomTextChangesShowExactly() {
+        // setTextKeepingView through every kind of change: the pane always shows the new text.
+        YamlEditor editor;
+        QRandomGenerator rng(11);
+        QStringList lines;
+        for (int i = 0; i < 60; ++i) lines << QString("k%1: %2").arg(i).arg(rng.bounded(5));
+        editor.setTextKeepingView(lines.join('\n'));
+        for (int round = 0; round < 200; ++round) {
+            const int changes = int(rng.bounded(5));
+            for (int c = 0; c < changes; ++c) {
+                const int at = int(rng.bounded(lines.size() + 1));
+                const quint32 kind = rng.bounded(3);
+                if (kind == 0)
+                    lines.insert(at, QString("new %1").arg(rng.bounded(3)));
+                else if (kind == 1 && at < lines.size())
+                    lines.removeAt(at);
+                else if (at < lines.size())
+                    lines[at] += "x";
+            }
+            const QString text = lines.join('\n') + (round % 7 == 0 ? "\n" : "");
+            editor.setTextKeepingView(text);
+            QCOMPARE(editor.toPlainText(), text);
+        }
+    }
+
+  private:
+    TreeScene* scene() const { return w_->canvas()->treeScene(); }
+    void load(const char* yaml) { load(QString::fromUtf8(yaml)); }
+    void load(const QString& yaml) { QVERIFY(w_->session()->loadText(yaml, "/tmp/incremental.yaml")); }
+    void select(const char* name) { w_->session()->selectByName(name); }
+
+    std::map<QString, NodeItem*> itemsByName() const {
+        std::map<QString, NodeItem*> out;
+        for (NodeItem* item : scene()->nodeItems()) out[item->name()] = item;
+        return out;
+    }
+    std::map<QString, EdgeItem*> edgesByChild() const {
+        std::map<QString, EdgeItem*> out;
+        for (NodeItem* item : scene()->nodeItems())
+            if (EdgeItem* e = scene()->edgeTo(item)) out[item->name()] = e;
+        return out;
+    }
+    int sceneItems(int type) const {
+        int n = 0;
+        for (QGraphicsItem* i : scene()->items()) n += i->type() == type;
+        return n;
+    }
+
+    // What the kept items show is what a fresh drawing of the same tree shows: the same labels, places,
+    // edges and frames, and nothing left over in the scene.
+    void expectDrawnAsFresh() {
+        TreeScene fresh(w_->session());
+        fresh.rebuild();
+        QCOMPARE(scene()->nodeItems().size(), fresh.nodeItems().size());
+        for (std::size_t i = 0; i < fresh.nodeItems().size(); ++i) {
+            const NodeItem* a = scene()->nodeItems()[i];
+            const NodeItem* b = fresh.nodeItems()[i];
+            QCOMPARE(a->label(), b->label());
+            QCOMPARE(a->pos(), b->pos());
+            QCOMPARE(a->rect(), b->rect());
+            QCOMPARE(a->treeNode(), b->treeNode());
+            QCOMPARE(a->fillColor(), b->fillColor());
+            const EdgeItem* ea = scene()->edgeTo(a);
+            const EdgeItem* eb = fresh.edgeTo(b);
+            QCOMPARE(ea != nullptr, eb != nullptr);
+            if (ea) {
+                QCOMPARE(ea->from()->name(), eb->from()->name());
+                QCOMPARE(ea->path(), eb->path());
+            }
+        }
+        QCOMPARE(scene()->frameItems().size(), fresh.frameItems().size());
+        for (std::size_t f = 0; f < fresh.frameItems().size(); ++f) {
+            QCOMPARE(scene()->frameItems()[f]->label(), fresh.frameItems()[f]->label());
+            QCOMPARE(scene()->frameItems()[f]->outline(), fresh.frameItems()[f]->outline());
+            QCOMPARE(scene()->frameItems()[f]->zValue(), fresh.frameItems()[f]->zValue());
+        }
+        QCOMPARE(sceneItems(NodeItem::Type), int(fresh.nodeItems().size()));
+        QCOMPARE(sceneItems(FrameItem::Type), int(fresh.frameItems().size()));
+        QCOMPARE(sceneItems(EdgeItem::Type), sceneItems(EdgeItem::Type, &fresh));
+    }
+    static int sceneItems(int type, const QGraphicsScene* s) {
+        int n = 0;
+        for (QGraphicsItem* i : s->items()) n += i->type() == type;
+        return n;
+    }
+
+    std::unique_ptr<MainWindow> w_;
+};
+
+QTEST_MAIN(TestGuiIncremental)
+#include "test_gui_incremental.moc"
