@@ -371,8 +371,7 @@ bool Expander::generate(const TemplateDecl& t, const std::string& name, const Va
     // The node collection: `nodes`, then every `unpack` section, each substituted.
     std::vector<Value::Entry>& generated = out.nodes;
     if (const Value* nodes = t.body.find("nodes"); nodes && nodes->isMap()) {
-        Value v = sub.value(*nodes, diags_);
-        generated = v.entries();
+        generated = std::move(sub.value(*nodes, diags_).entries());
     } else {
         diags_.error(t.loc, "template `" + tname + "` has no `nodes` map");
         return false;

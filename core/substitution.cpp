@@ -67,9 +67,11 @@ void Substitution::set(const std::string& name, Value value) {
             a.second = std::move(value);
             return;
         }
-    args_.emplace_back(name, std::move(value));
-    std::stable_sort(args_.begin(), args_.end(),
-                     [](const auto& a, const auto& b) { return a.first.size() > b.first.size(); });
+    // Longest names first (so that `$child` is never read as `$c` and "hild"), equal lengths in the order
+    // set.
+    const auto at =
+        std::find_if(args_.begin(), args_.end(), [&](const auto& a) { return a.first.size() < name.size(); });
+    args_.emplace(at, name, std::move(value));
 }
 
 const Value* Substitution::get(const std::string& name) const {

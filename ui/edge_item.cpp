@@ -6,6 +6,7 @@
 #include <QPainter>
 
 #include <QStyleOptionGraphicsItem>
+#include <algorithm>
 #include <array>
 
 namespace tp::ui {
@@ -39,19 +40,34 @@ EdgeItem::EdgeItem(NodeItem* from, NodeItem* to, const std::vector<LayoutPoint>&
 }
 
 void EdgeItem::setPoints(const std::vector<LayoutPoint>& points) {
-    if (points == points_ && !path_.isEmpty()) return;
-    points_ = points;
-    QPainterPath path;
-    if (!points.empty()) {
-        path.moveTo(points[0].x, points[0].y);
-        for (std::size_t i = 1; i + 2 < points.size(); i += 3)
-            path.cubicTo(points[i].x, points[i].y, points[i + 1].x, points[i + 1].y, points[i + 2].x,
-                         points[i + 2].y);
-    }
+    if (points == points_ && !points_.empty()) return;
     prepareGeometryChange();
-    path_ = std::move(path);
-    // Control points bound the curve, so the path's control-point rect is a safe and cheap bound.
-    bounds_ = path_.controlPointRect().adjusted(-kWidth, -kWidth, kWidth, kWidth);
+    points_ = points;
+    pathBuilt_ = false;
+    path_ = QPainterPath();
+    // Control points bound the curve, so their rect is a safe and cheap bound.
+    double left = 0, top = 0, right = 0, bottom = 0;
+    for (std::size_t i = 0; i < points_.size(); ++i) {
+        const LayoutPoint& p = points_[i];
+        left = i ? std::min(left, p.x) : p.x;
+        right = i ? std::max(right, p.x) : p.x;
+        top = i ? std::min(top, p.y) : p.y;
+        bottom = i ? std::max(bottom, p.y) : p.y;
+    }
+    bounds_ = QRectF(QPointF(left, top), QPointF(right, bottom)).adjusted(-kWidth, -kWidth, kWidth, kWidth);
+}
+
+const QPainterPath& EdgeItem::path() const {
+    if (!pathBuilt_) {
+        pathBuilt_ = true;
+        if (!points_.empty()) {
+            path_.moveTo(points_[0].x, points_[0].y);
+            for (std::size_t i = 1; i + 2 < points_.size(); i += 3)
+                path_.cubicTo(points_[i].x, points_[i].y, points_[i + 1].x, points_[i + 1].y,
+                              points_[i + 2].x, points_[i + 2].y);
+        }
+    }
+    return path_;
 }
 
 bool EdgeItem::setState(State s, bool dimmed, bool repaint) {
@@ -72,10 +88,11 @@ void EdgeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, 
     painter->setRenderHint(QPainter::Antialiasing, detailed);
     if (detailed) {
         painter->setPen(pen_);
-        painter->drawPath(path_);
-    } else {
+        painter->drawPath(path());
+    } else if (!points_.empty()) {
         painter->setPen(edgePen(state_, dimmed_, true));
-        painter->drawLine(path_.elementAt(0), path_.currentPosition());
+        painter->drawLine(QPointF(points_.front().x, points_.front().y),
+                          QPointF(points_.back().x, points_.back().y));
     }
 }
 

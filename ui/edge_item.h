@@ -32,7 +32,7 @@ class EdgeItem : public QGraphicsItem {
 
     NodeItem* from() const { return from_; }
     NodeItem* to() const { return to_; }
-    const QPainterPath& path() const { return path_; }
+    const QPainterPath& path() const; // built on first use: a fitted overview draws straight lines only
     QColor color() const { return pen_.color(); }
     bool isDimmed() const { return dimmed_; }
 
@@ -44,7 +44,8 @@ class EdgeItem : public QGraphicsItem {
     NodeItem* from_;
     NodeItem* to_;
     std::vector<LayoutPoint> points_;
-    QPainterPath path_;
+    mutable QPainterPath path_;
+    mutable bool pathBuilt_ = false;
     QRectF bounds_;
     QPen pen_;
     bool dimmed_ = false;
