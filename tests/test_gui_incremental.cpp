@@ -34,14 +34,8 @@ const char* kTree = R"(nodes:
   b: {type: action, assign: {z: 2}}
 )";
 
-const char* kLatch = R"(templates:
-  latch:
-    args: {required: [child]}
-    nodes:
-      $name: {type: skipper, children: [~mask, $child]}
-      ~mask: {type: condition, S: __STATE__$child = SUCCESS, F: __STATE__$child = FAILURE, R: default}
-    children: [$child]
-nodes:
+// The built-in latch (resources/templates/latch.yaml).
+const char* kLatch = R"(nodes:
   root: {type: sequence, children: [example, after]}
   example: {type: t/latch, child: c}
   c: {type: sequence, children: [c1]}

@@ -320,6 +320,10 @@ void TreeScene::clearItems() {
     // deleted: with 40,000 items that is seconds. Deliver the queued calls first.
     QCoreApplication::sendPostedEvents(this, QEvent::MetaCall);
     clear();
+    forgetItems();
+}
+
+void TreeScene::forgetItems() {
     nodes_.clear();
     edges_.clear();
     byNode_.clear();
@@ -338,14 +342,7 @@ TreeScene::Reuse TreeScene::takeItems() {
     for (EdgeItem* e : edges_)
         if (e) r.edges.insert(e->to(), e);
     for (FrameItem* f : frames_) r.frames.insert(f->label(), f);
-    nodes_.clear();
-    edges_.clear();
-    byNode_.clear();
-    byInstance_.clear();
-    frames_.clear();
-    frameByInstance_.clear();
-    collapsed_.clear();
-    content_ = QRectF();
+    forgetItems();
     return r;
 }
 

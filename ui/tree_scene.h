@@ -84,8 +84,9 @@ class TreeScene : public QGraphicsScene {
   private:
     struct Reuse;
     void rebuildItems(bool newDocument);
-    void clearItems();
-    Reuse takeItems(); // the drawn items, out of the indexes, for the next rebuild to keep or delete
+    void clearItems();  // deletes every item
+    void forgetItems(); // empties the indexes (the items are deleted elsewhere)
+    Reuse takeItems();  // the drawn items, out of the indexes, for the next rebuild to keep or delete
     // The node items of `contents` (by view index), kept from `old` or new; returns the new ones.
     std::vector<NodeItem*> makeNodeItems(const std::vector<NodeItem::Content>& contents, Reuse& old);
     void fitIndexArea(); // the scene rect: where the BSP index expects items
