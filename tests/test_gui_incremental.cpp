@@ -1,6 +1,7 @@
 // An edit of a large tree redraws what changed, not everything (issue 4's speed): the canvas keeps the items
 // of the nodes still drawn (and their edges and frames) and shows what changed exactly as a fresh drawing
 // would; the text pane replaces only the lines that differ. Checked through the real window, offscreen.
+#include "colors.h"
 #include "document_session.h"
 #include "edge_item.h"
 #include "edit_actions.h"
@@ -132,6 +133,21 @@ class TestGuiIncremental : public QObject {
         QVERIFY(!now->outline().contains(added->mapRectToScene(added->rect()))); // below c: not plugged in
         QCOMPARE(scene()->frameItems().size(), std::size_t(1));
         expectDrawnAsFresh();
+    }
+
+    void aZoomedOutFrameStillShowsItsBadge() {
+        // Far out the frame drops its label, not the `-` badge a click there still hits.
+        load(kLatch);
+        w_->session()->expandAll();
+        FrameItem* frame = scene()->frameFor(w_->session()->tree().instanceByName.at("example"));
+        QVERIFY(frame);
+        TreeCanvas* canvas = w_->canvas();
+        canvas->setZoom(0.25, QRectF(canvas->viewport()->rect()).center());
+        canvas->centerOn(frame->badgeRect().center());
+        QCoreApplication::processEvents();
+        const QImage shot = canvas->viewport()->grab().toImage();
+        const QPoint at = canvas->mapFromScene(frame->badgeRect().center());
+        QCOMPARE(shot.pixelColor(at).rgb(), colors::templateAccent().rgb());
     }
 
     void hidingALargeSubtreeDrawsTheRest() {

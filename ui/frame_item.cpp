@@ -148,25 +148,28 @@ QPainterPath FrameItem::shape() const {
 }
 
 void FrameItem::paint(QPainter* p, const QStyleOptionGraphicsItem* option, QWidget*) {
-    // Zoomed out as far as the nodes draw no text, the label is unreadable too: the tinted outline alone,
-    // aliased (hundreds of frames in a fitted view of a large tree).
+    // Zoomed out as far as the nodes draw no text, the label is unreadable too: the tinted outline and the
+    // badge (it still takes clicks) alone, aliased (hundreds of frames in a fitted view of a large tree).
     const bool detailed = option->levelOfDetailFromTransform(p->worldTransform()) >= kTextLod;
     p->setRenderHint(QPainter::Antialiasing, detailed);
     p->setPen(detailed ? QPen(colors::frameBorder(), 1.5) : QPen(colors::frameBorder(), 0));
     p->setBrush(colors::frameFill());
     p->drawPath(outline_);
-    if (!detailed) return;
-    p->setFont(style_->templ.font);
-    p->setPen(style_->templatePen);
-    p->drawText(labelBaseline_, label_);
     // The `-` badge: hide the instance again.
     p->setPen(Qt::NoPen);
     p->setBrush(colors::templateAccent());
+    if (!detailed) {
+        p->drawRect(badge_);
+        return;
+    }
     p->drawRoundedRect(badge_, 3, 3);
     p->setPen(style_->badgePen);
     const QPointF c = badge_.center();
     const double a = badge_.width() * 0.28;
     p->drawLine(QPointF(c.x() - a, c.y()), QPointF(c.x() + a, c.y()));
+    p->setFont(style_->templ.font);
+    p->setPen(style_->templatePen);
+    p->drawText(labelBaseline_, label_);
 }
 
 } // namespace tp::ui

@@ -422,6 +422,8 @@ void TreeScene::rebuildItems(bool newDocument) {
                 } else {
                     e = new EdgeItem(nodes_[i], nodes_[c], lay.edges[edge]);
                     e->setZValue(-1);
+                    // A kept child keeps its state: updateStates restyles only what changes.
+                    e->setState(nodes_[c]->state(), nodes_[c]->isDimmed(), false);
                     addedOthers.push_back(e);
                 }
                 ++edge;
