@@ -75,11 +75,6 @@ static void openTree(MainWindow& w, bool templated) {
     paint(w);
 }
 
-__attribute__((noinline)) void oneEdit(MainWindow& w, bool templated) {
-    w.session()->selectByName(templated ? "c50_3" : "g100");
-    if (templated) w.editActions()->insertParent("sequence"); else w.editActions()->addChild("action");
-    paint(w);
-}
 void GuiBenchEdit::editCommand() {
     QFETCH(bool, templated);
     MainWindow w;
@@ -90,7 +85,6 @@ void GuiBenchEdit::editCommand() {
     QVERIFY(templated ? w.editActions()->insertParent("sequence") : w.editActions()->addChild("action"));
     paint(w);
     int i = 0;
-    if (qEnvironmentVariableIsSet("ONE_EDIT")) { for (int k = 0; k < 5; ++k) oneEdit(w, templated); return; }
     QBENCHMARK {
         // Add a child under a node in the middle, then draw: the whole command as a user waits for it.
         w.session()->selectByName(templated ? "c50_3" : "g100");
