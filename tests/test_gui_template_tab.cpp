@@ -3,11 +3,16 @@
 // the template inside the document's YAML, the instance `example` in the open tree follows at once, and one
 // undo on the document's stack gives back the exact previous text; renaming the template (instances
 // follow, the tab follows); a built-in template is read-only until copied into the document; placeholders
-// refuse edits; a template that disappears says so. The tab is saved as PNG (TREEPLATE_ARTIFACTS).
+// refuse edits; a template that disappears says so; the Inspector edits the template's nodes from its tab
+// (`$arg` texts checked as in an instance) and the window's Inspector dock shows the form of the tab in
+// front. The tab is saved as PNG (TREEPLATE_ARTIFACTS).
+#include "checked_line_edit.h"
 #include "document_io.h"
 #include "document_session.h"
 #include "edge_item.h"
 #include "edit_actions.h"
+#include "inspector_panel.h"
+#include "main_window.h"
 #include "node_item.h"
 #include "template_preview.h"
 #include "template_tab.h"
@@ -15,11 +20,15 @@
 #include "tree_scene.h"
 
 #include <QAction>
+#include <QApplication>
 #include <QDir>
+#include <QDockWidget>
 #include <QLabel>
 #include <QMenu>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QStackedWidget>
+#include <QTabWidget>
 #include <QUndoStack>
 #include <QtTest>
 
@@ -76,8 +85,22 @@ class TestGuiTemplateTab : public QObject {
     void listArgumentsAndUnpackNote();
     void removedTemplateIsReported();
     void everyTemplateOfAnAbtmFileOpens();
+    void inspectorEditsTheTemplatesNodes();
+    void inspectorOnABuiltinOrAnArgument();
+    void windowShowsTheInspectorOfTheTabInFront();
 
   private:
+    template <typename T> T* field(const char* name) const {
+        QWidget* c = tab_->inspector()->content();
+        return c ? c->findChild<T*>(name) : nullptr;
+    }
+    // Types `text` into the field in place of what it holds and presses Enter.
+    static void retype(QLineEdit* edit, const QString& text) {
+        edit->setFocus();
+        edit->selectAll();
+        QTest::keyClicks(edit, text);
+        QTest::keyClick(edit, Qt::Key_Return);
+    }
     QString text() const { return main_->text(); }
     EditActions* edit() const { return tab_->editActions(); }
     void select(const char* name) { tab_->preview()->selectByName(name); }
@@ -426,6 +449,92 @@ void TestGuiTemplateTab::everyTemplateOfAnAbtmFileOpens() {
     tab_->preview()->expandAll();
     QVERIFY(item("_~latch1_seq"));
     saveArtifact(tab_.get(), "template-tab-seq-w-latches-expanded");
+}
+
+void TestGuiTemplateTab::inspectorEditsTheTemplatesNodes() {
+    // The condition `~mask` of the latch, selected on its tab: its form edits the template in the document,
+    // one undo step on the document's stack, and the instance in the tree follows.
+    const QString before = text();
+    select("~mask");
+    QCOMPARE(tab_->inspector()->target().declaration, std::string("~mask"));
+    auto* f = field<CheckedLineEdit>("field:F");
+    QVERIFY(f && f->isEnabled());
+    QCOMPARE(f->text(), QString("__STATE__$child = FAILURE"));
+    // Argument texts read as in an instance: `$child` is a name there, and a wrong expression is refused.
+    retype(f, "__STATE__$child = FAILURE & $child_ok");
+    QVERIFY2(text().contains("        F: __STATE__$child = FAILURE & $child_ok\n"), qPrintable(text()));
+    QCOMPARE(main_->undoStack()->undoText(), QString("Set F of ~mask in template latch"));
+    QVERIFY(main_->tree().find("_example_mask") >= 0);
+    const std::string mask =
+        main_->tree().nodes[main_->tree().find("_example_mask")].fields.find("F")->text();
+    QCOMPARE(mask, std::string("__STATE__c = FAILURE & c_ok"));
+    const QString applied = text();
+    f = field<CheckedLineEdit>("field:F");
+    QVERIFY(f);
+    retype(f, "__STATE__$child =");
+    QVERIFY(!f->isValid());
+    QCOMPARE(text(), applied);
+    // Renaming keeps the `~`, and every use in the template follows.
+    auto* name = field<CheckedLineEdit>("inspectorName");
+    QVERIFY(name);
+    retype(name, "~gate");
+    QVERIFY2(text().contains("children: [~gate, $child]") && text().contains("      ~gate:\n"),
+             qPrintable(text()));
+    QCOMPARE(tab_->inspector()->target().declaration, std::string("~gate"));
+    QVERIFY(main_->tree().find("_example_gate") >= 0);
+    name = field<CheckedLineEdit>("inspectorName");
+    retype(name, "gate two");
+    QVERIFY(!name->isValid());
+    // Two undos give back the file as it was.
+    main_->undoStack()->undo();
+    main_->undoStack()->undo();
+    QCOMPARE(text(), before);
+}
+
+void TestGuiTemplateTab::inspectorOnABuiltinOrAnArgument() {
+    // An argument slot is only described.
+    select("$child");
+    QVERIFY(tab_->inspector()->content()->findChild<QLabel*>("inspectorNote"));
+    QVERIFY(tab_->inspector()->content()->findChild<QLabel*>("inspectorNote")->text().contains("argument"));
+    QVERIFY(!field<CheckedLineEdit>("inspectorName"));
+    // A built-in template's form is shown, read-only, until it is copied into the document.
+    QVERIFY(main_->loadText(kBuiltinUser, "/tmp/builtin-user.yaml"));
+    openTab("latch");
+    QVERIFY(tab_->isReadOnly());
+    select("~mask");
+    QVERIFY(field<CheckedLineEdit>("field:S"));
+    QVERIFY(!tab_->inspector()->content()->isEnabled());
+    QVERIFY(tab_->inspector()->content()->findChild<QLabel*>("inspectorNote")->text().contains("copy it"));
+    QVERIFY(tab_->copyIntoDocument());
+    select("~mask");
+    QVERIFY(tab_->inspector()->content()->isEnabled());
+    retype(field<CheckedLineEdit>("field:S"), "__STATE__$child = SUCCESS | go");
+    QVERIFY2(text().contains("S: __STATE__$child = SUCCESS | go"), qPrintable(text()));
+}
+
+void TestGuiTemplateTab::windowShowsTheInspectorOfTheTabInFront() {
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.openFile(example("latch.yaml")));
+    auto* stack = w.findChild<QDockWidget*>("inspectorDock")->findChild<QStackedWidget*>();
+    QVERIFY(stack);
+    QCOMPARE(stack->currentWidget(), static_cast<QWidget*>(w.inspectorPanel()));
+    w.openTemplate("latch");
+    auto* tabs = w.findChild<QTabWidget*>();
+    auto* tab = qobject_cast<TemplateTab*>(tabs->currentWidget());
+    QVERIFY(tab);
+    QCOMPARE(stack->currentWidget(), static_cast<QWidget*>(tab->inspector()));
+    tab->preview()->selectByName("~mask");
+    w.resize(1400, 800);
+    QVERIFY(tab->inspector()->content()->findChild<CheckedLineEdit*>("field:S")->isVisible());
+    saveArtifact(&w, "template-tab-inspector");
+    tabs->setCurrentIndex(0);
+    QCOMPARE(stack->currentWidget(), static_cast<QWidget*>(w.inspectorPanel()));
+    tabs->setCurrentIndex(1);
+    delete tab; // closing the tab takes its form out of the dock
+    QCOMPARE(stack->count(), 1);
+    QCOMPARE(stack->currentWidget(), static_cast<QWidget*>(w.inspectorPanel()));
 }
 
 QTEST_MAIN(TestGuiTemplateTab)

@@ -14,7 +14,8 @@
 
 namespace tp::ui {
 
-AssignmentTable::AssignmentTable(const QString& name, QWidget* parent) : QWidget(parent), name_(name) {
+AssignmentTable::AssignmentTable(const QString& name, QWidget* parent, bool templateTexts)
+    : QWidget(parent), name_(name), templateTexts_(templateTexts) {
     setObjectName(name);
     table_ = new QTableWidget(0, 2, this);
     table_->setObjectName(name + QStringLiteral(".table"));
@@ -92,9 +93,12 @@ CheckedLineEdit* AssignmentTable::expressionEdit(int row) const {
 void AssignmentTable::insertRow(int row, const QString& target, const QString& expr) {
     table_->insertRow(row);
     // An empty cell is not wrong, only incomplete (a row being filled in): the table says so below.
-    auto* t = new CheckedLineEdit(
-        [](const QString& s) { return s.trimmed().isEmpty() ? FieldCheck{} : checkVariableName(s); });
-    auto* e = new CheckedLineEdit([](const QString& s) { return checkExpression(s, true); });
+    const bool templ = templateTexts_;
+    auto* t = new CheckedLineEdit([templ](const QString& s) {
+        return s.trimmed().isEmpty() ? FieldCheck{} : checkVariableName(templ ? asExpanded(s) : s);
+    });
+    auto* e = new CheckedLineEdit(
+        [templ](const QString& s) { return checkExpression(templ ? asExpanded(s) : s, true); });
     t->setPlaceholderText(tr("variable"));
     e->setPlaceholderText(tr("expression"));
     t->setCommittedText(target);

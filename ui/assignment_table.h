@@ -22,7 +22,8 @@ class AssignmentTable : public QWidget {
     // It is named `<name>`, its table `<name>.table`, its cells `<name>.target.<row>` and
     // `<name>.expr.<row>`, the buttons
     // `<name>.add`, `.remove`, `.up`, `.down`, the message under it `<name>.message`.
-    explicit AssignmentTable(const QString& name, QWidget* parent = nullptr);
+    // `templateTexts`: the cells are a template's, checked as they read in an instance (asExpanded).
+    explicit AssignmentTable(const QString& name, QWidget* parent = nullptr, bool templateTexts = false);
 
     void setAssignments(const Assignments& a); // the document's value: no signal
     int rowCount() const;
@@ -53,6 +54,7 @@ class AssignmentTable : public QWidget {
     void fitHeight();
 
     QString name_;
+    bool templateTexts_ = false;
     QTableWidget* table_;
     QToolButton *add_, *remove_, *up_, *down_;
     QLabel* message_;

@@ -31,6 +31,14 @@ bool isIdentifier(const QString& s) {
 
 } // namespace
 
+QString asExpanded(const QString& templateText) {
+    QString out = templateText;
+    for (qsizetype i = 0; i + 1 < out.size(); ++i)
+        if ((out[i] == u'$' || out[i] == u'~') && (out[i + 1].isLetterOrNumber() || out[i + 1] == u'_'))
+            out[i] = u'_';
+    return out;
+}
+
 FieldCheck checkExpression(const QString& text, bool emptyAllowed) {
     const QString t = text.trimmed();
     if (t.isEmpty()) return emptyAllowed ? FieldCheck{} : FieldCheck{tr("an expression is needed here"), {}};
@@ -64,13 +72,15 @@ FieldCheck checkVariableName(const QString& text) {
     return {};
 }
 
-FieldCheck checkNodeName(const Document& doc, const QString& current, const QString& text) {
+FieldCheck checkNodeName(const Document& doc, const QString& current, const QString& text, bool inTemplate) {
     if (text.isEmpty()) return {tr("a node needs a name"), {}};
     if (text == current) return {};
-    if (!isIdentifier(text))
-        return {
-            tr("`%1` is not a valid name: letters, digits, `_` and `.`, not starting with a digit").arg(text),
-            {}};
+    if (!isValidNodeName(text.toStdString(), inTemplate))
+        return {inTemplate ? tr("`%1` is not a valid name: an identifier, or `~` and an identifier").arg(text)
+                           : tr("`%1` is not a valid name: letters, digits, `_` and `.`, not starting with a "
+                                "digit")
+                                 .arg(text),
+                {}};
     if (uniqueName(doc, text.toStdString()) != text.toStdString())
         return {tr("`%1` is already used, by a node or by a name a template makes").arg(text), {}};
     return {};

@@ -26,6 +26,10 @@ struct FieldCheck {
     bool ok() const { return error.isEmpty(); }
 };
 
+// A text of a template's node as the checks below read it: each `$arg` and `~x` becomes the identifier it
+// turns into in an instance (`_arg`, `_x`: the same length, so the columns a message gives stay true).
+QString asExpanded(const QString& templateText);
+
 // An expression, or `default`; every identifier is accepted (a name declared nowhere is a warning of the
 // document, not a typing mistake). `emptyAllowed`: an empty text removes the field. Messages say the column.
 FieldCheck checkExpression(const QString& text, bool emptyAllowed);
@@ -34,8 +38,10 @@ FieldCheck checkState(const QString& text, bool emptyAllowed);
 // A variable an action assigns: an identifier [A-Za-z_][A-Za-z0-9_.]*.
 FieldCheck checkVariableName(const QString& text);
 // A new name for node `current` of `doc`: an identifier that no node of the document, of its templates or
-// of their expansion uses (the current name itself is fine).
-FieldCheck checkNodeName(const Document& doc, const QString& current, const QString& text);
+// of their expansion uses (the current name itself is fine). `inTemplate`: `doc` holds a template's nodes,
+// whose names may also be `~x` (SPEC §6.1).
+FieldCheck checkNodeName(const Document& doc, const QString& current, const QString& text,
+                         bool inTemplate = false);
 
 // An action's `expr: "a = b; c = d"` as (target, expression) pairs in order, both trimmed; nullopt when a
 // part is not `target = expression` (the reason in `*error`).

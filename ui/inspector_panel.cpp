@@ -10,6 +10,7 @@
 #include "checked_line_edit.h"
 #include "document_edit.h"
 #include "focus_memo.h"
+#include "template_preview.h"
 
 #include <QApplication>
 #include <QComboBox>
@@ -20,6 +21,8 @@
 #include <QScrollBar>
 #include <QTimer>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 namespace tp::ui {
 
@@ -126,11 +129,29 @@ InspectorPanel::~InspectorPanel() {
     delete scroll_->takeWidget();
 }
 
+void InspectorPanel::setTemplateScope(DocumentSession* document, std::function<QString()> templateName) {
+    document_ = document;
+    templateName_ = std::move(templateName);
+    // Typing that does not read keeps the tab's drawing as it was: the form says so and waits.
+    connect(document_, &DocumentSession::textChanged, this, &InspectorPanel::refresh);
+    rebuild(FocusMemo());
+}
+
+const TemplateDecl* InspectorPanel::scopeTemplate() const {
+    const Document* doc = document_ ? document_->document() : nullptr;
+    return doc ? doc->findTemplate(templateName_().toStdString()) : nullptr;
+}
+
+QString InspectorPanel::checked(const QString& text) const {
+    return inTemplate() ? asExpanded(text) : text;
+}
+
 void InspectorPanel::refresh() {
     if (applying_ || rebuilding_) return; // apply() rebuilds once the edit and its selection are done
     const InspectorTarget t = inspectorTarget(session_->tree(), session_->selectedNode());
     if (content_ && t.declaration == target_.declaration && t.member == target_.member &&
-        session_->text() == shownText_ && session_->textHasErrors() == shownErrors_)
+        session_->text() == shownText_ &&
+        (inTemplate() ? document_ : session_)->textHasErrors() == shownErrors_)
         return; // the same form: keep it, and whatever is being typed in it
     rebuild(FocusMemo::capture(this));
 }
@@ -139,7 +160,7 @@ void InspectorPanel::rebuild(const FocusMemo& memo) {
     rebuilding_ = true;
     target_ = inspectorTarget(session_->tree(), session_->selectedNode());
     shownText_ = session_->text();
-    shownErrors_ = session_->textHasErrors();
+    shownErrors_ = (inTemplate() ? document_ : session_)->textHasErrors();
     const int scrolled = scroll_->verticalScrollBar()->value();
     // The old form may be the sender of the signal that brought us here: it goes later, and out of sight
     // first (its fields' focus-out commits are ignored while rebuilding_).
@@ -156,8 +177,25 @@ void InspectorPanel::rebuild(const FocusMemo& memo) {
     auto* page = new QVBoxLayout(content_);
     const Document* doc = session_->document();
     const NodeDecl* decl = doc && !target_.declaration.empty() ? doc->findNode(target_.declaration) : nullptr;
+    const Value* cls = decl ? decl->body.find("class") : nullptr;
     if (!target_.member.empty()) {
         buildMember(page);
+    } else if (decl && inTemplate() && cls && cls->isScalar() && cls->text() == kPlaceholderClass) {
+        page->addWidget(heading(qs(decl->name), content_));
+        auto* n = hint(tr("An argument of template %1: each templated node passes its own node here.")
+                           .arg(templateName_()),
+                       content_);
+        n->setObjectName(QStringLiteral("inspectorNote"));
+        page->addWidget(n);
+    } else if (decl && inTemplate() && !scopeTemplate()) {
+        auto* n = hint(tr("Template %1 is not this document's (built-in or imported): copy it into the "
+                          "document to change it.")
+                           .arg(templateName_()),
+                       content_);
+        n->setObjectName(QStringLiteral("inspectorNote"));
+        page->addWidget(n);
+        buildNode(page, *decl);
+        content_->setEnabled(false);
     } else if (decl) {
         if (shownErrors_) {
             auto* n = hint(tr("The YAML text has errors: fix them in the text pane to edit here."), content_,
@@ -204,17 +242,19 @@ void InspectorPanel::buildNode(QVBoxLayout* page, const NodeDecl& decl) {
     page->addLayout(form);
 
     const Document* doc = session_->document();
-    auto* name =
-        new CheckedLineEdit([doc = *doc, qnode](const QString& s) { return checkNodeName(doc, qnode, s); });
+    const bool templ = inTemplate();
+    auto* name = new CheckedLineEdit(
+        [doc = *doc, qnode, templ](const QString& s) { return checkNodeName(doc, qnode, s, templ); });
     name->setObjectName(QStringLiteral("inspectorName"));
     name->setCommittedText(qnode);
     connect(name, &CheckedLineEdit::committed, this, [this, node, name](const QString& text) {
         QString why;
         const std::string to = text.toStdString();
-        if (!apply(
-                tr("Rename %1 to %2").arg(qs(node), text),
-                [&](Document& d, std::string& e) { return renameNode(d, node, to, &e); }, &why, to))
-            name->refuse(why);
+        const std::string t = inTemplate() ? templateName_().toStdString() : std::string();
+        const auto rename = [&](Document& d, std::string& e) {
+            return t.empty() ? renameNode(d, node, to, &e) : renameInTemplate(d, t, node, to, &e);
+        };
+        if (!apply(tr("Rename %1 to %2").arg(qs(node), text), rename, &why, to, true)) name->refuse(why);
     });
     form->addRow(tr("Name"), withMessage(name, content_));
 
@@ -254,7 +294,7 @@ void InspectorPanel::buildNode(QVBoxLayout* page, const NodeDecl& decl) {
         buildCondition(form, decl);
     else if (decl.type() == "action")
         buildAction(page, decl);
-    content_->setEnabled(!shownErrors_);
+    content_->setEnabled(!shownErrors_ && (!inTemplate() || scopeTemplate()));
 }
 
 void InspectorPanel::buildCondition(QFormLayout* form, const NodeDecl& decl) {
@@ -274,8 +314,9 @@ void InspectorPanel::buildCondition(QFormLayout* form, const NodeDecl& decl) {
     const char* const abtm2Keys[] = {"expr", "true_state", "false_state"};
     for (const char* key : abtm2 ? abtm2Keys : abtm1Keys) {
         const bool state = std::string(key) != "expr" && abtm2;
-        auto* edit = new CheckedLineEdit(
-            [state](const QString& s) { return state ? checkState(s, true) : checkExpression(s, true); });
+        auto* edit = new CheckedLineEdit([this, state](const QString& s) {
+            return state ? checkState(s, true) : checkExpression(checked(s), true);
+        });
         edit->setObjectName(QStringLiteral("field:%1").arg(QLatin1String(key)));
         const Value* v = b.find(key);
         edit->setCommittedText(v ? qs(v->text()) : QString());
@@ -297,7 +338,7 @@ void InspectorPanel::buildAction(QVBoxLayout* page, const NodeDecl& decl) {
     const Value* assign = decl.body.find("assign");
     const Value* expr = decl.body.find("expr");
     auto table = [&](const std::string& key, const Assignments& rows) {
-        auto* t = new AssignmentTable(QStringLiteral("field:%1").arg(qs(key)), content_);
+        auto* t = new AssignmentTable(QStringLiteral("field:%1").arg(qs(key)), content_, inTemplate());
         t->setAssignments(rows);
         connect(t, &AssignmentTable::changed, this, [this, node, key, t](const Assignments& a) {
             QString why;
@@ -320,7 +361,8 @@ void InspectorPanel::buildAction(QVBoxLayout* page, const NodeDecl& decl) {
         return;
     }
     // Not `a = b; ...`: edit it as one line until it splits.
-    auto* raw = new CheckedLineEdit([](const QString& s) {
+    auto* raw = new CheckedLineEdit([this](const QString& text) {
+        const QString s = checked(text);
         std::string e;
         std::optional<Assignments> a = splitAssignments(s.toStdString(), &e);
         if (!a) return FieldCheck{QString::fromStdString(e), {}};
@@ -413,12 +455,35 @@ bool InspectorPanel::setOrRemove(const std::string& node, const std::string& key
 }
 
 bool InspectorPanel::apply(const QString& name, const DocumentSession::EditFn& fn, QString* why,
-                           const std::string& select) {
+                           const std::string& select, bool wholeDocument) {
     if (applying_ || rebuilding_) return true; // a field of the old form leaving: already handled
     applying_ = true;
     const FocusMemo memo = FocusMemo::capture(this);
     QString error;
-    const bool ok = session_->edit(name, fn, &error);
+    bool ok = false;
+    if (!inTemplate()) {
+        ok = session_->edit(name, fn, &error, select);
+    } else {
+        // The change goes to the template in the document; the tab draws it again from there.
+        const std::string t = templateName_().toStdString();
+        ok = document_->edit(
+            tr("%1 in template %2").arg(name, qs(t)),
+            [&](Document& doc, std::string& e) {
+                if (wholeDocument) return fn(doc, e);
+                auto it = std::find_if(doc.templates.begin(), doc.templates.end(),
+                                       [&](const TemplateDecl& d) { return d.name == t; });
+                if (it == doc.templates.end()) {
+                    e = "template " + t + " is not this document's: copy it into the document to change it";
+                    return false;
+                }
+                Document scratch;
+                scratch.nodes = templateNodes(*it);
+                if (!fn(scratch, e)) return false;
+                setTemplateNodes(*it, std::move(scratch.nodes));
+                return true;
+            },
+            &error);
+    }
     if (ok && !select.empty()) session_->selectByName(select);
     applying_ = false;
     if (!ok) {

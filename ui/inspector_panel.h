@@ -7,6 +7,10 @@
 //
 // The form is rebuilt whenever the selection or the document changes; the field being typed in keeps the
 // focus, its cursor and any text not yet committed.
+//
+// On a template's tab (setTemplateScope) the same form edits the template's nodes: the panel shows the tab's
+// drawing of the template and applies each change to the template in the document, checking `$arg` and
+// `~x` texts as they read in an instance. Argument slots and a read-only template are only described.
 #pragma once
 
 #include "document_session.h"
@@ -14,6 +18,8 @@
 
 #include <QString>
 #include <QWidget>
+
+#include <functional>
 
 class QFormLayout;
 class QScrollArea;
@@ -28,6 +34,10 @@ class InspectorPanel : public QWidget {
   public:
     explicit InspectorPanel(DocumentSession* session, QWidget* parent = nullptr);
     ~InspectorPanel() override;
+
+    // `session` (the constructor's) is a template tab's drawing; changes go to template `templateName()`
+    // (it follows renames) of `document`.
+    void setTemplateScope(DocumentSession* document, std::function<QString()> templateName);
 
     // What the panel shows now.
     const InspectorTarget& target() const { return target_; }
@@ -48,13 +58,20 @@ class InspectorPanel : public QWidget {
     void buildMember(QVBoxLayout* page);
 
     // Runs one edit (one undo step) called `name`; selects `select` afterwards when given. False with the
-    // reason when it was refused or nothing was applied.
+    // reason when it was refused or nothing was applied. In a template's scope `fn` gets a document whose
+    // `nodes` are the template's, unless `wholeDocument` (then the document itself).
     bool apply(const QString& name, const DocumentSession::EditFn& fn, QString* why,
-               const std::string& select = {});
+               const std::string& select = {}, bool wholeDocument = false);
+    bool inTemplate() const { return document_ != nullptr; }
+    // The template's own declaration in the document (nullptr: built-in or imported, read-only here).
+    const TemplateDecl* scopeTemplate() const;
+    QString checked(const QString& text) const; // what the field checks read (asExpanded in a template)
     // setField, or removeField for an empty value (refused when it is the condition's last rule).
     bool setOrRemove(const std::string& node, const std::string& key, const QString& text, QString* why);
 
     DocumentSession* session_;
+    DocumentSession* document_ = nullptr; // in a template's scope: where changes go
+    std::function<QString()> templateName_;
     QScrollArea* scroll_;
     QWidget* content_ = nullptr;
     InspectorTarget target_;

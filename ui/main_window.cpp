@@ -42,6 +42,7 @@
 #include <QSettings>
 #include <QSlider>
 #include <QSplitter>
+#include <QStackedWidget>
 #include <QStatusBar>
 #include <QTabBar>
 #include <QTabWidget>
@@ -364,7 +365,16 @@ void MainWindow::createDocks() {
     QDockWidget* mem = dock("memoryDock", tr("Memory"), memory_, Qt::RightDockWidgetArea);
     QDockWidget* det = dock("detailsDock", tr("Details"), details_, Qt::RightDockWidgetArea);
     QDockWidget* bp = dock("breakpointsDock", tr("Breakpoints"), breakpoints_, Qt::RightDockWidgetArea);
-    QDockWidget* ins = dock("inspectorDock", tr("Inspector"), inspector_, Qt::RightDockWidgetArea);
+    // The Inspector edits what is in front: the tree's nodes, or the template of the tab in front.
+    inspectorStack_ = new QStackedWidget(this);
+    inspectorStack_->addWidget(inspector_);
+    connect(tabs_, &QTabWidget::currentChanged, this, [this](int i) {
+        auto* tab = qobject_cast<TemplateTab*>(tabs_->widget(i));
+        QWidget* shown = tab ? static_cast<QWidget*>(tab->inspector()) : inspector_;
+        if (inspectorStack_->indexOf(shown) < 0) inspectorStack_->addWidget(shown);
+        inspectorStack_->setCurrentWidget(shown);
+    });
+    QDockWidget* ins = dock("inspectorDock", tr("Inspector"), inspectorStack_, Qt::RightDockWidgetArea);
     tabifyDockWidget(det, bp);
     tabifyDockWidget(det, ins);
     ins->raise();

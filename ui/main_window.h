@@ -16,6 +16,7 @@ class QSlider;
 class QDoubleSpinBox;
 class QMenu;
 class QSplitter;
+class QStackedWidget;
 class QTabWidget;
 
 namespace tp::ui {
@@ -136,6 +137,7 @@ class MainWindow : public QMainWindow {
     EditActions* edit_ = nullptr;
     LibraryPanel* library_ = nullptr;
     InspectorPanel* inspector_ = nullptr;
+    QStackedWidget* inspectorStack_ = nullptr; // the tree's inspector, and each template tab's
     QSplitter* splitter_ = nullptr;
     QTabWidget* tabs_ = nullptr;
     YamlEditor* text_ = nullptr;

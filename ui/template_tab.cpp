@@ -2,6 +2,7 @@
 
 #include "document_session.h"
 #include "edit_actions.h"
+#include "inspector_panel.h"
 #include "template_preview.h"
 #include "tree_canvas.h"
 
@@ -47,6 +48,9 @@ TemplateTab::TemplateTab(DocumentSession* mainSession, const QString& templateNa
     canvas_->setLegendVisible(false); // states mean nothing here: the template never runs on its tab
     layout->addWidget(canvas_, 1);
     edit_ = new EditActions(main_, preview_, name_, canvas_);
+    inspector_ = new InspectorPanel(preview_);
+    inspector_->setTemplateScope(main_, [this] { return name_; });
+    connect(inspector_, &InspectorPanel::message, this, &TemplateTab::showStatus);
 
     connect(copy_, &QPushButton::clicked, this, &TemplateTab::copyIntoDocument);
     connect(edit_, &EditActions::message, this, &TemplateTab::showStatus);
@@ -55,7 +59,13 @@ TemplateTab::TemplateTab(DocumentSession* mainSession, const QString& templateNa
     refresh();
 }
 
-TemplateTab::~TemplateTab() = default;
+TemplateTab::~TemplateTab() {
+    delete inspector_; // before the preview it shows
+}
+
+InspectorPanel* TemplateTab::inspector() const {
+    return inspector_;
+}
 
 bool TemplateTab::isReadOnly() const {
     const Document* doc = main_->document();

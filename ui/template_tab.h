@@ -10,6 +10,7 @@
 
 #include "document.h"
 
+#include <QPointer>
 #include <QString>
 #include <QWidget>
 
@@ -23,6 +24,7 @@ namespace tp::ui {
 
 class DocumentSession;
 class EditActions;
+class InspectorPanel;
 class TreeCanvas;
 
 class TemplateTab : public QWidget {
@@ -43,6 +45,9 @@ class TemplateTab : public QWidget {
     DocumentSession* preview() const { return preview_; }
     TreeCanvas* canvas() const { return canvas_; }
     EditActions* editActions() const { return edit_; }
+    // The Inspector's form for the template's nodes: the window shows it in the Inspector dock while the
+    // tab is in front. The tab owns it (it has no parent until the window places it).
+    InspectorPanel* inspector() const;
     // The line above the canvas: where the template comes from, and what is not drawn.
     QLabel* noteLabel() const { return note_; }
 
@@ -65,6 +70,7 @@ class TemplateTab : public QWidget {
     DocumentSession* preview_;
     TreeCanvas* canvas_;
     EditActions* edit_;
+    QPointer<InspectorPanel> inspector_; // the window's Inspector dock may hold (and delete) it
     QLabel* note_;
     QLabel* status_; // the last command's message (or refusal)
     QPushButton* copy_;
