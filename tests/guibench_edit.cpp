@@ -1,4 +1,5 @@
-// Editing speed on the real window (offscreen), on trees of 2,000 nodes (issue 4 asks for under 50 ms):
+// Editing speed on the real window (offscreen), on trees of 2,000 nodes (issue 4 asks for under 50 ms) and,
+// to see how it scales, of 20,000:
 // one structured edit command with its rebuild, relayout and repaint; its undo; and the revalidation after
 // a keystroke in the YAML text pane (the text becomes the document: parse, expand, compile, redraw).
 // Built, never run by ctest:  QT_QPA_PLATFORM=offscreen build/tests/guibench_edit
@@ -62,14 +63,17 @@ class GuiBenchEdit : public QObject {
 
 void GuiBenchEdit::editCommand_data() {
     QTest::addColumn<bool>("templated");
-    QTest::newRow("2000 plain nodes") << false;
-    QTest::newRow("2000 nodes, templates expanded") << true;
+    QTest::addColumn<int>("nodes");
+    QTest::newRow("2000 plain nodes") << false << 2000;
+    QTest::newRow("2000 nodes, templates expanded") << true << 2000;
+    QTest::newRow("20000 plain nodes") << false << 20000;
+    QTest::newRow("20000 nodes, templates expanded") << true << 20000;
 }
 
-static void openTree(MainWindow& w, bool templated) {
+static void openTree(MainWindow& w, bool templated, int nodes) {
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
-    const std::string y = templated ? benchtrees::templatedTree(2000, false) : plainTree(2000);
+    const std::string y = templated ? benchtrees::templatedTree(nodes, false) : plainTree(nodes);
     QVERIFY(w.session()->loadText(QString::fromStdString(y), "/tmp/bench.yaml"));
     if (templated) w.session()->expandAll();
     paint(w);
@@ -77,8 +81,9 @@ static void openTree(MainWindow& w, bool templated) {
 
 void GuiBenchEdit::editCommand() {
     QFETCH(bool, templated);
+    QFETCH(int, nodes);
     MainWindow w;
-    openTree(w, templated);
+    openTree(w, templated, nodes);
     // The first structured edit of a hand-written file rewrites it in canonical style, once: the text pane
     // lays out every line then. What is measured is the edits after it, each touching a few lines.
     w.session()->selectByName(templated ? "c50_3" : "g100");
@@ -103,8 +108,9 @@ void GuiBenchEdit::editCommand() {
 
 void GuiBenchEdit::undo() {
     QFETCH(bool, templated);
+    QFETCH(int, nodes);
     MainWindow w;
-    openTree(w, templated);
+    openTree(w, templated, nodes);
     // As in editCommand, a first edit puts the file in canonical style; then the rename is undone and redone.
     w.session()->selectByName(templated ? "c50_3" : "g100");
     QVERIFY(templated ? w.editActions()->insertParent("sequence") : w.editActions()->addChild("action"));
@@ -121,8 +127,9 @@ void GuiBenchEdit::undo() {
 
 void GuiBenchEdit::keystroke() {
     QFETCH(bool, templated);
+    QFETCH(int, nodes);
     MainWindow w;
-    openTree(w, templated);
+    openTree(w, templated, nodes);
     const QString base = w.session()->text();
     int i = 0;
     QBENCHMARK {

@@ -408,6 +408,14 @@ void TreeScene::rebuildItems(bool newDocument) {
     QRectF bounds;
     edges_.assign(n, nullptr);
     std::vector<QGraphicsItem*> addedOthers; // edges and frames
+    // Moving an item takes it out of the BSP index at once, in time that grows with the items sharing its
+    // cells (the edges of a node with a thousand children share them all). When much of the tree moves (a
+    // wide tree widened near its left), moving without an index and building it once is far cheaper.
+    int moved = 0;
+    if (lay.ok)
+        for (int i = 0; i < n; ++i) moved += nodes_[i]->pos() != QPointF(lay.centers[i].x, lay.centers[i].y);
+    const bool reindex = !newDocument && moved > std::max(100, n / 16); // measured: a 16th of 2,000 gains
+    if (reindex) setItemIndexMethod(QGraphicsScene::NoIndex);
     if (lay.ok) {
         for (int i = 0; i < n; ++i) {
             nodes_[i]->setPos(lay.centers[i].x, lay.centers[i].y);
@@ -451,6 +459,7 @@ void TreeScene::rebuildItems(bool newDocument) {
     old.destroy(); // what is no longer drawn
     for (QGraphicsItem* item : addedOthers) addItem(item);
     for (NodeItem* item : added) addItem(item);
+    if (reindex) setItemIndexMethod(QGraphicsScene::BspTreeIndex);
     content_ = bounds.isNull()
                    ? QRectF()
                    : bounds.adjusted(-kContentMargin, -kContentMargin, kContentMargin, kContentMargin);
