@@ -335,7 +335,9 @@ void TestGuiEditing::quickAddFromTheLibrary() {
     QCOMPARE(lib->firstMatch(), QString("t/latch"));
     const auto found = lib->list()->findItems("latch", Qt::MatchExactly | Qt::MatchRecursive);
     QVERIFY(!found.isEmpty());
-    QCOMPARE(found.first()->text(1), QString("child*"));
+    // Its arguments, then the first line of its comment.
+    QVERIFY2(found.first()->text(1).startsWith("child*  ·  Latch: ticks its child"),
+             qPrintable(found.first()->text(1)));
 }
 
 void TestGuiEditing::inlineGivesTheSameTrace() {

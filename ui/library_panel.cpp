@@ -95,7 +95,10 @@ std::vector<LibraryPanel::Row> LibraryPanel::templateRows() const {
         r.own = doc && doc->findTemplate(t->name) && !t->builtin;
         r.builtin = t->builtin;
         r.name = qs(t->name);
+        // Its arguments, then what its comment says first (as the node types have their description).
         r.signature = qs(signatureText(templateArguments(*t)));
+        if (const QString about = qs(t->comment).section(u'\n', 0, 0).trimmed(); !about.isEmpty())
+            r.signature += (r.signature.isEmpty() ? QString() : QStringLiteral("  ·  ")) + about;
         r.tip = QStringLiteral("<b>t/%1</b>").arg(r.name.toHtmlEscaped());
         if (!t->comment.empty()) r.tip += "<br>" + qs(t->comment).toHtmlEscaped().replace('\n', "<br>");
         r.tip += "<br>" + tr("from %1").arg(qs(b->library.templates.originOf(t->name)).toHtmlEscaped());
