@@ -4,6 +4,7 @@
 #include "document_io.h"
 #include "expander.h"
 #include "node_type.h"
+#include "state.h"
 #include "template_library.h"
 #include "yaml_emitter.h"
 #include "yaml_reader.h"
@@ -971,6 +972,66 @@ bool removeField(NodeList& list, std::string_view name, std::string_view key, st
     return true;
 }
 
+bool switchConditionStyle(NodeList& list, std::string_view name, std::string* error) {
+    NodeDecl* n = findIn(list, name);
+    if (!n) return fail(error, "there is no node named " + q(name));
+    if (n->type() != "condition") return fail(error, q(name) + " is not a condition");
+    Value& b = n->body;
+    const char* const rules[] = {"F", "S", "R"}; // in the order they are tried
+    const bool hasRules = b.find("S") || b.find("F") || b.find("R");
+    Value out = b;
+    if (!hasRules) {
+        const Value* e = b.find("expr");
+        if (!e || !e->isScalar()) return fail(error, q(name) + " has neither S, F, R nor expr");
+        const auto stateOf = [&](const char* key, const char* absent) {
+            const Value* v = b.find(key);
+            const std::optional<State> s = v && v->isScalar() ? parseState(v->text()) : std::nullopt;
+            return std::string(1, stateLetter(s ? *s : *parseState(absent)));
+        };
+        const std::string yes = stateOf("true_state", "S"), no = stateOf("false_state", "R");
+        if ((b.find("true_state") && yes == "U") || (b.find("false_state") && no == "U"))
+            return fail(error, "S, F, R cannot return UNDEFINED: give true_state and false_state a state");
+        out.remove("expr");
+        out.remove("true_state");
+        out.remove("false_state");
+        if (yes == no) {
+            out.set(yes, Value::scalar("default"));
+        } else {
+            out.set(yes, *e);
+            out.set(no, Value::scalar("default"));
+        }
+    } else {
+        if (b.find("expr") || b.find("true_state") || b.find("false_state"))
+            return fail(error, q(name) + " has both styles: remove one first");
+        std::string expr, yes, no;
+        for (const char* r : rules) {
+            const Value* v = b.find(r);
+            if (!v) continue;
+            if (!v->isScalar())
+                return fail(error, "the " + std::string(r) + " of " + q(name) + " is not a text");
+            if (v->text() == "default") {
+                if (no.empty()) no = r; // the first written `default` decides
+            } else if (!expr.empty()) {
+                return fail(error, "two of S, F, R have expressions: the expr style has one");
+            } else {
+                expr = v->text();
+                yes = r;
+            }
+        }
+        if (no.empty()) no = "R"; // no default: R
+        if (expr.empty()) {
+            expr = "1"; // only a default: always that state
+            yes = no;
+        }
+        for (const char* r : rules) out.remove(r);
+        out.set("expr", Value::scalar(expr));
+        out.set("true_state", Value::scalar(yes));
+        out.set("false_state", Value::scalar(no));
+    }
+    b = std::move(out);
+    return true;
+}
+
 // ---- Renaming -------------------------------------------------------------------------------------
 
 bool renameNode(Document& doc, std::string_view oldName, std::string_view newName, std::string* error) {
@@ -1032,6 +1093,24 @@ bool renameInTemplate(TemplateDecl& t, std::string_view oldName, std::string_vie
     return true;
 }
 
+namespace {
+// The first error `after` has beyond the number `before` has ("" when it has no more).
+std::string newError(const Document& before, const Document& after) {
+    const auto errorsOf = [](const Document& d) {
+        std::vector<std::string> out;
+        const std::unique_ptr<Build> b = buildFromDocument(d);
+        for (const Diagnostic& g : b->diags.all())
+            if (g.severity == Severity::Error) out.push_back(g.message);
+        return out;
+    };
+    const std::vector<std::string> was = errorsOf(before), now = errorsOf(after);
+    if (now.size() <= was.size()) return {};
+    for (const std::string& m : now)
+        if (std::find(was.begin(), was.end(), m) == was.end()) return m;
+    return now.back();
+}
+} // namespace
+
 bool renameInTemplate(Document& doc, std::string_view templateName, std::string_view oldName,
                       std::string_view newName, std::string* error) {
     auto it = std::find_if(doc.templates.begin(), doc.templates.end(),
@@ -1044,6 +1123,10 @@ bool renameInTemplate(Document& doc, std::string_view templateName, std::string_
     const RenameMap made = memberRenames(doc, work, {});
     for (auto& n : work.nodes) renameRefsInNode(n, made);
     renameDocumentRefs(work, made);
+    // What the instances make under the new name must fit the tree: a plain name made by two instances,
+    // or one a node of the file already has, would break it.
+    if (const std::string broken = newError(doc, work); !broken.empty())
+        return fail(error, "the tree would break: " + broken);
     doc = std::move(work);
     return true;
 }

@@ -137,6 +137,12 @@ bool setField(NodeList& list, std::string_view name, std::string_view key, Value
               std::string* error = nullptr);
 // Removes a field (not `type`, `children` or `parent`); a node that an argument named becomes top-level.
 bool removeField(NodeList& list, std::string_view name, std::string_view key, std::string* error = nullptr);
+// Rewrites a condition in the other style, deciding the same in every tick: ABTM-2's `expr`,
+// `true_state` (S when absent), `false_state` (R when absent) becomes `<true>: expr` and
+// `<false>: default` (one `<state>: default` when both are the same); S/F/R becomes `expr`, `true_state`
+// and `false_state`, which is refused when more than one of S, F, R has an expression (the expr style
+// has one). Other fields stay.
+bool switchConditionStyle(NodeList& list, std::string_view name, std::string* error = nullptr);
 
 // ---- Renaming -------------------------------------------------------------------------------------
 

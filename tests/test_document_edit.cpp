@@ -193,6 +193,9 @@ class TestDocumentEdit : public QObject {
     void inlineRefusals();
     void examplesStillLoadAfterEdits_data();
     void examplesStillLoadAfterEdits();
+    void renameInTemplateRefusesWhatBreaksTheTree();
+    void conditionStyleSwitchDecidesTheSame_data();
+    void conditionStyleSwitchDecidesTheSame();
 };
 
 void TestDocumentEdit::compareRunsSeesDifferences() {
@@ -1536,3 +1539,55 @@ void TestDocumentEdit::examplesStillLoadAfterEdits() {
 
 QTEST_GUILESS_MAIN(TestDocumentEdit)
 #include "test_document_edit.moc"
+
+void TestDocumentEdit::renameInTemplateRefusesWhatBreaksTheTree() {
+    Document doc = parse(kLatch);
+    // The instance would make `c`, which the file has, or `top`, its own ancestor.
+    REFUSED(doc, tp::renameInTemplate(doc, "latch", "~mask", "c", &err));
+    REFUSED(doc, tp::renameInTemplate(doc, "latch", "~mask", "top", &err));
+    const Document before = doc;
+    DONE(tp::renameInTemplate(doc, "latch", "~mask", "~gate", &err));
+    SAME_RUN(before, doc, {{"_example_mask", "_example_gate"}});
+}
+
+void TestDocumentEdit::conditionStyleSwitchDecidesTheSame_data() {
+    QTest::addColumn<QString>("condition");
+    QTest::addColumn<QString>("switched"); // the fields after the switch, in order
+    QTest::newRow("S and a default") << "type: condition, S: x > 1, R: default"
+                                     << "type: condition, expr: x > 1, true_state: S, false_state: R";
+    QTest::newRow("F without default") << "type: condition, F: x = 2"
+                                       << "type: condition, expr: x = 2, true_state: F, false_state: R";
+    QTest::newRow("only a default") << "type: condition, S: default"
+                                    << "type: condition, expr: 1, true_state: S, false_state: S";
+    QTest::newRow("abtm-2, both states") << "type: condition, expr: x > 1, true_state: F, false_state: S"
+                                         << "type: condition, F: x > 1, S: default";
+    QTest::newRow("abtm-2, states absent") << "type: condition, expr: x < 2"
+                                           << "type: condition, S: x < 2, R: default";
+    QTest::newRow("abtm-2, one state") << "type: condition, expr: x, true_state: R, false_state: R"
+                                       << "type: condition, R: default";
+}
+
+void TestDocumentEdit::conditionStyleSwitchDecidesTheSame() {
+    QFETCH(QString, condition);
+    QFETCH(QString, switched);
+    const std::string yaml = "nodes:\n  root: {type: sequence, children: [c, go]}\n  c: {" +
+                             condition.toStdString() +
+                             "}\n  go: {type: action, assign: {n: n + 1}}\n"
+                             "samples: [{x: 0}, {x: 1}, {x: 2}, {x: 3}, {x: 1}]\n";
+    Document before = parse(yaml);
+    Document doc = before;
+    DONE(switchConditionStyle(doc.nodes, "c", &err));
+    QStringList fields;
+    for (const auto& e : doc.findNode("c")->body.entries()) fields << text(e.key + ": " + e.value.text());
+    QCOMPARE(fields.join(", "), switched);
+    SAME_RUN(before, doc, {}, 5);
+    // And back: the same decisions again.
+    Document back = doc;
+    DONE(switchConditionStyle(back.nodes, "c", &err));
+    SAME_RUN(before, back, {}, 5);
+    // Two expressions have no expr form; UNDEFINED has no S/F/R form.
+    Document two = parse("nodes:\n  c: {type: condition, S: x > 1, F: x < 0, R: default}\n");
+    REFUSED(two, switchConditionStyle(two.nodes, "c", &err));
+    Document undef = parse("nodes:\n  c: {type: condition, expr: x, true_state: U}\n");
+    REFUSED(undef, switchConditionStyle(undef.nodes, "c", &err));
+}

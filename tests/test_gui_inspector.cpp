@@ -305,6 +305,26 @@ void TestGuiInspector::abtm2ConditionChecksStates() {
     QVERIFY2(text().contains("    expr: x > 1\n    true_state: F\n    false_state: S\n"), qPrintable(text()));
     QCOMPARE(trace(text(), {"c2"}, 3), trace(text(), {"c2"}, 3)); // it still builds and runs
     QVERIFY(session_->runnable());
+    // Written in the other style it decides the same in every tick, and the form follows.
+    const QString abtm2 = text();
+    auto* other = field<QPushButton>("inspectorSwitchStyle");
+    QVERIFY(other);
+    QCOMPARE(other->text(), QString("Write as S, F, R"));
+    QTest::mouseClick(other, Qt::LeftButton);
+    QVERIFY2(text().contains("    F: x > 1\n    S: default\n"), qPrintable(text()));
+    QCOMPARE(session_->undoStack()->undoText(), QString("Rewrite c2 as S, F, R"));
+    QCOMPARE(trace(text(), {"c2"}, 6), trace(abtm2, {"c2"}, 6));
+    QVERIFY(line("field:F") && !line("field:expr"));
+    QTest::mouseClick(field<QPushButton>("inspectorSwitchStyle"), Qt::LeftButton);
+    QVERIFY(line("field:expr"));
+    QCOMPARE(trace(text(), {"c2"}, 6), trace(abtm2, {"c2"}, 6));
+    // A condition with two expressions has no expr form: refused, nothing changed.
+    select("check");
+    retype(line("field:F"), "x < -1");
+    const QString two = text();
+    QVERIFY(two.contains("F: x < -1"));
+    QTest::mouseClick(field<QPushButton>("inspectorSwitchStyle"), Qt::LeftButton);
+    QCOMPARE(text(), two);
 }
 
 void TestGuiInspector::assignmentTableEdits() {

@@ -88,6 +88,7 @@ class TestGuiTemplateTab : public QObject {
     void inspectorEditsTheTemplatesNodes();
     void inspectorOnABuiltinOrAnArgument();
     void windowShowsTheInspectorOfTheTabInFront();
+    void inspectorRefusesWhatWouldBreakTheTree();
 
   private:
     template <typename T> T* field(const char* name) const {
@@ -532,9 +533,49 @@ void TestGuiTemplateTab::windowShowsTheInspectorOfTheTabInFront() {
     tabs->setCurrentIndex(0);
     QCOMPARE(stack->currentWidget(), static_cast<QWidget*>(w.inspectorPanel()));
     tabs->setCurrentIndex(1);
-    delete tab; // closing the tab takes its form out of the dock
+    // Typing not yet committed goes into the template when the tab is closed; the form leaves the dock.
+    tab->preview()->selectByName("~mask");
+    auto* r = tab->inspector()->content()->findChild<CheckedLineEdit*>("field:R");
+    r->setFocus();
+    r->selectAll();
+    QTest::keyClicks(r, "x > 5");
+    emit tabs->tabCloseRequested(1);
+    QVERIFY2(w.session()->text().contains("        R: x > 5\n"), qPrintable(w.session()->text()));
     QCOMPARE(stack->count(), 1);
     QCOMPARE(stack->currentWidget(), static_cast<QWidget*>(w.inspectorPanel()));
+}
+
+void TestGuiTemplateTab::inspectorRefusesWhatWouldBreakTheTree() {
+    select("~mask");
+    const QString before = text();
+    // An argument the template does not have is red while it is typed, and never applied.
+    auto* s = field<CheckedLineEdit>("field:S");
+    retype(s, "__STATE__$child = SUCCESS & $nosuch > 0");
+    QVERIFY(!s->isValid());
+    QVERIFY2(s->message().contains("`$nosuch` is not an argument") && s->message().contains("child"),
+             qPrintable(s->message()));
+    QCOMPARE(text(), before);
+    // A name the instance would make twice, or one the tree has: refused with the reason.
+    auto* name = field<CheckedLineEdit>("inspectorName");
+    retype(name, "c");
+    QCOMPARE(text(), before);
+    QVERIFY2(name->message().contains("would break"), qPrintable(name->message()));
+    QVERIFY(main_->runnable());
+    name = field<CheckedLineEdit>("inspectorName");
+    name->setFocus();
+    name->selectAll();
+    QTest::keyClicks(name, "$foo");
+    QVERIFY(!name->isValid());
+    QVERIFY(name->message().contains("argument"));
+    // While the document's text does not read, the form says so and refuses; once it reads, it edits again.
+    main_->setText(before + "bad: [x\n");
+    QTRY_VERIFY(!main_->isBuilding());
+    QVERIFY(main_->textHasErrors());
+    QVERIFY(!tab_->inspector()->content()->isEnabled());
+    main_->setText(before);
+    QTRY_VERIFY(!main_->isBuilding());
+    select("~mask");
+    QTRY_VERIFY(tab_->inspector()->content()->isEnabled());
 }
 
 QTEST_MAIN(TestGuiTemplateTab)

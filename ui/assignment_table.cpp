@@ -14,8 +14,9 @@
 
 namespace tp::ui {
 
-AssignmentTable::AssignmentTable(const QString& name, QWidget* parent, bool templateTexts)
-    : QWidget(parent), name_(name), templateTexts_(templateTexts) {
+AssignmentTable::AssignmentTable(const QString& name, QWidget* parent,
+                                 std::optional<QStringList> templateArguments)
+    : QWidget(parent), name_(name), templateArguments_(std::move(templateArguments)) {
     setObjectName(name);
     table_ = new QTableWidget(0, 2, this);
     table_->setObjectName(name + QStringLiteral(".table"));
@@ -93,12 +94,18 @@ CheckedLineEdit* AssignmentTable::expressionEdit(int row) const {
 void AssignmentTable::insertRow(int row, const QString& target, const QString& expr) {
     table_->insertRow(row);
     // An empty cell is not wrong, only incomplete (a row being filled in): the table says so below.
-    const bool templ = templateTexts_;
-    auto* t = new CheckedLineEdit([templ](const QString& s) {
-        return s.trimmed().isEmpty() ? FieldCheck{} : checkVariableName(templ ? asExpanded(s) : s);
+    const std::optional<QStringList> args = templateArguments_;
+    auto* t = new CheckedLineEdit([args](const QString& s) {
+        if (s.trimmed().isEmpty()) return FieldCheck{};
+        if (!args) return checkVariableName(s);
+        const FieldCheck c = checkTemplateText(s, *args);
+        return c.ok() ? checkVariableName(asExpanded(s)) : c;
     });
-    auto* e = new CheckedLineEdit(
-        [templ](const QString& s) { return checkExpression(templ ? asExpanded(s) : s, true); });
+    auto* e = new CheckedLineEdit([args](const QString& s) {
+        if (!args) return checkExpression(s, true);
+        const FieldCheck c = checkTemplateText(s, *args);
+        return c.ok() ? checkExpression(asExpanded(s), true) : c;
+    });
     t->setPlaceholderText(tr("variable"));
     e->setPlaceholderText(tr("expression"));
     t->setCommittedText(target);

@@ -8,6 +8,8 @@
 
 #include <QWidget>
 
+#include <optional>
+
 class QLabel;
 class QTableWidget;
 class QToolButton;
@@ -22,8 +24,10 @@ class AssignmentTable : public QWidget {
     // It is named `<name>`, its table `<name>.table`, its cells `<name>.target.<row>` and
     // `<name>.expr.<row>`, the buttons
     // `<name>.add`, `.remove`, `.up`, `.down`, the message under it `<name>.message`.
-    // `templateTexts`: the cells are a template's, checked as they read in an instance (asExpanded).
-    explicit AssignmentTable(const QString& name, QWidget* parent = nullptr, bool templateTexts = false);
+    // `templateArguments`: the cells are a template's, whose `$x` must name these arguments and which are
+    // checked as they read in an instance (asExpanded).
+    explicit AssignmentTable(const QString& name, QWidget* parent = nullptr,
+                             std::optional<QStringList> templateArguments = std::nullopt);
 
     void setAssignments(const Assignments& a); // the document's value: no signal
     int rowCount() const;
@@ -54,7 +58,7 @@ class AssignmentTable : public QWidget {
     void fitHeight();
 
     QString name_;
-    bool templateTexts_ = false;
+    std::optional<QStringList> templateArguments_;
     QTableWidget* table_;
     QToolButton *add_, *remove_, *up_, *down_;
     QLabel* message_;

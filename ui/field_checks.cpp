@@ -7,6 +7,8 @@
 
 #include <QStringList>
 
+#include <algorithm>
+
 #include <QCoreApplication>
 
 namespace tp::ui {
@@ -37,6 +39,25 @@ QString asExpanded(const QString& templateText) {
         if ((out[i] == u'$' || out[i] == u'~') && (out[i + 1].isLetterOrNumber() || out[i + 1] == u'_'))
             out[i] = u'_';
     return out;
+}
+
+FieldCheck checkTemplateText(const QString& text, const QStringList& arguments) {
+    const auto identChar = [](QChar c) { return c.isLetterOrNumber() || c == u'_'; };
+    for (qsizetype i = 0; i + 1 < text.size(); ++i) {
+        if (text[i] != u'$' || !identChar(text[i + 1])) continue;
+        qsizetype end = i + 1;
+        while (end < text.size() && identChar(text[end])) ++end;
+        const QString run = text.mid(i + 1, end - i - 1);
+        const bool known = run.startsWith(QLatin1String("name")) ||
+                           std::any_of(arguments.begin(), arguments.end(),
+                                       [&](const QString& a) { return !a.isEmpty() && run.startsWith(a); });
+        if (!known)
+            return {
+                tr("`$%1` is not an argument of the template (%2)")
+                    .arg(run, arguments.isEmpty() ? tr("it has none") : arguments.join(QStringLiteral(", "))),
+                {}};
+    }
+    return {};
 }
 
 FieldCheck checkExpression(const QString& text, bool emptyAllowed) {
@@ -75,6 +96,10 @@ FieldCheck checkVariableName(const QString& text) {
 FieldCheck checkNodeName(const Document& doc, const QString& current, const QString& text, bool inTemplate) {
     if (text.isEmpty()) return {tr("a node needs a name"), {}};
     if (text == current) return {};
+    if (inTemplate && text.startsWith(u'$'))
+        return {tr("`%1`: a `$` name stands for an argument; name a template's node plainly or with `~`")
+                    .arg(text),
+                {}};
     if (!isValidNodeName(text.toStdString(), inTemplate))
         return {inTemplate ? tr("`%1` is not a valid name: an identifier, or `~` and an identifier").arg(text)
                            : tr("`%1` is not a valid name: letters, digits, `_` and `.`, not starting with a "

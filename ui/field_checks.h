@@ -4,6 +4,7 @@
 #pragma once
 
 #include <QString>
+#include <QStringList>
 
 #include <optional>
 #include <string>
@@ -29,6 +30,9 @@ struct FieldCheck {
 // A text of a template's node as the checks below read it: each `$arg` and `~x` becomes the identifier it
 // turns into in an instance (`_arg`, `_x`: the same length, so the columns a message gives stay true).
 QString asExpanded(const QString& templateText);
+// Each `$x` in a template's text must begin with one of the template's `arguments` (`$child_ok` reads as
+// `$child` and "_ok", as the expansion reads it); `$name` always does.
+FieldCheck checkTemplateText(const QString& text, const QStringList& arguments);
 
 // An expression, or `default`; every identifier is accepted (a name declared nowhere is a warning of the
 // document, not a typing mistake). `emptyAllowed`: an empty text removes the field. Messages say the column.

@@ -1,6 +1,7 @@
 // Field names (object names) in the form, for tests and focus keeping:
 //   inspectorName, inspectorType (a combo box for control nodes, else a label),
 //   field:S / field:F / field:R / field:expr / field:true_state / field:false_state (conditions),
+//   inspectorSwitchStyle (rewrites a condition in the other style),
 //   field:assign and field:expr as AssignmentTable (actions; `field:expr.raw` when it does not split),
 //   inspectorArguments (ArgumentForm, its fields arg:<name>), inspectorNote (a member's or the text's note).
 #include "inspector_panel.h"
@@ -11,6 +12,7 @@
 #include "document_edit.h"
 #include "focus_memo.h"
 #include "template_preview.h"
+#include "template_signature.h"
 
 #include <QApplication>
 #include <QComboBox>
@@ -133,7 +135,9 @@ void InspectorPanel::setTemplateScope(DocumentSession* document, std::function<Q
     document_ = document;
     templateName_ = std::move(templateName);
     // Typing that does not read keeps the tab's drawing as it was: the form says so and waits.
-    connect(document_, &DocumentSession::textChanged, this, &InspectorPanel::refresh);
+    for (auto signal : {&DocumentSession::textChanged, &DocumentSession::documentChanged,
+                        &DocumentSession::diagnosticsChanged})
+        connect(document_, signal, this, &InspectorPanel::refresh);
     rebuild(FocusMemo());
 }
 
@@ -142,8 +146,24 @@ const TemplateDecl* InspectorPanel::scopeTemplate() const {
     return doc ? doc->findTemplate(templateName_().toStdString()) : nullptr;
 }
 
-QString InspectorPanel::checked(const QString& text) const {
-    return inTemplate() ? asExpanded(text) : text;
+QStringList InspectorPanel::scopeArguments() const {
+    QStringList out;
+    if (const TemplateDecl* t = scopeTemplate())
+        for (const TemplateArgument& a : templateArguments(*t)) out << qs(a.name);
+    return out;
+}
+
+FieldCheck InspectorPanel::checkText(const QString& text, const Check& check) const {
+    if (!inTemplate()) return check(text);
+    const FieldCheck c = checkTemplateText(text, scopeArguments());
+    return c.ok() ? check(asExpanded(text)) : c;
+}
+
+void InspectorPanel::commitTyping() {
+    if (!content_) return;
+    if (auto* edit = qobject_cast<CheckedLineEdit*>(QApplication::focusWidget());
+        edit && content_->isAncestorOf(edit))
+        edit->commit();
 }
 
 void InspectorPanel::refresh() {
@@ -310,12 +330,25 @@ void InspectorPanel::buildCondition(QFormLayout* form, const NodeDecl& decl) {
                                  "the one written `default`; otherwise R."),
                       content_));
     const std::string node = decl.name;
+    // The other style, when it can say the same (one expression).
+    auto* other = new QPushButton(
+        abtm2 ? tr("Write as S, F, R") : tr("Write as expr, true_state, false_state"), content_);
+    other->setObjectName(QStringLiteral("inspectorSwitchStyle"));
+    connect(other, &QPushButton::clicked, this, [this, node, abtm2] {
+        QString why;
+        apply(
+            abtm2 ? tr("Rewrite %1 as S, F, R").arg(qs(node))
+                  : tr("Rewrite %1 as expr, true_state, false_state").arg(qs(node)),
+            [&](Document& d, std::string& e) { return switchConditionStyle(d.nodes, node, &e); }, &why);
+    });
+    form->addRow(QString(), other);
     const char* const abtm1Keys[] = {"S", "F", "R"};
     const char* const abtm2Keys[] = {"expr", "true_state", "false_state"};
     for (const char* key : abtm2 ? abtm2Keys : abtm1Keys) {
         const bool state = std::string(key) != "expr" && abtm2;
         auto* edit = new CheckedLineEdit([this, state](const QString& s) {
-            return state ? checkState(s, true) : checkExpression(checked(s), true);
+            return state ? checkState(s, true)
+                         : checkText(s, [](const QString& t) { return checkExpression(t, true); });
         });
         edit->setObjectName(QStringLiteral("field:%1").arg(QLatin1String(key)));
         const Value* v = b.find(key);
@@ -338,7 +371,8 @@ void InspectorPanel::buildAction(QVBoxLayout* page, const NodeDecl& decl) {
     const Value* assign = decl.body.find("assign");
     const Value* expr = decl.body.find("expr");
     auto table = [&](const std::string& key, const Assignments& rows) {
-        auto* t = new AssignmentTable(QStringLiteral("field:%1").arg(qs(key)), content_, inTemplate());
+        auto* t = new AssignmentTable(QStringLiteral("field:%1").arg(qs(key)), content_,
+                                      inTemplate() ? std::optional(scopeArguments()) : std::nullopt);
         t->setAssignments(rows);
         connect(t, &AssignmentTable::changed, this, [this, node, key, t](const Assignments& a) {
             QString why;
@@ -362,16 +396,17 @@ void InspectorPanel::buildAction(QVBoxLayout* page, const NodeDecl& decl) {
     }
     // Not `a = b; ...`: edit it as one line until it splits.
     auto* raw = new CheckedLineEdit([this](const QString& text) {
-        const QString s = checked(text);
-        std::string e;
-        std::optional<Assignments> a = splitAssignments(s.toStdString(), &e);
-        if (!a) return FieldCheck{QString::fromStdString(e), {}};
-        for (const auto& [target, value] : *a) {
-            FieldCheck c = checkVariableName(qs(target));
-            if (c.ok()) c = checkExpression(qs(value), false);
-            if (!c.ok()) return FieldCheck{qs(target) + QStringLiteral(": ") + c.error, {}};
-        }
-        return FieldCheck{};
+        return checkText(text, [](const QString& s) {
+            std::string e;
+            std::optional<Assignments> a = splitAssignments(s.toStdString(), &e);
+            if (!a) return FieldCheck{QString::fromStdString(e), {}};
+            for (const auto& [target, value] : *a) {
+                FieldCheck c = checkVariableName(qs(target));
+                if (c.ok()) c = checkExpression(qs(value), false);
+                if (!c.ok()) return FieldCheck{qs(target) + QStringLiteral(": ") + c.error, {}};
+            }
+            return FieldCheck{};
+        });
     });
     raw->setObjectName(QStringLiteral("field:expr.raw"));
     raw->setCommittedText(qs(expr->text()));

@@ -14,6 +14,7 @@
 #pragma once
 
 #include "document_session.h"
+#include "field_checks.h"
 #include "inspector_target.h"
 
 #include <QString>
@@ -38,6 +39,8 @@ class InspectorPanel : public QWidget {
     // `session` (the constructor's) is a template tab's drawing; changes go to template `templateName()`
     // (it follows renames) of `document`.
     void setTemplateScope(DocumentSession* document, std::function<QString()> templateName);
+    // Applies what is typed in the focused field and not yet committed (before the panel goes away).
+    void commitTyping();
 
     // What the panel shows now.
     const InspectorTarget& target() const { return target_; }
@@ -65,7 +68,11 @@ class InspectorPanel : public QWidget {
     bool inTemplate() const { return document_ != nullptr; }
     // The template's own declaration in the document (nullptr: built-in or imported, read-only here).
     const TemplateDecl* scopeTemplate() const;
-    QString checked(const QString& text) const; // what the field checks read (asExpanded in a template)
+    // `check` of a field's text; in a template, after checkTemplateText and on the text as an instance reads
+    // it.
+    using Check = std::function<FieldCheck(const QString&)>;
+    FieldCheck checkText(const QString& text, const Check& check) const;
+    QStringList scopeArguments() const; // the names of the scope's template's arguments
     // setField, or removeField for an empty value (refused when it is the condition's last rule).
     bool setOrRemove(const std::string& node, const std::string& key, const QString& text, QString* why);
 

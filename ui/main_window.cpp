@@ -88,7 +88,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), session_(new Docu
     tabs_->addTab(splitter_, tr("Tree"));
     tabs_->tabBar()->setTabButton(0, QTabBar::RightSide, nullptr); // the tree's tab stays
     connect(tabs_, &QTabWidget::tabCloseRequested, this, [this](int i) {
-        if (i > 0) delete tabs_->widget(i);
+        if (i == 0) return;
+        // What is typed in its Inspector form goes into the template first.
+        if (auto* tab = qobject_cast<TemplateTab*>(tabs_->widget(i))) tab->inspector()->commitTyping();
+        delete tabs_->widget(i);
     });
     // The Edit menu's node commands are the tree's: off while a template tab is in front (its own canvas
     // has the same commands in its context menu and keys).
