@@ -357,6 +357,10 @@ void TestGuiTemplateTab::listArgumentsAndUnpackNote() {
     EdgeItem* toLatches = tab_->canvas()->treeScene()->edgeTo(latches);
     QVERIFY(toLatches && toLatches->from() == root);
     QVERIFY(tab_->noteLabel()->text().contains("unpack"));
+    // Its Inspector says where that list comes from.
+    select("$latches");
+    auto* note = tab_->inspector()->content()->findChild<QLabel*>("inspectorNote");
+    QVERIFY(note && note->text().contains("construct"));
     saveArtifact(tab_.get(), "template-tab-sequence-star");
 
     // The preview document itself: a templated node inside the collection gets its node arguments as

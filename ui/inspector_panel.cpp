@@ -202,9 +202,18 @@ void InspectorPanel::rebuild(const FocusMemo& memo) {
         buildMember(page);
     } else if (decl && inTemplate() && cls && cls->isScalar() && cls->text() == kPlaceholderClass) {
         page->addWidget(heading(qs(decl->name), content_));
-        auto* n = hint(tr("An argument of template %1: each templated node passes its own node here.")
-                           .arg(templateName_()),
-                       content_);
+        // A slot is an argument, or a list the template constructs from one (sequence_star's `$latches`).
+        const TemplateDecl* t = session_->build()->library.templates.find(templateName_().toStdString());
+        bool argument = !t;
+        for (const TemplateArgument& a : t ? templateArguments(*t) : std::vector<TemplateArgument>{})
+            argument = argument || "$" + a.name == decl->name;
+        auto* n =
+            hint(argument ? tr("An argument of template %1: each templated node passes its own node here.")
+                                .arg(templateName_())
+                          : tr("Made by template %1 from its arguments (`construct`): each templated node "
+                               "gets its own.")
+                                .arg(templateName_()),
+                 content_);
         n->setObjectName(QStringLiteral("inspectorNote"));
         page->addWidget(n);
     } else if (decl && inTemplate() && !scopeTemplate()) {
