@@ -1,4 +1,5 @@
-// Helpers shared by the GUI suites: where pictures go, and a document's trace to compare runs by.
+// Helpers shared by the GUI suites: the bundled examples, test trees, where pictures go, and a document's
+// trace to compare runs by.
 #pragma once
 
 #include "build.h"
@@ -7,12 +8,39 @@
 #include <QApplication>
 #include <QDir>
 #include <QString>
+#include <QStringList>
 #include <QWidget>
 
 #include <string>
 #include <vector>
 
 namespace tp::testutil {
+
+// A bundled example, by its path under resources/examples.
+inline QString example(const char* rel) {
+    return QString(TREEPLATE_RESOURCES) + "/examples/" + rel;
+}
+
+// `count` latches side by side under one sequence: a wide tree with templated nodes away from the root.
+inline QString latchesYaml(int count) {
+    QString y = QStringLiteral("templates:\n"
+                               "  latch:\n"
+                               "    args: {required: [child]}\n"
+                               "    nodes:\n"
+                               "      $name: {type: skipper, children: [~mask, $child]}\n"
+                               "      ~mask: {type: condition, S: __STATE__$child = SUCCESS, F: "
+                               "__STATE__$child = FAILURE, R: default}\n"
+                               "    children: [$child]\n"
+                               "nodes:\n");
+    QStringList kids;
+    for (int i = 0; i < count; ++i) kids << QStringLiteral("l%1").arg(i);
+    y += QStringLiteral("  root: {type: sequence, children: [%1]}\n").arg(kids.join(QStringLiteral(", ")));
+    for (int i = 0; i < count; ++i) {
+        y += QStringLiteral("  l%1: {type: t/latch, child: c%1}\n").arg(i);
+        y += QStringLiteral("  c%1: {type: condition, S: x = %1, R: default}\n").arg(i);
+    }
+    return y + QStringLiteral("samples: [{x: 0}, {x: 1}, {x: 2}]\n");
+}
 
 // $TREEPLATE_ARTIFACTS, default <tmp>/treeplate-artifacts (created).
 inline QString artifactsDir() {

@@ -79,6 +79,13 @@ static void openTree(MainWindow& w, bool templated, int nodes) {
     paint(w);
 }
 
+// The edit measured: a child added under a node in the middle (a parent inserted above one, in the templated
+// tree, whose nodes there are templated).
+static bool editInTheMiddle(MainWindow& w, bool templated) {
+    w.session()->selectByName(templated ? "c50_3" : "g100");
+    return templated ? w.editActions()->insertParent("sequence") : w.editActions()->addChild("action");
+}
+
 void GuiBenchEdit::editCommand() {
     QFETCH(bool, templated);
     QFETCH(int, nodes);
@@ -86,18 +93,12 @@ void GuiBenchEdit::editCommand() {
     openTree(w, templated, nodes);
     // The first structured edit of a hand-written file rewrites it in canonical style, once: the text pane
     // lays out every line then. What is measured is the edits after it, each touching a few lines.
-    w.session()->selectByName(templated ? "c50_3" : "g100");
-    QVERIFY(templated ? w.editActions()->insertParent("sequence") : w.editActions()->addChild("action"));
+    QVERIFY(editInTheMiddle(w, templated));
     paint(w);
     int i = 0;
     QBENCHMARK {
-        // Add a child under a node in the middle, then draw: the whole command as a user waits for it.
-        w.session()->selectByName(templated ? "c50_3" : "g100");
-        if (templated) {
-            QVERIFY(w.editActions()->insertParent("sequence"));
-        } else {
-            QVERIFY(w.editActions()->addChild("action"));
-        }
+        // The edit, then the drawing: the whole command as a user waits for it.
+        QVERIFY(editInTheMiddle(w, templated));
         paint(w);
         ++i;
     }
@@ -112,8 +113,7 @@ void GuiBenchEdit::undo() {
     MainWindow w;
     openTree(w, templated, nodes);
     // As in editCommand, a first edit puts the file in canonical style; then the rename is undone and redone.
-    w.session()->selectByName(templated ? "c50_3" : "g100");
-    QVERIFY(templated ? w.editActions()->insertParent("sequence") : w.editActions()->addChild("action"));
+    QVERIFY(editInTheMiddle(w, templated));
     w.session()->selectByName(templated ? "c50_3" : "g100");
     QVERIFY(w.editActions()->renameSelected("renamed"));
     paint(w);

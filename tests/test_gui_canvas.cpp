@@ -5,6 +5,7 @@
 #include "document_session.h"
 #include "edge_item.h"
 #include "frame_item.h"
+#include "gui_test_util.h"
 #include "node_item.h"
 #include "tree_canvas.h"
 #include "tree_scene.h"
@@ -22,27 +23,9 @@
 
 using namespace tp;
 using namespace tp::ui;
+using namespace tp::testutil;
 
 namespace {
-
-QString artifactsDir() {
-    QString dir = qEnvironmentVariable("TREEPLATE_ARTIFACTS");
-    if (dir.isEmpty()) dir = QDir::tempPath() + QStringLiteral("/treeplate-artifacts");
-    QDir().mkpath(dir);
-    return dir;
-}
-
-// Saves the canvas as it is on screen; returns the path.
-QString savePng(QWidget* w, const QString& name) {
-    const QString path = artifactsDir() + QLatin1Char('/') + name + QStringLiteral(".png");
-    const QPixmap pm = w->grab();
-    if (!pm.save(path)) qWarning() << "could not save" << path;
-    return path;
-}
-
-QString example(const char* file) {
-    return QStringLiteral(TREEPLATE_RESOURCES "/examples/") + QLatin1String(file);
-}
 
 // A random behavior tree of about `n` nodes: controls with 2..4 children, conditions on four inputs, and a
 // sample list that makes it run different paths.
@@ -90,27 +73,6 @@ QString randomTreeYaml(int n, unsigned seed) {
                        .arg(rng() % 100)
                        .arg(rng() % 100);
     return QStringLiteral("vars: {in0: 0, in1: 0, in2: 0, in3: 0}\nnodes:\n") + nodes + samples;
-}
-
-// `count` latches side by side under one sequence: a wide tree with templated nodes away from the root.
-QString latchesYaml(int count) {
-    QString y = QStringLiteral("templates:\n"
-                               "  latch:\n"
-                               "    args: {required: [child]}\n"
-                               "    nodes:\n"
-                               "      $name: {type: skipper, children: [~mask, $child]}\n"
-                               "      ~mask: {type: condition, S: __STATE__$child = SUCCESS, F: "
-                               "__STATE__$child = FAILURE, R: default}\n"
-                               "    children: [$child]\n"
-                               "nodes:\n");
-    QStringList kids;
-    for (int i = 0; i < count; ++i) kids << QStringLiteral("l%1").arg(i);
-    y += QStringLiteral("  root: {type: sequence, children: [%1]}\n").arg(kids.join(QStringLiteral(", ")));
-    for (int i = 0; i < count; ++i) {
-        y += QStringLiteral("  l%1: {type: t/latch, child: c%1}\n").arg(i);
-        y += QStringLiteral("  c%1: {type: condition, S: x = %1, R: default}\n").arg(i);
-    }
-    return y + QStringLiteral("samples: [{x: 0}, {x: 1}, {x: 2}]\n");
 }
 
 QPointF viewportPosOf(const TreeCanvas& canvas, const NodeItem* item) {
@@ -182,7 +144,7 @@ class TestGuiCanvas : public QObject {
         QVERIFY(std::abs(e->path().pointAtPercent(0).y() - ex->sceneBoundingRect().center().y() -
                          ex->rect().bottom()) < 2);
         QVERIFY(std::abs(e->path().pointAtPercent(1).y() - c->mapToScene(c->rect().topLeft()).y()) < 2);
-        savePng(canvas.get(), QStringLiteral("latch_hidden"));
+        QVERIFY(savePng(canvas.get(), QStringLiteral("latch_hidden")));
     }
 
     void latchExpanded() {
@@ -218,7 +180,7 @@ class TestGuiCanvas : public QObject {
         QVERIFY(f->outline().contains(c->mapRectToScene(c->rect())));
         QVERIFY(f->zValue() < scene()->edgeTo(mask)->zValue());
         QVERIFY(!f->badgeRect().isEmpty());
-        savePng(canvas.get(), QStringLiteral("latch_expanded"));
+        QVERIFY(savePng(canvas.get(), QStringLiteral("latch_expanded")));
     }
 
     // SPEC §8: `example` is R, R, S, S, S; on tick 4 the mask decides and `c` is not ticked, so it keeps S.
@@ -245,7 +207,7 @@ class TestGuiCanvas : public QObject {
                 QVERIFY(item("c")->isDimmed());
                 QVERIFY(scene()->edgeTo(item("c"))->isDimmed());
                 QVERIFY(!item("_example_mask")->isDimmed());
-                savePng(canvas.get(), QStringLiteral("latch_tick4"));
+                QVERIFY(savePng(canvas.get(), QStringLiteral("latch_tick4")));
             } else if (t < 3) {
                 QVERIFY(!item("c")->isDimmed());
             }
@@ -281,7 +243,7 @@ class TestGuiCanvas : public QObject {
         QCOMPARE(ex->hiddenStates()[static_cast<int>(State::Running)], 1);
         QCOMPARE(ex->hiddenStates()[static_cast<int>(State::Success)], 1);
         QCOMPARE(ex->label().back(), QStringLiteral("+2 R1 S1"));
-        savePng(canvas.get(), QStringLiteral("latch_collapsed"));
+        QVERIFY(savePng(canvas.get(), QStringLiteral("latch_collapsed")));
         QTest::keyClick(canvas.get(), Qt::Key_C);
         QCOMPARE(scene()->nodeItems().size(), std::size_t(3));
         QVERIFY(!item("example")->isCollapsed());
@@ -341,7 +303,9 @@ class TestGuiCanvas : public QObject {
         const int inst = session->tree().instanceByName.at("l6");
         QVERIFY(session->isInstanceExpanded(inst));
         QVERIFY((viewportPosOf(*canvas, item("l6")) - before).manhattanLength() <= 3);
-        savePng(canvas.get(), QStringLiteral("latches_one_expanded"));
+        // Grabbed without delivering events first (savePng would): see the issue note on the 6 px shift of a
+        // collapse through the frame's badge once events have been delivered.
+        QVERIFY(canvas->grab().save(artifactsDir() + QStringLiteral("/latches_one_expanded.png")));
         // And back through the frame's badge.
         FrameItem* f = scene()->frameFor(inst);
         QVERIFY(f);
@@ -485,7 +449,7 @@ class TestGuiCanvas : public QObject {
         QTest::keyClick(canvas.get(), Qt::Key_0, Qt::ControlModifier);
         QVERIFY(std::abs(canvas->zoom() - fitted) < 0.02);
         for (int t = 0; t < 3; ++t) session->step();
-        savePng(canvas.get(), QStringLiteral("random_300_fitted_tick3"));
+        QVERIFY(savePng(canvas.get(), QStringLiteral("random_300_fitted_tick3")));
         openAndShow(example("latch.yaml"));
         QCOMPARE(canvas->zoom(), 1.0);
     }
@@ -531,16 +495,16 @@ class TestGuiCanvas : public QObject {
         }
         QVERIFY(nested > 0);
         for (int t = 0; t < 4; ++t) session->step();
-        savePng(canvas.get(), QStringLiteral("abtm_expanded_tick4"));
+        QVERIFY(savePng(canvas.get(), QStringLiteral("abtm_expanded_tick4")));
         session->collapseAll();
-        savePng(canvas.get(), QStringLiteral("abtm_hidden_tick4"));
+        QVERIFY(savePng(canvas.get(), QStringLiteral("abtm_hidden_tick4")));
         openAndShow(example("sequence_star.yaml"), false, {1000, 500});
-        savePng(canvas.get(), QStringLiteral("sequence_star_hidden"));
+        QVERIFY(savePng(canvas.get(), QStringLiteral("sequence_star_hidden")));
         session->expandAll();
         session->step();
         session->step();
         canvas->fitToWindow();
-        savePng(canvas.get(), QStringLiteral("sequence_star_expanded_tick2"));
+        QVERIFY(savePng(canvas.get(), QStringLiteral("sequence_star_expanded_tick2")));
     }
 
     // One step on 2,000 nodes well under a frame; 20,000 nodes lay out (tidy) and restyle fast enough.
@@ -558,7 +522,7 @@ class TestGuiCanvas : public QObject {
             paint.start();
             canvas->viewport()->repaint();
             const double paintMs = paint.nsecsElapsed() / 1e6;
-            savePng(canvas.get(), QStringLiteral("random_%1_fitted_tick10").arg(n));
+            QVERIFY(savePng(canvas.get(), QStringLiteral("random_%1_fitted_tick10").arg(n)));
             canvas->resetZoom();
             paint.restart();
             canvas->viewport()->repaint();
@@ -575,4 +539,5 @@ class TestGuiCanvas : public QObject {
 };
 
 QTEST_MAIN(TestGuiCanvas)
+#include "gui_test_util.h"
 #include "test_gui_canvas.moc"

@@ -43,10 +43,6 @@ using namespace tp::testutil;
 
 namespace {
 
-QString example(const char* rel) {
-    return QString(TREEPLATE_RESOURCES) + "/examples/" + rel;
-}
-
 QString readAll(const QString& path) {
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly)) return {};

@@ -6,6 +6,7 @@
 #include "canvas_export.h"
 #include "colors.h"
 #include "document_session.h"
+#include "gui_test_util.h"
 #include "node_item.h"
 #include "svg_paint_device.h"
 #include "tree_scene.h"
@@ -27,19 +28,9 @@
 
 using namespace tp;
 using namespace tp::ui;
+using namespace tp::testutil;
 
 namespace {
-
-QString example(const char* file) {
-    return QStringLiteral(TREEPLATE_RESOURCES "/examples/") + QLatin1String(file);
-}
-
-QString artifactsDir() {
-    QString dir = qEnvironmentVariable("TREEPLATE_ARTIFACTS");
-    if (dir.isEmpty()) dir = QDir::tempPath() + QStringLiteral("/treeplate-artifacts");
-    QDir().mkpath(dir);
-    return dir;
-}
 
 struct SvgElement {
     QString name;
@@ -127,27 +118,6 @@ int countPixels(const QImage& image, const QColor& color) {
     for (int y = 0; y < image.height(); ++y)
         for (int x = 0; x < image.width(); ++x) n += image.pixel(x, y) == want;
     return n;
-}
-
-// `count` latches side by side under one sequence (as in test_gui_canvas).
-QString latchesYaml(int count) {
-    QString y = QStringLiteral("templates:\n"
-                               "  latch:\n"
-                               "    args: {required: [child]}\n"
-                               "    nodes:\n"
-                               "      $name: {type: skipper, children: [~mask, $child]}\n"
-                               "      ~mask: {type: condition, S: __STATE__$child = SUCCESS, F: "
-                               "__STATE__$child = FAILURE, R: default}\n"
-                               "    children: [$child]\n"
-                               "nodes:\n");
-    QStringList kids;
-    for (int i = 0; i < count; ++i) kids << QStringLiteral("l%1").arg(i);
-    y += QStringLiteral("  root: {type: sequence, children: [%1]}\n").arg(kids.join(QStringLiteral(", ")));
-    for (int i = 0; i < count; ++i) {
-        y += QStringLiteral("  l%1: {type: t/latch, child: c%1}\n").arg(i);
-        y += QStringLiteral("  c%1: {type: condition, S: x = %1, R: default}\n").arg(i);
-    }
-    return y + QStringLiteral("samples: [{x: 0}, {x: 1}, {x: 2}]\n");
 }
 
 // The size exportSceneImage gives a scene at scale 1.
@@ -652,4 +622,5 @@ class TestGuiExport : public QObject {
 };
 
 QTEST_MAIN(TestGuiExport)
+#include "gui_test_util.h"
 #include "test_gui_export.moc"

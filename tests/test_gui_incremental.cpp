@@ -97,7 +97,6 @@ class TestGuiIncremental : public QObject {
 
     void aChangedNodeIsRedrawnInPlace() {
         load(kTree);
-        NodeItem* go = itemsByName().at("go");
         select("go");
         QVERIFY(w_->editActions()->renameSelected("start"));
         const std::map<QString, NodeItem*> after = itemsByName();
@@ -105,15 +104,16 @@ class TestGuiIncremental : public QObject {
         QVERIFY(after.at("start")->label().join(' ').contains("start"));
         // `check` is the same node, `go`'s place is taken by `start`, and the edge follows.
         QCOMPARE(scene()->edgeTo(after.at("start"))->from(), after.at("root"));
-        Q_UNUSED(go);
-        // Changing what a node shows (a condition's expression) restyles its item.
+        // Changing what a node shows (a condition's expression) restyles its item, the same one.
+        NodeItem* check = after.at("check");
         select("check");
         QVERIFY(w_->session()->edit("Edit S", [](Document& doc, std::string&) {
             for (NodeDecl& d : doc.nodes)
                 if (d.name == "check") d.body.set("S", Value::scalar("x > 100"));
             return true;
         }));
-        QVERIFY(itemsByName().at("check")->label().join(' ').contains("x > 100"));
+        QCOMPARE(itemsByName().at("check"), check);
+        QVERIFY(check->label().join(' ').contains("x > 100"));
         expectDrawnAsFresh();
     }
 
@@ -174,37 +174,35 @@ class TestGuiIncremental : public QObject {
 
     void theTextPaneReplacesOnlyTheLinesThatDiffer() {
         load(wideTree(20));
-        YamlEditor* editor = w_->textEditor();
-        QTextDocument* doc = editor->document();
-        const int lines = doc->blockCount();
-        auto revisions = [doc] {
-            std::vector<int> r;
-            for (QTextBlock b = doc->begin(); b.isValid(); b = b.next()) r.push_back(b.revision());
+        QTextDocument* doc = w_->textEditor()->document();
+        // A block keeps its revision until it is changed: the ones above `rev` were (re)written.
+        auto newest = [doc] {
+            int r = 0;
+            for (QTextBlock b = doc->begin(); b.isValid(); b = b.next()) r = std::max(r, b.revision());
             return r;
         };
-        const std::vector<int> before = revisions();
-        // Two changes far apart (the root's children near the top, a new node's lines at the end).
+        auto rewrittenSince = [doc](int rev) {
+            int n = 0;
+            for (QTextBlock b = doc->begin(); b.isValid(); b = b.next()) n += b.revision() > rev;
+            return n;
+        };
+        // The first structured edit rewrites the hand-written file in canonical style: every line.
         select("g19");
         QVERIFY(w_->editActions()->addChild("action"));
-        const QString first = w_->session()->text();
-        select("g0");
-        QVERIFY(w_->editActions()->addChild("action"));
+        QVERIFY(rewrittenSince(0) > 200);
+        // A rename changes two lines far apart (the root's children near the top, g15's declaration far
+        // below): those two lines are rewritten (each replacement touches the block after it too), not the
+        // 150 between them.
+        int rev = newest();
+        select("g15");
+        QVERIFY(w_->editActions()->renameSelected("gg15"));
+        QVERIFY2(rewrittenSince(rev) <= 4, qPrintable(QString::number(rewrittenSince(rev))));
         QCOMPARE(w_->textSync()->editorText(), w_->session()->text());
-        const std::vector<int> after = revisions();
-        QVERIFY(doc->blockCount() > lines);
-        // The first structured edit rewrote the file in canonical style; the second touched a few lines.
-        int untouched = 0;
-        for (std::size_t i = 0; i < std::min(before.size(), after.size()); ++i)
-            untouched += before[i] == after[i];
-        QVERIFY2(untouched > 0 || first != w_->session()->text(), "no line kept its layout");
-        const std::vector<int> second = revisions();
+        rev = newest();
         select("g10");
         QVERIFY(w_->editActions()->addChild("condition"));
-        const std::vector<int> third = revisions();
-        int changed = 0;
-        for (std::size_t i = 0; i < std::min(second.size(), third.size()); ++i)
-            changed += second[i] != third[i];
-        QVERIFY2(changed < 12, qPrintable(QString::number(changed)));
+        QVERIFY2(rewrittenSince(rev) > 0 && rewrittenSince(rev) < 8,
+                 qPrintable(QString::number(rewrittenSince(rev))));
         QCOMPARE(w_->textSync()->editorText(), w_->session()->text());
         // Undo and redo land on the exact texts too.
         w_->session()->undoStack()->undo();

@@ -5,6 +5,7 @@
 #include "colors.h"
 #include "document_session.h"
 #include "errors_panel.h"
+#include "gui_test_util.h"
 #include "main_window.h"
 #include "memory_model.h"
 #include "memory_panel.h"
@@ -21,20 +22,9 @@
 
 using namespace tp;
 using namespace tp::ui;
+using namespace tp::testutil;
 
-namespace {
-
-QString example(const char* rel) {
-    return QString(TREEPLATE_RESOURCES) + "/examples/" + rel;
-}
-
-void saveArtifact(QWidget* w, const QString& name) {
-    QString dir = qEnvironmentVariable("TREEPLATE_ARTIFACTS", QDir::tempPath() + "/treeplate-artifacts");
-    QDir().mkpath(dir);
-    QVERIFY(w->grab().save(dir + "/" + name + ".png"));
-}
-
-} // namespace
+namespace {} // namespace
 
 class TestGuiMainWindow : public QObject {
     Q_OBJECT
@@ -88,7 +78,7 @@ void TestGuiMainWindow::opensTheLatchExample() {
     QVERIFY(w_->action("step")->isEnabled());
     QVERIFY(!w_->action("stepBack")->isEnabled());
     QVERIFY(w_->recentFiles().first().endsWith("latch.yaml"));
-    saveArtifact(w_, "window-opened");
+    QVERIFY(savePng(w_, "window-opened"));
 }
 
 void TestGuiMainWindow::stepsFourTicksWithStateColours() {
@@ -111,7 +101,7 @@ void TestGuiMainWindow::stepsFourTicksWithStateColours() {
     QCOMPARE(w_->tickLabel()->text(), QString("tick 4 / 4"));
     QCOMPARE(w_->timeline()->maximum(), 4);
     QCOMPARE(w_->timeline()->value(), 4);
-    saveArtifact(w_, "window-tick4");
+    QVERIFY(savePng(w_, "window-tick4"));
 }
 
 void TestGuiMainWindow::togglesTheTemplatedNode() {
@@ -141,7 +131,7 @@ void TestGuiMainWindow::togglesTheTemplatedNode() {
     QVERIFY(item("_example_mask")->sceneBoundingRect().center().x() <
             item("c")->sceneBoundingRect().center().x());
     QCOMPARE(item("c")->state(), State::Success);
-    saveArtifact(w_, "window-expanded");
+    QVERIFY(savePng(w_, "window-expanded"));
     // And back with the key E on the selected node.
     w_->session()->select(node("example"));
     w_->canvas()->setFocus();
@@ -188,7 +178,7 @@ void TestGuiMainWindow::breakpointStopsTheRun() {
     QCOMPARE(item("_example_mask")->state(), State::Success);
     QCOMPARE(item("c")->state(), State::Success);
     QVERIFY(!w_->action("run")->isChecked());
-    saveArtifact(w_, "window-breakpoint");
+    QVERIFY(savePng(w_, "window-breakpoint"));
 }
 
 void TestGuiMainWindow::brokenFileShowsItsErrors() {
@@ -205,8 +195,9 @@ void TestGuiMainWindow::brokenFileShowsItsErrors() {
     QVERIFY(!w_->action("step")->isEnabled());
     QCOMPARE(w_->tickLabel()->text(), QString("cannot run"));
     QCOMPARE(w_->canvas()->treeScene()->nodeItems().size(), std::size_t(2)); // opened as far as it can
-    saveArtifact(w_, "window-errors");
+    QVERIFY(savePng(w_, "window-errors"));
 }
 
 QTEST_MAIN(TestGuiMainWindow)
+#include "gui_test_util.h"
 #include "test_gui_main_window.moc"

@@ -1,17 +1,16 @@
 // DocumentSession, the GUI's model: loading, the view state, stepping through history, run with
 // breakpoints, variable writes and sample edits.
 #include "document_session.h"
+#include "gui_test_util.h"
 
 #include <QSignalSpy>
 #include <QtTest>
 
 using namespace tp;
 using namespace tp::ui;
+using namespace tp::testutil;
 
 namespace {
-QString example(const char* rel) {
-    return QString(TREEPLATE_RESOURCES) + "/examples/" + rel;
-}
 int node(const DocumentSession& s, const char* name) {
     return s.tree().find(name);
 }
@@ -224,4 +223,5 @@ void TestGuiSession::stateHistoryOfANode() {
 }
 
 QTEST_GUILESS_MAIN(TestGuiSession)
+#include "gui_test_util.h"
 #include "test_gui_session.moc"

@@ -11,6 +11,7 @@
 #include "document_session.h"
 #include "edge_item.h"
 #include "edit_actions.h"
+#include "gui_test_util.h"
 #include "inspector_panel.h"
 #include "main_window.h"
 #include "node_item.h"
@@ -34,18 +35,9 @@
 
 using namespace tp;
 using namespace tp::ui;
+using namespace tp::testutil;
 
 namespace {
-
-QString example(const char* rel) {
-    return QString(TREEPLATE_RESOURCES) + "/examples/" + rel;
-}
-
-void saveArtifact(QWidget* w, const QString& name) {
-    QString dir = qEnvironmentVariable("TREEPLATE_ARTIFACTS", QDir::tempPath() + "/treeplate-artifacts");
-    QDir().mkpath(dir);
-    QVERIFY(w->grab().save(dir + "/" + name + ".png"));
-}
 
 // A tree that uses the built-in latch and sequence_star (it declares no template).
 const char* kBuiltinUser = R"(nodes:
@@ -155,7 +147,7 @@ void TestGuiTemplateTab::drawsTheCollectionWithPlaceholders() {
     // Drawn in order below `$name`: the mask, then the argument.
     QVERIFY(mask->pos().y() > root->pos().y() && mask->pos().x() < child->pos().x());
     QVERIFY(tab_->noteLabel()->text().contains("Dashed boxes are its arguments"));
-    saveArtifact(tab_.get(), "template-tab-latch");
+    QVERIFY(savePng(tab_.get(), "template-tab-latch"));
 }
 
 void TestGuiTemplateTab::insertParentChangesTheTemplateAndItsInstances() {
@@ -185,7 +177,7 @@ void TestGuiTemplateTab::insertParentChangesTheTemplateAndItsInstances() {
     QVERIFY(item("~sequence"));
     QCOMPARE(edit()->selectedDeclaration(), std::string("~sequence"));
     QCOMPARE(tab_->canvas()->zoom(), zoom);
-    saveArtifact(tab_.get(), "template-tab-latch-inserted");
+    QVERIFY(savePng(tab_.get(), "template-tab-latch-inserted"));
     main_->undoStack()->undo();
     QCOMPARE(text(), before);
     QCOMPARE(main_->tree().find("_example_sequence"), -1);
@@ -302,7 +294,7 @@ void TestGuiTemplateTab::builtinTemplateIsReadOnlyUntilCopied() {
     QVERIFY(!edit()->renameTemplate("latch", "mine"));
     QCOMPARE(text(), before);
     QCOMPARE(main_->undoStack()->count(), 0);
-    saveArtifact(tab_.get(), "template-tab-builtin");
+    QVERIFY(savePng(tab_.get(), "template-tab-builtin"));
 
     // Copied into the document: editable, and still one undo step each.
     QTest::mouseClick(copy, Qt::LeftButton);
@@ -361,7 +353,7 @@ void TestGuiTemplateTab::listArgumentsAndUnpackNote() {
     select("$latches");
     auto* note = tab_->inspector()->content()->findChild<QLabel*>("inspectorNote");
     QVERIFY(note && note->text().contains("construct"));
-    saveArtifact(tab_.get(), "template-tab-sequence-star");
+    QVERIFY(savePng(tab_.get(), "template-tab-sequence-star"));
 
     // The preview document itself: a templated node inside the collection gets its node arguments as
     // placeholders, a non-node argument does not.
@@ -400,7 +392,7 @@ void TestGuiTemplateTab::listArgumentsAndUnpackNote() {
     select("~inner");
     QCOMPARE(edit()->selectedDeclaration(), std::string("~inner"));
     QVERIFY(edit()->action("inlineInstance")->isEnabled() == false); // inlining is for the document's nodes
-    saveArtifact(tab_.get(), "template-tab-nested");
+    QVERIFY(savePng(tab_.get(), "template-tab-nested"));
 }
 
 void TestGuiTemplateTab::removedTemplateIsReported() {
@@ -449,11 +441,11 @@ void TestGuiTemplateTab::everyTemplateOfAnAbtmFileOpens() {
     QVERIFY(item("~latch1") && item("~latch1")->kind() == NodeItem::Kind::Instance);
     QVERIFY(item("$child1") && item("$child1")->isPlaceholder());
     QVERIFY(item("$child2") && item("$child2")->isPlaceholder());
-    saveArtifact(tab_.get(), "template-tab-seq-w-latches");
+    QVERIFY(savePng(tab_.get(), "template-tab-seq-w-latches"));
     // The nested latch expanded: the argument hangs below its member `~seq` (ABTM-1's latch).
     tab_->preview()->expandAll();
     QVERIFY(item("_~latch1_seq"));
-    saveArtifact(tab_.get(), "template-tab-seq-w-latches-expanded");
+    QVERIFY(savePng(tab_.get(), "template-tab-seq-w-latches-expanded"));
 }
 
 void TestGuiTemplateTab::inspectorEditsTheTemplatesNodes() {
@@ -533,7 +525,7 @@ void TestGuiTemplateTab::windowShowsTheInspectorOfTheTabInFront() {
     tab->preview()->selectByName("~mask");
     w.resize(1400, 800);
     QVERIFY(tab->inspector()->content()->findChild<CheckedLineEdit*>("field:S")->isVisible());
-    saveArtifact(&w, "template-tab-inspector");
+    QVERIFY(savePng(&w, "template-tab-inspector"));
     tabs->setCurrentIndex(0);
     QCOMPARE(stack->currentWidget(), static_cast<QWidget*>(w.inspectorPanel()));
     tabs->setCurrentIndex(1);
@@ -583,4 +575,5 @@ void TestGuiTemplateTab::inspectorRefusesWhatWouldBreakTheTree() {
 }
 
 QTEST_MAIN(TestGuiTemplateTab)
+#include "gui_test_util.h"
 #include "test_gui_template_tab.moc"

@@ -1,6 +1,7 @@
 #include "assignment_table.h"
 
 #include "checked_line_edit.h"
+#include "row_buttons.h"
 
 #include <QEvent>
 #include <QHBoxLayout>
@@ -30,18 +31,14 @@ AssignmentTable::AssignmentTable(const QString& name, QWidget* parent,
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers); // the cells are line edits of their own
     table_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     table_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    auto button = [&](const char* key, const QString& text, const QString& tip) {
-        auto* b = new QToolButton(this);
-        b->setObjectName(name + QLatin1Char('.') + QLatin1String(key));
-        b->setText(text);
-        b->setToolTip(tip);
-        b->setAutoRaise(true);
-        return b;
-    };
-    add_ = button("add", QStringLiteral("+"), tr("Add an assignment"));
-    remove_ = button("remove", QStringLiteral("\u2212"), tr("Remove the selected assignment"));
-    up_ = button("up", QStringLiteral("\u2191"), tr("Run the selected assignment earlier"));
-    down_ = button("down", QStringLiteral("\u2193"), tr("Run the selected assignment later"));
+    const RowButtons rowButtons =
+        makeRowButtons(this, name,
+                       {tr("Add an assignment"), tr("Remove the selected assignment"),
+                        tr("Run the selected assignment earlier"), tr("Run the selected assignment later")});
+    add_ = rowButtons.add;
+    remove_ = rowButtons.remove;
+    up_ = rowButtons.up;
+    down_ = rowButtons.down;
     message_ = new QLabel(this);
     message_->setObjectName(name + QStringLiteral(".message"));
     message_->setWordWrap(true);

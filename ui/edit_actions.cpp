@@ -199,7 +199,7 @@ bool EditActions::forwardToText(const char* what) {
     // and Delete are the text's, as in any editor.
     QWidget* w = QApplication::focusWidget();
     const QString op = QString::fromLatin1(what);
-    if (auto* t = qobject_cast<QPlainTextEdit*>(w)) {
+    const auto act = [&op](auto* t, const auto& erase) {
         if (op == "cut")
             t->cut();
         else if (op == "copy")
@@ -207,20 +207,11 @@ bool EditActions::forwardToText(const char* what) {
         else if (op == "paste")
             t->paste();
         else
-            t->textCursor().deleteChar();
+            erase();
         return true;
-    }
-    if (auto* t = qobject_cast<QLineEdit*>(w)) {
-        if (op == "cut")
-            t->cut();
-        else if (op == "copy")
-            t->copy();
-        else if (op == "paste")
-            t->paste();
-        else
-            t->del();
-        return true;
-    }
+    };
+    if (auto* t = qobject_cast<QPlainTextEdit*>(w)) return act(t, [t] { t->textCursor().deleteChar(); });
+    if (auto* t = qobject_cast<QLineEdit*>(w)) return act(t, [t] { t->del(); });
     return false;
 }
 
@@ -330,12 +321,11 @@ bool EditActions::deleteSelected(bool keepChildren) {
                                    : deleteKeepChildren(d.nodes, n, &error);
             },
             parent);
-    return run(
-        tr("Delete %1").arg(qs(target)), target,
-        [](Target& d, const std::string& n, std::string& error) {
-            return d.templ < 0 ? deleteSubtree(d.doc, n, &error) : deleteSubtree(d.nodes, n, &error);
-        },
-        parent);
+    return run(tr("Delete %1").arg(qs(target)), target, removeSubtree, parent);
+}
+
+bool EditActions::removeSubtree(Target& t, const std::string& node, std::string& error) {
+    return t.templ < 0 ? deleteSubtree(t.doc, node, &error) : deleteSubtree(t.nodes, node, &error);
 }
 
 bool EditActions::copySelected() {
@@ -360,12 +350,7 @@ bool EditActions::cutSelected() {
     }
     if (!copySelected()) return false;
     const std::string parent = parentOf(scopeNodes(), target);
-    return run(
-        tr("Cut %1").arg(qs(target)), target,
-        [](Target& d, const std::string& n, std::string& error) {
-            return d.templ < 0 ? deleteSubtree(d.doc, n, &error) : deleteSubtree(d.nodes, n, &error);
-        },
-        parent);
+    return run(tr("Cut %1").arg(qs(target)), target, removeSubtree, parent);
 }
 
 bool EditActions::paste() {

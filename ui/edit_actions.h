@@ -94,6 +94,7 @@ class EditActions : public QObject {
         int templ = -1; // index into doc.templates
     };
     using Op = std::function<bool(Target& t, const std::string& node, std::string& error)>;
+    static bool removeSubtree(Target& t, const std::string& node, std::string& error); // Delete and Cut
     // Runs `op` on node `target` as the command `name`; selects `select` afterwards (empty: keeps the
     // selection).
     bool run(const QString& name, const std::string& target, const Op& op, const std::string& select = {});

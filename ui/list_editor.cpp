@@ -1,5 +1,7 @@
 #include "list_editor.h"
 
+#include "row_buttons.h"
+
 #include <QHBoxLayout>
 #include <QListWidget>
 #include <QToolButton>
@@ -15,18 +17,14 @@ ListEditor::ListEditor(const QString& name, QWidget* parent) : QWidget(parent) {
     list_->setObjectName(name + QStringLiteral(".list"));
     list_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed |
                            QAbstractItemView::SelectedClicked);
-    auto button = [&](const char* key, const QString& text, const QString& tip) {
-        auto* b = new QToolButton(this);
-        b->setObjectName(name + QLatin1Char('.') + QLatin1String(key));
-        b->setText(text);
-        b->setToolTip(tip);
-        b->setAutoRaise(true);
-        return b;
-    };
-    add_ = button("add", QStringLiteral("+"), tr("Add an item"));
-    remove_ = button("remove", QStringLiteral("\u2212"), tr("Remove the selected item"));
-    up_ = button("up", QStringLiteral("\u2191"), tr("Move the selected item up"));
-    down_ = button("down", QStringLiteral("\u2193"), tr("Move the selected item down"));
+    const RowButtons rowButtons =
+        makeRowButtons(this, name,
+                       {tr("Add an item"), tr("Remove the selected item"), tr("Move the selected item up"),
+                        tr("Move the selected item down")});
+    add_ = rowButtons.add;
+    remove_ = rowButtons.remove;
+    up_ = rowButtons.up;
+    down_ = rowButtons.down;
     auto* buttons = new QVBoxLayout;
     buttons->setSpacing(0);
     for (QToolButton* b : {add_, remove_, up_, down_}) buttons->addWidget(b);
