@@ -11,6 +11,7 @@
 #include "tree_scene.h"
 
 #include <QAction>
+#include <QApplication>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QMenu>
@@ -303,15 +304,14 @@ class TestGuiCanvas : public QObject {
         const int inst = session->tree().instanceByName.at("l6");
         QVERIFY(session->isInstanceExpanded(inst));
         QVERIFY((viewportPosOf(*canvas, item("l6")) - before).manhattanLength() <= 3);
-        // Grabbed without delivering events first (savePng would): see the issue note on the 6 px shift of a
-        // collapse through the frame's badge once events have been delivered.
-        QVERIFY(canvas->grab().save(artifactsDir() + QStringLiteral("/latches_one_expanded.png")));
+        QVERIFY(savePng(canvas.get(), QStringLiteral("latches_one_expanded")));
         // And back through the frame's badge.
         FrameItem* f = scene()->frameFor(inst);
         QVERIFY(f);
         QTest::mouseClick(canvas->viewport(), Qt::LeftButton, {},
                           canvas->mapFromScene(f->badgeRect().center()));
         QVERIFY(!session->isInstanceExpanded(inst));
+        QApplication::processEvents(); // scroll bars that came or went with the relayout have settled
         QVERIFY((viewportPosOf(*canvas, item("l6")) - before).manhattanLength() <= 3);
         // A change from elsewhere (another panel) keeps the selected node in place.
         session->select(node("l5"));

@@ -149,7 +149,9 @@ TreeCanvas::TreeCanvas(DocumentSession* session, QWidget* parent)
     setDragMode(QGraphicsView::ScrollHandDrag);
     // Zooming keeps its own anchor (setZoom), exact under offscreen tests too.
     setTransformationAnchor(QGraphicsView::NoAnchor);
-    setResizeAnchor(QGraphicsView::AnchorViewCenter);
+    // Scroll bars come and go with a relayout; with the view's centre as the anchor every such resize of the
+    // viewport would shift the tree by half a bar. The top left stays put instead.
+    setResizeAnchor(QGraphicsView::NoAnchor);
     setViewportUpdateMode(QGraphicsView::MinimalViewportUpdate);
     // Every item sets the pen, brush and font it paints with.
     setOptimizationFlags(QGraphicsView::DontSavePainterState | QGraphicsView::DontAdjustForAntialiasing);
