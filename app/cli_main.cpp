@@ -12,6 +12,7 @@
 #include <iostream>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 using namespace tp;
@@ -32,11 +33,12 @@ Run `treeplate-cli COMMAND --help` for a command's options.
 Exit status: 0 success, 1 the file has errors, 2 bad command line.
 )";
 
-constexpr const char* kValidateHelp = R"(Usage: treeplate-cli validate FILE [--strict]
+constexpr const char* kValidateHelp = R"(Usage: treeplate-cli validate FILE [--strict] [--memory M]
 
 Loads FILE, its imports and templates, expands and compiles it, and prints every error and warning
-as `file:line:col: severity: message`, then a summary line.
-  --strict    a variable that is read but declared nowhere is an error (default: a warning)
+as `file:line:col: severity: message`, then which memory it runs on and why, then a summary line.
+  --strict      a variable that is read but declared nowhere is an error (default: a warning)
+  --memory M    javascript or numeric, instead of the document's choice
 Exit status: 0 no errors, 1 errors, 2 bad command line.
 )";
 
@@ -46,18 +48,22 @@ Prints FILE with every templated node replaced by the primary nodes it expands t
 imports). The result loads and runs with the same trace.
   -o, --output OUT   write to OUT (atomically) instead of standard output
   --strict           undeclared variables are errors
+  --memory M         javascript or numeric, instead of the document's choice
 )";
 
 constexpr const char* kRunHelp =
     R"(Usage: treeplate-cli run FILE [--samples S.yaml] [--ticks N] [--format text|yaml|jsonl] [--states]
 
 Ticks the tree: each tick applies the next input sample, ticks the root once, and prints the tick
-number, the root's state and the variables that changed.
+number, the root's state and the variables that changed (on the JavaScript memory their values are
+JSON). A condition or action that throws is reported on standard error with its node and tick; the
+node returns its false state and the run goes on.
   --samples S.yaml   input samples (a `samples:` list or a plain list) instead of the file's own
   --ticks N          number of ticks (default: one per sample, or 1 without samples)
   --format F         text (default), yaml, or jsonl (one JSON object per line)
   --states           also print every node's state after each tick
   --strict           undeclared variables are errors
+  --memory M         javascript or numeric, instead of the document's choice
 )";
 
 constexpr const char* kDotHelp =
@@ -73,6 +79,7 @@ template's name and arguments) unless --expanded.
 
 struct Args {
     std::string command, file, output, samples, format = "text";
+    std::optional<MemoryKind> memory;
     long ticks = -1, statesAt = -1;
     bool strict = false, states = false, expanded = false, positions = false, help = false;
 };
@@ -138,6 +145,11 @@ std::optional<int> parseArgs(int argc, char** argv, Args& a) {
             auto x = value("file");
             if (!x) return need(s);
             a.output = *x;
+        } else if (s == "--memory" && a.command != "dot") {
+            auto x = value("memory");
+            if (!x) return need(s);
+            a.memory = parseMemoryKind(*x);
+            if (!a.memory) return usageError("--memory must be javascript or numeric, not `" + *x + "`", a.command);
         } else if (s == "--samples" && a.command == "run") {
             auto x = value("file");
             if (!x) return need(s);
@@ -216,6 +228,7 @@ std::unique_ptr<Build> load(const Args& a) {
     BuildOptions opt;
     opt.strict = a.strict;
     opt.samplesFile = a.samples;
+    opt.memory = a.memory;
     return buildFromFile(a.file, opt);
 }
 
@@ -237,6 +250,7 @@ int cmdValidate(const Args& a) {
         return d.hasErrors() ? 1 : 0;
     }
     printDiagnostics(b->diags, std::cout);
+    if (b->document) std::cout << a.file << ": " << describeMemory(b->memory) << "\n";
     int errors = b->diags.errorCount();
     int warnings = static_cast<int>(b->diags.all().size()) - errors;
     std::cout << a.file << ": " << errors << (errors == 1 ? " error, " : " errors, ") << warnings
@@ -270,9 +284,27 @@ std::string jsonString(const std::string& s) {
     return out + '"';
 }
 
-std::string jsonNumber(double v) {
-    std::string s = formatNumber(v);
+std::string jsonNumberText(const std::string& s) {
     return (s == "nan" || s == "inf" || s == "-inf") ? jsonString(s) : s;
+}
+
+// A JavaScript value text as JSON: the values JSON cannot write become strings naming them.
+std::string jsonValue(const std::string& text) {
+    if (text == "undefined" || text == "NaN" || text == "Infinity" || text == "-Infinity" || text == "function")
+        return jsonString(text);
+    return text;
+}
+
+// JSON is YAML's flow style, except for the names JSON cannot write; those are quoted.
+std::string yamlFlow(const std::string& text) {
+    if (text == "undefined" || text == "NaN" || text == "Infinity" || text == "-Infinity" || text == "function")
+        return "'" + text + "'";
+    return text;
+}
+
+std::string locText(const SourceLoc& l, const std::string& file) {
+    if (!l.known()) return file;
+    return l.fileName() + ":" + std::to_string(l.line) + ":" + std::to_string(l.column);
 }
 
 int cmdRun(const Args& a) {
@@ -295,18 +327,27 @@ int cmdRun(const Args& a) {
     long ticks = a.ticks >= 0 ? a.ticks : (p.samples.empty() ? 1 : static_cast<long>(p.samples.size()));
     const std::size_t nodeSlots = t.nodes.size(); // slots [0, n) are __STATE__ of the nodes
     std::string out;
+    std::size_t reported = 0; // evaluation errors already printed
     for (long k = 0; k < ticks; ++k) {
         State root = ex.tick();
-        std::vector<std::pair<std::string, double>> changed;
+        // (name, value text, whether the text is JSON already)
+        std::vector<std::tuple<std::string, std::string, bool>> changed;
         for (const auto& [slot, v] : ex.trace().changesAt(ex.tickCount()))
-            if (static_cast<std::size_t>(slot) >= nodeSlots) changed.emplace_back(p.slotNames[slot], v);
+            if (static_cast<std::size_t>(slot) >= nodeSlots) changed.emplace_back(p.slotNames[slot], formatNumber(v), false);
+        for (const auto& [slot, text] : ex.textTrace().changesAt(ex.tickCount()))
+            changed.emplace_back(p.slotNames[slot], text, true);
+        for (; reported < ex.errors().size(); ++reported) {
+            const EvalError& e = ex.errors()[reported];
+            std::cerr << locText(e.loc, a.file) << ": error: tick " << e.tick << ": node `" << t.nodes[e.node].name
+                      << "`: " << e.message << "\n";
+        }
         const std::size_t tickNo = ex.tickCount();
         if (a.format == "text") {
             out += "tick " + std::to_string(tickNo) + ": " + t.nodes[t.root].name + " = " +
                    std::string(stateName(root));
             if (!changed.empty()) {
                 out += "  |";
-                for (const auto& [n, v] : changed) out += " " + n + "=" + formatNumber(v);
+                for (const auto& [n, v, json] : changed) out += " " + n + "=" + v;
             }
             out += "\n";
             if (a.states) {
@@ -323,7 +364,7 @@ int cmdRun(const Args& a) {
                 out += " {}\n";
             else {
                 out += "\n";
-                for (const auto& [n, v] : changed) out += "    " + n + ": " + formatNumber(v) + "\n";
+                for (const auto& [n, v, json] : changed) out += "    " + n + ": " + (json ? yamlFlow(v) : v) + "\n";
             }
             if (a.states) {
                 out += "  states:\n";
@@ -335,7 +376,8 @@ int cmdRun(const Args& a) {
             out += "{\"tick\":" + std::to_string(tickNo) +
                    ",\"root\":" + jsonString(std::string(stateName(root))) + ",\"changed\":{";
             for (std::size_t i = 0; i < changed.size(); ++i)
-                out += (i ? "," : "") + jsonString(changed[i].first) + ":" + jsonNumber(changed[i].second);
+                out += (i ? "," : "") + jsonString(std::get<0>(changed[i])) + ":" +
+                       (std::get<2>(changed[i]) ? jsonValue(std::get<1>(changed[i])) : jsonNumberText(std::get<1>(changed[i])));
             out += "}";
             if (a.states) {
                 out += ",\"states\":{";

@@ -12,6 +12,8 @@ add_custom_command(
   DEPENDS ${BUILTIN_TEMPLATE_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_templates.cmake
   COMMENT "Embedding the built-in template library" VERBATIM)
 
+add_subdirectory(duktape)
+
 add_library(treeplate_core STATIC ${CORE_SOURCES} ${BUILTIN_CPP})
 target_include_directories(treeplate_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(treeplate_core PUBLIC yaml-cpp PRIVATE PkgConfig::GV)
+target_link_libraries(treeplate_core PUBLIC yaml-cpp PRIVATE PkgConfig::GV treeplate_duktape)

@@ -2,6 +2,7 @@
 
 #include "document_io.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <set>
@@ -20,10 +21,17 @@ void finish(Build& b, const BuildOptions& opt) {
     if (!opt.samplesFile.empty()) {
         if (std::optional<Value> s = loadSamplesFile(opt.samplesFile, b.diags)) b.tree.samples = *s;
     }
+    b.memory = chooseMemory(*b.document, b.library.memoryImport, b.tree, opt.memory);
+    CompileOptions copt;
+    copt.strict = opt.strict;
+    copt.memory = b.memory.kind;
+    if (copt.memory == MemoryKind::JavaScript)
+        for (const ScriptRef& s : b.library.scripts)
+            if (!s.path.empty()) copt.scripts.push_back({s.path, s.source});
     // Compiled even when expansion failed, so that every expression error shows at once; any error
     // leaves the program not runnable.
     const bool expandErrors = b.diags.hasErrors();
-    b.program = compileProgram(b.tree, b.diags, {opt.strict});
+    b.program = compileProgram(b.tree, b.diags, copt);
     if (expandErrors) b.program.root = -1;
     if (b.tree.root < 0 && !b.diags.hasErrors() && b.document->hasNodes)
         b.diags.error({internPath(b.document->path), 1, 1}, "the tree has no nodes");
@@ -59,7 +67,23 @@ Document expandedDocument(const Build& build) {
         out = *build.document;
     }
     out.templates.clear();
+    // Only the JavaScript memory's part of `import` stays (its scripts); the memory is written explicitly,
+    // so the expansion runs on the memory the original ran on.
+    Value memoryImport;
+    if (const Value* m = out.imports.isMap() ? out.imports.find("memory") : nullptr; m && m->isMap()) {
+        memoryImport = *m;
+        memoryImport.remove("yaml");
+    }
     out.imports = Value();
+    if (!memoryImport.isNull()) {
+        out.imports = Value::map();
+        out.imports.set("memory", memoryImport);
+    }
+    if (build.memory.kind == MemoryKind::JavaScript) {
+        out.memory = Value::scalar("javascript");
+        if (std::find(out.sectionOrder.begin(), out.sectionOrder.end(), "memory") == out.sectionOrder.end())
+            out.sectionOrder.insert(out.sectionOrder.begin(), "memory");
+    }
     out.nodes.clear();
     out.hasNodes = true;
     for (const auto& n : build.tree.nodes) {
@@ -80,7 +104,7 @@ Document expandedDocument(const Build& build) {
     }
     out.samples = build.tree.samples;
     std::erase(out.sectionOrder, "templates");
-    std::erase(out.sectionOrder, "import");
+    if (out.imports.isNull()) std::erase(out.sectionOrder, "import");
     return out;
 }
 

@@ -19,6 +19,7 @@ struct BuildOptions {
     bool strict = false; // undeclared variables are errors
     ExpandOptions expand;
     std::string samplesFile; // an input file whose samples replace the document's `samples`
+    std::optional<MemoryKind> memory; // overrides the document's choice (the CLI's --memory)
 };
 
 struct Build {
@@ -26,6 +27,7 @@ struct Build {
     Library library;
     Tree tree;
     Program program;
+    MemoryChoice memory; // which memory the program runs on, and why
     Diagnostics diags;
 
     bool runnable() const { return program.runnable(); }

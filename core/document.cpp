@@ -40,8 +40,8 @@ const TemplateDecl* Document::findTemplate(std::string_view name) const {
 
 bool Document::operator==(const Document& o) const {
     return imports == o.imports && common == o.common && root == o.root && variables == o.variables &&
-           set == o.set && vars == o.vars && templates == o.templates && nodes == o.nodes &&
-           samples == o.samples && extra == o.extra && hasNodes == o.hasNodes;
+           set == o.set && vars == o.vars && ros == o.ros && memory == o.memory && templates == o.templates &&
+           nodes == o.nodes && samples == o.samples && extra == o.extra && hasNodes == o.hasNodes;
 }
 
 } // namespace tp

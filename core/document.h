@@ -43,6 +43,8 @@ struct Document {
     Value variables; // ABTM-1 scopes {input: [..], output: [..], ...}
     Value set;       // ABTM-1 initial values
     Value vars;      // ABTM-2 {name: initial}
+    Value ros;       // ABTM-2 {/topic: {type: subscriber|publisher|simple_action_client, var: NAME, ...}}
+    Value memory;    // `memory: javascript` or `memory: numeric`: which memory the tree runs on (SPEC §9)
     std::vector<TemplateDecl> templates;
     std::vector<NodeDecl> nodes;
     Value samples;                         // list of {variable: value}

@@ -55,6 +55,9 @@ bool isIdentifier(std::string_view s) {
 bool isArgName(std::string_view s) {
     return !s.empty() && isAlpha(s[0]) && std::all_of(s.begin(), s.end(), isSubstChar);
 }
+// Make Template keeps `parent` and `view` out although the expander takes them (ABTM-2's templates forward
+// `parent: $parent`): on the instance they would also be its `parent` field, which follows the tree, and
+// its view field.
 bool isReservedArg(std::string_view s) {
     return s == "type" || s == "hide" || s == "color" || s == "parent" || s == "class" || s == "name" ||
            s == "view";

@@ -3,13 +3,27 @@
 #include "yaml_emitter.h"
 #include "yaml_reader.h"
 
+#include <algorithm>
 #include <array>
 
 namespace tp {
 namespace {
 
-constexpr std::array kCanonicalOrder = {"import", "common",    "root",  "variables", "set",
-                                        "vars",   "templates", "nodes", "samples"};
+constexpr std::array kCanonicalOrder = {"import", "memory", "common",    "root",  "variables", "set",
+                                        "vars",   "ros",    "templates", "nodes", "samples"};
+
+// A plain list of samples {variable: value}.
+bool isSampleList(const Value& v) {
+    return v.isList() &&
+           std::all_of(v.items().begin(), v.items().end(), [](const Value& i) { return i.isMap(); });
+}
+
+void readMemory(Value::Entry& e, Document& doc, Diagnostics& diags) {
+    const Value& v = e.value;
+    if (!v.isScalar() || (v.text() != "javascript" && v.text() != "numeric"))
+        diags.error(v.isNull() ? e.keyLoc : v.loc, "`memory` must be `javascript` or `numeric`");
+    doc.memory = std::move(e.value); // kept as written, so that saving loses nothing
+}
 
 void readNodes(Value& v, Document& doc, Diagnostics& diags) {
     doc.hasNodes = true;
@@ -98,6 +112,8 @@ std::optional<Value> sectionValue(const Document& doc, std::string_view key) {
     if (key == "variables") return present(doc.variables);
     if (key == "set") return present(doc.set);
     if (key == "vars") return present(doc.vars);
+    if (key == "ros") return present(doc.ros);
+    if (key == "memory") return present(doc.memory);
     if (key == "samples") return present(doc.samples);
     if (key == "templates") {
         if (doc.templates.empty()) return std::nullopt;
@@ -123,9 +139,15 @@ std::optional<Document> parseDocument(const std::string& text, const std::string
         diags.error({internPath(path), 1, 1}, "the file is empty: a tree file needs a `nodes` section");
         return doc;
     }
+    if (isSampleList(*top)) { // an input-samples file, such as ABTM-2's test/io/input.yaml
+        doc.samples = std::move(*top);
+        doc.sectionOrder.push_back("samples");
+        return doc;
+    }
     if (!top->isMap()) {
         diags.error(top->loc,
-                    "the top level must be a map with sections such as `nodes`, `templates`, `vars`");
+                    "the top level must be a map with sections such as `nodes`, `templates`, `vars` "
+                    "(or, in an input file, a list of samples {variable: value})");
         return doc;
     }
     for (auto& e : top->entries()) {
@@ -149,6 +171,10 @@ std::optional<Document> parseDocument(const std::string& text, const std::string
             doc.vars = std::move(v);
         else if (e.key == "samples")
             doc.samples = std::move(v);
+        else if (e.key == "ros")
+            doc.ros = std::move(v);
+        else if (e.key == "memory")
+            readMemory(e, doc, diags);
         else {
             diags.warning(e.keyLoc,
                           "unknown top-level section `" + e.key + "`: kept on save, otherwise ignored");

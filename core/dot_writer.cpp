@@ -88,7 +88,7 @@ std::string writeDot(const Tree& tree, const ViewTree& view, const DotOptions& o
         std::string label, fill = "white", extra;
         if (it.kind == ViewItem::Kind::Instance) {
             const TemplateInstance& in = tree.instances[it.index];
-            label = "<" + in.templateName + ">\n" + in.name + argsText(in.args);
+            label = "<" + in.templateName + ">\n" + in.name + argsText(in.viewArgs);
             fill = "#e4d7f5"; // ABTM's template purple, lightened so the state border shows
         } else {
             std::string sym(nodeTypeSymbol(n.type));

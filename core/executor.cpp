@@ -1,5 +1,7 @@
 #include "executor.h"
 
+#include "build.h" // formatNumber
+
 #include <cstring>
 
 namespace tp {
@@ -10,6 +12,16 @@ Executor::Executor(const Program& program) : program_(program) {
 
 void Executor::reset() {
     memory_ = program_.initial;
+    errors_.clear();
+    queuedTexts_.clear();
+    if (program_.memory == MemoryKind::JavaScript) {
+        // A fresh heap: scripts and initial values run again, so a reset is exact.
+        js_.reset();
+        js_ = std::make_unique<JsMemory>(program_, nullptr);
+        jsStates_.assign(memory_.begin(), memory_.begin() + program_.js.firstVariable);
+        texts_ = js_->texts();
+        textTrace_.begin(texts_);
+    }
     before_.assign(memory_.size(), 0.0);
     stamp_.assign(memory_.size(), 0);
     ticked_.assign((program_.nodes.size() + 63) / 64 + 1, 0);
@@ -23,10 +35,38 @@ void Executor::queueWrite(std::int32_t slot, double value) {
     if (slot >= 0 && static_cast<std::size_t>(slot) < memory_.size()) queued_.emplace_back(slot, value);
 }
 
+void Executor::queueText(std::int32_t slot, std::string valueText) {
+    if (js_ && slot >= program_.js.firstVariable && static_cast<std::size_t>(slot) < texts_.size())
+        queuedTexts_.emplace_back(slot, std::move(valueText));
+}
+
+std::string Executor::valueText(std::int32_t slot) const {
+    if (js_ && slot >= program_.js.firstVariable) return texts_[static_cast<std::size_t>(slot)];
+    return js_ ? numberText(memory_[slot]) : formatNumber(memory_[slot]);
+}
+
 void Executor::rewindTo(std::size_t tick) {
     if (tick > trace_.tickCount()) return;
     memory_ = trace_.memoryAt(tick);
     trace_.truncate(tick);
+    if (js_) {
+        // The heap takes every value of that tick back (objects are rebuilt from their JSON).
+        const std::vector<std::string> texts = textTrace_.textsAt(tick);
+        textTrace_.truncate(tick);
+        JsError e;
+        for (std::size_t s = static_cast<std::size_t>(program_.js.firstVariable); s < texts.size(); ++s) {
+            // Every variable is set again: what the heap holds may differ from the last text read.
+            js_->setText(static_cast<std::int32_t>(s), texts[s], e);
+            js_->refresh(static_cast<std::int32_t>(s));
+        }
+        texts_ = js_->texts();
+        for (std::int32_t s = 0; s < program_.js.firstVariable; ++s) {
+            jsStates_[s] = memory_[s];
+            js_->setState(s, memory_[s]);
+        }
+        queuedTexts_.clear();
+        std::erase_if(errors_, [&](const EvalError& er) { return er.tick > tick; });
+    }
     tickCount_ = tick;
     queued_.clear();
     std::fill(ticked_.begin(), ticked_.end(), 0);
@@ -73,18 +113,59 @@ State Executor::tickNode(std::uint32_t i) {
     }
     case NodeType::Action: {
         const Assignment* a = program_.assigns.data() + n.first;
+        if (js_) {
+            for (std::uint32_t k = 0; k < n.count; ++k)
+                if (!callJs(i, a[k].expr, nullptr)) return finish(i, State::Failure);
+            return finish(i, State::Success);
+        }
         for (std::uint32_t k = 0; k < n.count; ++k)
             write(a[k].slot, program_.exprs[a[k].expr].eval(memory_.data()));
         return finish(i, State::Success);
     }
     case NodeType::Condition: {
         const ConditionRule* r = program_.rules.data() + n.first;
+        if (js_) {
+            for (std::uint32_t k = 0; k < n.count; ++k) {
+                bool truth = false;
+                if (!callJs(i, r[k].expr, &truth)) return finish(i, n.fallback); // its false state
+                if (truth) return finish(i, r[k].state);
+            }
+            return finish(i, n.fallback);
+        }
         for (std::uint32_t k = 0; k < n.count; ++k)
             if (program_.exprs[r[k].expr].eval(memory_.data()) != 0.0) return finish(i, r[k].state);
         return finish(i, n.fallback);
     }
     }
     return State::Undefined;
+}
+
+bool Executor::callJs(std::uint32_t node, std::int32_t fn, bool* truthy) {
+    JsError e;
+    const bool ok = js_->call(fn, e, truthy);
+    // A state the code assigned (`__STATE__x = UNDEFINED`) is that node's state from now on.
+    for (std::int32_t slot : program_.js.functions[static_cast<std::size_t>(fn)].stateSlots)
+        if (std::optional<double> v = js_->state(slot); v && *v != memory_[slot]) {
+            write(slot, *v);
+            jsStates_[slot] = *v;
+        }
+    if (!ok) {
+        if (errors_.size() >= kMaxErrors) errors_.erase(errors_.begin(), errors_.begin() + kMaxErrors / 2);
+        errors_.push_back({tickCount_ + 1, static_cast<int>(node), e.message,
+                           program_.js.locate(static_cast<std::size_t>(fn), e.line)});
+    }
+    return ok;
+}
+
+// Variables whose value text changed in this tick (JSON.stringify compared, as ABTM-2 does).
+void Executor::recordJsChanges() {
+    std::vector<TextTrace::Change> changes;
+    for (std::size_t s = static_cast<std::size_t>(program_.js.firstVariable); s < texts_.size(); ++s)
+        if (js_->refresh(static_cast<std::int32_t>(s))) {
+            texts_[s] = js_->texts()[s];
+            changes.emplace_back(static_cast<std::int32_t>(s), texts_[s]);
+        }
+    if (recording_) textTrace_.record(std::move(changes));
 }
 
 State Executor::tick() {
@@ -94,7 +175,21 @@ State Executor::tick() {
         for (const auto& [slot, v] : program_.samples[tickCount_]) write(slot, v);
     for (const auto& [slot, v] : queued_) write(slot, v);
     queued_.clear();
+    if (js_) {
+        js_->beginTick();
+        JsError e;
+        if (tickCount_ < program_.js.samples.size())
+            for (const auto& [slot, text] : program_.js.samples[tickCount_]) js_->setText(slot, text, e);
+        for (const auto& [slot, text] : queuedTexts_) js_->setText(slot, text, e);
+        queuedTexts_.clear();
+        for (std::int32_t slot : dirty_) // samples and writes of node states
+            if (slot < program_.js.firstVariable) mirrorState(slot);
+    }
     State s = program_.root >= 0 ? tickNode(static_cast<std::uint32_t>(program_.root)) : State::Undefined;
+    if (js_) {
+        recordJsChanges();
+        js_->endTick();
+    }
     ++tickCount_;
     if (recording_) {
         changes_.clear();

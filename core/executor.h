@@ -2,13 +2,25 @@
 // once top-down, record the tick in the trace.
 #pragma once
 
+#include "js_memory.h"
 #include "program.h"
+#include "text_trace.h"
 #include "trace.h"
 
 #include <cstdint>
+#include <memory>
+#include <string>
 #include <vector>
 
 namespace tp {
+
+// A condition or action that threw while ticking (JavaScript memory): the node returned its false state.
+struct EvalError {
+    std::size_t tick = 0;
+    int node = -1;
+    std::string message;
+    SourceLoc loc; // the line of the expression where it was thrown
+};
 
 class Executor {
   public:
@@ -20,6 +32,8 @@ class Executor {
     State tick();
     // Queues a write applied at the start of the next tick (recorded as part of it).
     void queueWrite(std::int32_t slot, double value);
+    // The same for a variable of the JavaScript memory: a value text (evaluateJsLiteral makes one).
+    void queueText(std::int32_t slot, std::string valueText);
     // Goes back to the state after `tick`, forgetting the ticks after it (the next tick() is tick + 1).
     void rewindTo(std::size_t tick);
     // Whether ticking records into the trace (on by default).
@@ -30,6 +44,15 @@ class Executor {
     State state(int node) const { return stateFromValue(memory_[program_.nodes[node].stateSlot]); }
     bool tickedInLastTick(int node) const { return (ticked_[node / 64] >> (node % 64)) & 1u; }
     const Trace& trace() const { return trace_; }
+    // JavaScript memory: every variable slot's value text now (state slots: use valueText), and their
+    // record (empty on the numeric memory).
+    const std::vector<std::string>& texts() const { return texts_; }
+    const TextTrace& textTrace() const { return textTrace_; }
+    // A slot's value now as text: a number, or a JavaScript value text.
+    std::string valueText(std::int32_t slot) const;
+    // Conditions and actions that threw, in tick order (the last kMaxErrors).
+    const std::vector<EvalError>& errors() const { return errors_; }
+    static constexpr std::size_t kMaxErrors = 10000;
     const Program& program() const { return program_; }
     std::size_t samplesLeft() const {
         return tickCount_ < program_.samples.size() ? program_.samples.size() - tickCount_ : 0;
@@ -40,8 +63,18 @@ class Executor {
     void write(std::int32_t slot, double value);
     State finish(std::uint32_t node, State s) {
         write(program_.nodes[node].stateSlot, static_cast<double>(s));
+        if (js_) mirrorState(program_.nodes[node].stateSlot);
         return s;
     }
+    // JavaScript memory: calls a function, keeps the node states it assigned, records what it threw.
+    bool callJs(std::uint32_t node, std::int32_t fn, bool* truthy);
+    void mirrorState(std::int32_t slot) {
+        if (jsStates_[slot] != memory_[slot]) {
+            jsStates_[slot] = memory_[slot];
+            js_->setState(slot, memory_[slot]);
+        }
+    }
+    void recordJsChanges();
 
     const Program& program_;
     std::vector<double> memory_;
@@ -54,6 +87,13 @@ class Executor {
     std::size_t tickCount_ = 0;
     bool recording_ = true;
     Trace trace_;
+    // The JavaScript memory, when the program runs on it.
+    std::unique_ptr<JsMemory> js_;
+    std::vector<double> jsStates_; // per state slot: the value the heap's __STATE__ global holds
+    std::vector<std::string> texts_;
+    TextTrace textTrace_;
+    std::vector<std::pair<std::int32_t, std::string>> queuedTexts_;
+    std::vector<EvalError> errors_;
 };
 
 } // namespace tp

@@ -15,9 +15,10 @@ bool isViewField(std::string_view key) {
 
 namespace {
 
-// Argument names a template may not declare: they are fields of every node.
+// Argument names a template may not declare: they are fields of every node. `parent` may be one (it is
+// then also the instance's `parent` field): ABTM-2's templates forward it, `parent: $parent`.
 bool isReservedArgName(std::string_view n) {
-    return n == "type" || n == "hide" || n == "color" || n == "parent" || n == "class" || n == "name";
+    return n == "type" || n == "hide" || n == "color" || n == "class" || n == "name";
 }
 
 bool isIdentifier(std::string_view s) {
@@ -30,6 +31,7 @@ struct ArgSpec {
     std::vector<std::pair<std::string, SourceLoc>> required;
     std::vector<Value::Entry> optional; // name -> default
     std::vector<Value::Entry> construct;
+    std::vector<std::string> viewExclude; // arguments the hidden view leaves out
     bool has(const std::string& n) const {
         for (const auto& r : required)
             if (r.first == n) return true;
@@ -46,6 +48,23 @@ struct ArgSpec {
         return out.empty() ? "no arguments" : out;
     }
 };
+
+// What the hidden view shows of an instance (SPEC §9): the `view:` map of its `$name` node (`generated`,
+// substituted), else its arguments without `view_exclude` and without the fields every node has (`parent`
+// even when it is an argument: the edge to the parent shows it).
+Value viewArguments(const Value& args, const ArgSpec& spec, const std::vector<Value::Entry>& generated,
+                    const std::string& name) {
+    for (const auto& e : generated)
+        if (e.key == name)
+            if (const Value* view = e.value.find("view"); view && view->isMap()) return *view;
+    Value out = Value::map(args.loc);
+    for (const auto& e : args.entries()) {
+        const bool nodeField = isViewField(e.key) && (e.key == "parent" || !spec.has(e.key));
+        const auto& ex = spec.viewExclude;
+        if (!nodeField && std::find(ex.begin(), ex.end(), e.key) == ex.end()) out.entries().push_back(e);
+    }
+    return out;
+}
 
 class Expander {
   public:
@@ -147,8 +166,6 @@ void Expander::addNode(const std::string& name, const SourceLoc& loc, const Valu
 }
 
 bool Expander::readArgSpec(const TemplateDecl& t, ArgSpec& spec, bool report) {
-    const Value* args = t.body.find("args");
-    if (!args || args->isNull()) return true;
     bool ok = true;
     auto problem = [&](const SourceLoc& l, const std::string& m) {
         if (report)
@@ -157,6 +174,20 @@ bool Expander::readArgSpec(const TemplateDecl& t, ArgSpec& spec, bool report) {
             diags_.warning(l, m + " (template `" + t.name + "` is not used)");
         ok = false;
     };
+    // ABTM-2 writes `view_exclude` under `args` and at the template's top level alike.
+    auto readViewExclude = [&](const Value& v) {
+        if (v.isNull()) return;
+        std::vector<Value> items = v.isList() ? v.items() : std::vector<Value>{v};
+        for (const auto& item : items) {
+            if (item.isScalar())
+                spec.viewExclude.push_back(item.text());
+            else
+                problem(item.loc, "`view_exclude` is a list of argument names");
+        }
+    };
+    if (const Value* ve = t.body.find("view_exclude")) readViewExclude(*ve);
+    const Value* args = t.body.find("args");
+    if (!args || args->isNull()) return ok;
     if (!args->isMap()) {
         problem(args->loc,
                 "`args` of template `" + t.name + "` must be a map {required: [...], optional: {...}}");
@@ -198,9 +229,11 @@ bool Expander::readArgSpec(const TemplateDecl& t, ArgSpec& spec, bool report) {
                 checkName(c.key, c.keyLoc);
                 spec.construct.push_back(c);
             }
+        } else if (e.key == "view_exclude") {
+            readViewExclude(e.value);
         } else {
-            problem(e.keyLoc,
-                    "unknown key `" + e.key + "` in `args` (expected required, optional, construct)");
+            problem(e.keyLoc, "unknown key `" + e.key +
+                                  "` in `args` (expected required, optional, construct, view_exclude)");
         }
     }
     return ok;
@@ -346,6 +379,7 @@ void Expander::instantiate(const std::string& name, const SourceLoc& loc, const 
 
     InstanceExpansion gen;
     const bool generated = generate(*t, name, body, spec, sub, gen);
+    tree_.instances[self].viewArgs = viewArguments(tree_.instances[self].args, spec, gen.nodes, name);
     for (auto& v : gen.vars) tree_.variables.push_back({v.key, v.value.text(), v.keyLoc, ""});
     if (!generated) {
         failed_.insert(name);

@@ -1,7 +1,12 @@
 #include "program.h"
 
+#include "js_memory.h"
+#include "js_prelude.h"
+#include "js_scan.h"
+
 #include <cmath>
 #include <cstdlib>
+#include <set>
 
 namespace tp {
 
@@ -74,6 +79,12 @@ class Compiler {
     void collectAssignments(const TreeNode& n, std::vector<RawAssign>& out);
     void buildCondition(const TreeNode& n, ExecNode& e);
     void buildAction(const TreeNode& n, ExecNode& e, const std::vector<RawAssign>& assigns);
+    // The JavaScript memory's forms of the above: each expression becomes one compiled function.
+    std::int32_t jsFunction(const TreeNode& n, const Value& v, std::string text, bool condition);
+    void buildJsCondition(const TreeNode& n, ExecNode& e);
+    void buildJsAction(const TreeNode& n, ExecNode& e);
+    void declareJsVariables();
+    bool js() const { return opt_.memory == MemoryKind::JavaScript; }
     // Where the character at `offset` of the scalar's text was written: through escapes, block and
     // multi-line scalars and template substitutions (a character of an argument: its `$arg`).
     static SourceLoc locate(const Value& v, int offset) { return v.locate(offset); }
@@ -157,7 +168,10 @@ void Compiler::collectAssignments(const TreeNode& n, std::vector<RawAssign>& out
             std::string part = s.substr(pos, end - pos);
             std::size_t lead = part.find_first_not_of(" \t\r\n");
             if (lead != std::string::npos) {
-                std::size_t eq = part.find('=');
+                // ABTM-2's calculator writes `VAR := EXPRESSION`.
+                std::size_t walrus = part.find(":=");
+                if (walrus != std::string::npos) part[walrus] = ' ';
+                std::size_t eq = walrus != std::string::npos ? walrus + 1 : part.find('=');
                 bool isCompare = eq != std::string::npos && eq + 1 < part.size() && part[eq + 1] == '=';
                 if (eq == std::string::npos || isCompare ||
                     (eq > 0 && std::string("!<>").find(part[eq - 1]) != std::string::npos)) {
@@ -259,34 +273,222 @@ void Compiler::buildCondition(const TreeNode& n, ExecNode& e) {
     e.count = static_cast<std::uint32_t>(p_.rules.size()) - e.first;
 }
 
+namespace {
+
+bool fromBuiltin(const TreeNode& n) { return n.loc.file && n.loc.file->rfind("<built-in>/", 0) == 0; }
+
+// The built-in templates are written in the numeric grammar; on the JavaScript memory their expressions
+// are read with the same meaning: `=` compares, binary `!` is `!=`, `&` and `|` are logical.
+std::string numericToJs(const std::string& text) {
+    std::string out;
+    bool operand = false; // the previous token ends an operand (so a `!` after it is binary)
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        const char next = i + 1 < text.size() ? text[i + 1] : '\0';
+        if (std::isspace(static_cast<unsigned char>(c))) {
+            out += c;
+            continue;
+        }
+        if (c == '=' || c == '!' || c == '<' || c == '>') {
+            if (next == '=') {
+                out += text.substr(i, 2);
+                ++i;
+            } else if (c == '=') {
+                out += "==";
+            } else if (c == '!' && operand) {
+                out += "!=";
+            } else {
+                out += c;
+            }
+            operand = false;
+        } else if ((c == '&' || c == '|')) {
+            out += std::string(2, c);
+            if (next == c) ++i;
+            operand = false;
+        } else {
+            out += c;
+            operand = std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == ')';
+        }
+    }
+    return out;
+}
+
+} // namespace
+
+std::int32_t Compiler::jsFunction(const TreeNode& n, const Value& v, std::string text, bool condition) {
+    if (fromBuiltin(n)) text = numericToJs(text);
+    JsFunction f;
+    f.node = static_cast<std::int32_t>(&n - tree_.nodes.data());
+    // The expression starts on the function's first line, so a line inside it is a line of the source.
+    const std::string head = condition ? "function () { return (" : "function () {";
+    f.source = head + text + (condition ? "\n) != false; }" : "\n}");
+    f.textBegin = head.size();
+    f.textSize = text.size();
+    f.where = v;
+    f.lines.push_back(v.locate(0));
+    for (std::size_t i = 0; i < text.size(); ++i)
+        if (text[i] == '\n') f.lines.push_back(v.locate(static_cast<int>(i + 1)));
+    if (mayAssign(text))
+        for (const std::string& name : stateMentions(text))
+            if (std::int32_t slot = p_.slot(name); slot >= 0 && slot < p_.js.firstVariable) f.stateSlots.push_back(slot);
+    p_.js.functions.push_back(std::move(f));
+    return static_cast<std::int32_t>(p_.js.functions.size() - 1);
+}
+
+void Compiler::buildJsCondition(const TreeNode& n, ExecNode& e) {
+    e.first = static_cast<std::uint32_t>(p_.rules.size());
+    const Value* x = n.fields.find("expr");
+    auto stateField = [&](const char* key, State dflt) {
+        const Value* v = n.fields.find(key);
+        if (!v) return dflt;
+        if (v->isScalar())
+            if (std::optional<State> st = parseState(v->text())) return *st;
+        diags_.error(v->loc, std::string("`") + key + "` of `" + n.name + "` must be a state (S, F, R)");
+        failed_ = true;
+        return dflt;
+    };
+    if (n.fields.find("S") || n.fields.find("F") || n.fields.find("R")) {
+        if (x) diags_.warning(x->loc, "condition `" + n.name + "` has both S/F/R and `expr`: `expr` is ignored");
+        bool haveDefault = false;
+        e.fallback = State::Running;
+        for (const char* key : {"F", "S", "R"}) {
+            const Value* v = n.fields.find(key);
+            if (!v) continue;
+            const State st = *parseState(key);
+            if (!v->isScalar()) {
+                diags_.error(v->loc, std::string("`") + key + "` of `" + n.name + "` must be an expression or `default`");
+                failed_ = true;
+            } else if (trim(v->text()) == "default") {
+                if (!haveDefault) e.fallback = st;
+                haveDefault = true;
+            } else if (!trim(v->text()).empty()) {
+                p_.rules.push_back({jsFunction(n, *v, v->text(), true), st});
+            }
+        }
+    } else if (x) {
+        const State t = stateField("true_state", State::Success), f = stateField("false_state", State::Running);
+        e.fallback = f;
+        if (!x->isScalar()) {
+            diags_.error(x->loc, "`expr` of condition `" + n.name + "` must be an expression");
+            failed_ = true;
+        } else if (trim(x->text()) == "default") {
+            e.fallback = t; // ABTM-2's Duktape rejects `default`; here it is true, as on the calculator
+        } else if (!trim(x->text()).empty()) {
+            p_.rules.push_back({jsFunction(n, *x, x->text(), true), t});
+        }
+    } else {
+        diags_.error(n.loc, "condition `" + n.name + "` has neither S/F/R nor `expr`");
+        failed_ = true;
+    }
+    e.count = static_cast<std::uint32_t>(p_.rules.size()) - e.first;
+}
+
+void Compiler::buildJsAction(const TreeNode& n, ExecNode& e) {
+    e.first = static_cast<std::uint32_t>(p_.assigns.size());
+    if (const Value* a = n.fields.find("assign")) {
+        if (!a->isMap()) {
+            diags_.error(a->loc, "`assign` of `" + n.name + "` must be a map {variable: expression}");
+            failed_ = true;
+        } else {
+            for (const auto& en : a->entries()) {
+                if (!en.value.isScalar()) {
+                    diags_.error(en.value.loc, "the value assigned to `" + en.key + "` must be an expression");
+                    failed_ = true;
+                    continue;
+                }
+                std::string rhs = trim(en.value.text()) == "default" ? std::string("1") : en.value.text();
+                // `target = (` precedes the expression on its line: the line numbers stay the expression's.
+                const Value shifted = en.value;
+                p_.assigns.push_back({-1, jsFunction(n, shifted, en.key + " = (" + rhs + "\n);", false)});
+            }
+        }
+    }
+    if (const Value* x = n.fields.find("expr")) {
+        if (!x->isScalar()) {
+            diags_.error(x->loc, "`expr` of action `" + n.name + "` must be JavaScript statements");
+            failed_ = true;
+        } else if (!trim(x->text()).empty()) {
+            p_.assigns.push_back({-1, jsFunction(n, *x, x->text(), false)});
+        }
+    }
+    e.count = static_cast<std::uint32_t>(p_.assigns.size()) - e.first;
+    if (!n.fields.find("assign") && !n.fields.find("expr"))
+        diags_.warning(n.loc, "action `" + n.name + "` has no `expr` (or `assign`): it does nothing and returns S");
+}
+
+// The globals the memory keeps and shows: declared ones, sample keys, and what actions assign.
+void Compiler::declareJsVariables() {
+    p_.js.firstVariable = static_cast<std::int32_t>(tree_.nodes.size());
+    std::set<std::string> warnedRos;
+    const bool haveScripts = !opt_.scripts.empty();
+    for (const auto& v : tree_.variables) {
+        std::int32_t s = slotFor(v.name, v.scope);
+        if (v.initial.empty()) continue;
+        if (s < p_.js.firstVariable) { // a node's state: a number, as on the numeric memory
+            if (std::optional<double> num = parseNumber(v.initial)) p_.initial[s] = *num;
+            else diags_.warning(v.loc, "initial state `" + v.initial + "` of `" + v.name + "` is not a state; ∅ is used");
+            continue;
+        }
+        if (p_.js.initial.size() <= static_cast<std::size_t>(s)) {
+            p_.js.initial.resize(s + 1);
+            p_.js.initialLoc.resize(s + 1);
+        }
+        if (!p_.js.initial[s].empty()) continue; // the first declaration counts (ABTM-2)
+        p_.js.initial[s] = v.initial;
+        p_.js.initialLoc[s] = v.loc;
+        if (!haveScripts)
+            for (const RosReference& r : unknownRosMessages(v.initial))
+                if (warnedRos.insert(r.message).second)
+                    diags_.warning(v.loc, "ROS message `" + r.message +
+                                              "` has no built-in shape and no script defines it: it is an empty object");
+    }
+    if (tree_.samples.isList())
+        for (const auto& smp : tree_.samples.items())
+            if (smp.isMap())
+                for (const auto& en : smp.entries()) slotFor(en.key, "input");
+    for (const auto& n : tree_.nodes) {
+        if (n.type != NodeType::Action) continue;
+        if (const Value* x = n.fields.find("expr"); x && x->isScalar())
+            for (const std::string& g : assignedGlobals(x->text())) slotFor(g);
+        if (const Value* a = n.fields.find("assign"); a && a->isMap())
+            for (const auto& en : a->entries()) slotFor(en.key.substr(0, en.key.find_first_of(".[")));
+    }
+}
+
 Program Compiler::run() {
     const auto& nodes = tree_.nodes;
+    p_.memory = opt_.memory;
     // Slot i is __STATE__ of node i: a node's state is its memory slot, nothing is kept twice.
     for (const auto& n : nodes) slotFor("__STATE__" + n.name);
     for (std::size_t i = 0; i < nodes.size(); ++i) p_.initial[i] = static_cast<double>(State::Undefined);
-    for (const auto& v : tree_.variables) {
-        if (!isIdentifier(v.name)) {
-            diags_.warning(v.loc, "`" + v.name + "` is not a valid variable name for expressions");
-        }
-        std::int32_t s = slotFor(v.name, v.scope);
-        if (v.initial.empty()) continue;
-        if (std::optional<double> num = parseNumber(v.initial))
-            p_.initial[s] = *num;
-        else
-            diags_.warning(v.loc, "initial value `" + v.initial + "` of `" + v.name +
-                                      "` is not a number; 0 is used");
-    }
-    if (tree_.samples.isList())
-        for (const auto& s : tree_.samples.items())
-            if (s.isMap())
-                for (const auto& e : s.entries()) slotFor(e.key);
     std::vector<std::vector<RawAssign>> assigns(nodes.size());
-    for (std::size_t i = 0; i < nodes.size(); ++i)
-        if (nodes[i].type == NodeType::Action) {
-            collectAssignments(nodes[i], assigns[i]);
-            for (const auto& a : assigns[i])
-                if (isIdentifier(a.target)) slotFor(a.target);
+    if (js()) {
+        declareJsVariables();
+        p_.js.scripts = opt_.scripts;
+    } else {
+        for (const auto& v : tree_.variables) {
+            if (!isIdentifier(v.name)) {
+                diags_.warning(v.loc, "`" + v.name + "` is not a valid variable name for expressions");
+            }
+            std::int32_t s = slotFor(v.name, v.scope);
+            if (v.initial.empty()) continue;
+            if (std::optional<double> num = parseNumber(v.initial))
+                p_.initial[s] = *num;
+            else
+                diags_.warning(v.loc, "initial value `" + v.initial + "` of `" + v.name +
+                                          "` is not a number; 0 is used");
         }
+        if (tree_.samples.isList())
+            for (const auto& s : tree_.samples.items())
+                if (s.isMap())
+                    for (const auto& e : s.entries()) slotFor(e.key);
+        for (std::size_t i = 0; i < nodes.size(); ++i)
+            if (nodes[i].type == NodeType::Action) {
+                collectAssignments(nodes[i], assigns[i]);
+                for (const auto& a : assigns[i])
+                    if (isIdentifier(a.target)) slotFor(a.target);
+            }
+    }
 
     p_.nodes.resize(nodes.size());
     for (std::size_t i = 0; i < nodes.size(); ++i) {
@@ -299,12 +501,23 @@ Program Compiler::run() {
             for (int c : n.children) p_.childIndex.push_back(static_cast<std::uint32_t>(c));
             e.count = static_cast<std::uint32_t>(n.children.size());
         } else if (n.type == NodeType::Condition) {
-            buildCondition(n, e);
+            js() ? buildJsCondition(n, e) : buildCondition(n, e);
         } else {
-            buildAction(n, e, assigns[i]);
+            js() ? buildJsAction(n, e) : buildAction(n, e, assigns[i]);
         }
     }
+    if (js()) {
+        p_.js.initial.resize(p_.slotNames.size());
+        p_.js.initialLoc.resize(p_.slotNames.size());
+    }
     p_.samples = compileSamples(tree_.samples, p_, diags_);
+    if (js()) {
+        p_.js.initial.resize(p_.slotNames.size());
+        p_.js.initialLoc.resize(p_.slotNames.size());
+        // Sets a heap up once: syntax errors in every function, scripts and initial values that throw.
+        JsMemory check(p_, &diags_);
+        if (!check.ready()) failed_ = true;
+    }
     p_.root = tree_.root;
     if (failed_ || diags_.hasErrors()) p_.root = -1;
     return std::move(p_);
@@ -312,9 +525,66 @@ Program Compiler::run() {
 
 } // namespace
 
+namespace {
+
+std::string jsonQuote(const std::string& s) {
+    std::string out = "\"";
+    for (unsigned char c : s) {
+        if (c == '"' || c == '\\') {
+            out += '\\';
+            out += static_cast<char>(c);
+        } else if (c < 0x20) {
+            static const char* hex = "0123456789abcdef";
+            out += "\\u00";
+            out += hex[c >> 4];
+            out += hex[c & 15];
+        } else {
+            out += static_cast<char>(c);
+        }
+    }
+    return out + "\"";
+}
+
+} // namespace
+
+std::string yamlToValueText(const Value& v) {
+    switch (v.kind()) {
+    case Value::Kind::Null:
+        return "null";
+    case Value::Kind::Scalar: {
+        const std::string& t = v.text();
+        if (v.quoted) return jsonQuote(t);
+        if (t == "true" || t == "True" || t == "TRUE") return "true";
+        if (t == "false" || t == "False" || t == "FALSE") return "false";
+        if (t == "null" || t == "Null" || t == "NULL" || t == "~" || t.empty()) return "null";
+        char* end = nullptr;
+        double d = std::strtod(t.c_str(), &end);
+        if (end && *end == '\0' && !std::isspace(static_cast<unsigned char>(t[0])) && std::isfinite(d))
+            return numberText(d);
+        if (t == ".inf" || t == ".Inf") return "Infinity";
+        if (t == "-.inf" || t == "-.Inf") return "-Infinity";
+        return jsonQuote(t);
+    }
+    case Value::Kind::List: {
+        std::string out = "[";
+        for (std::size_t i = 0; i < v.items().size(); ++i) out += (i ? "," : "") + yamlToValueText(v.items()[i]);
+        return out + "]";
+    }
+    case Value::Kind::Map: {
+        std::string out = "{";
+        for (std::size_t i = 0; i < v.entries().size(); ++i)
+            out += (i ? "," : "") + jsonQuote(v.entries()[i].key) + ":" + yamlToValueText(v.entries()[i].value);
+        return out + "}";
+    }
+    }
+    return "null";
+}
+
 std::vector<std::vector<std::pair<std::int32_t, double>>> compileSamples(const Value& samples, Program& p,
                                                                          Diagnostics& diags) {
     std::vector<std::vector<std::pair<std::int32_t, double>>> out;
+    const bool js = p.memory == MemoryKind::JavaScript;
+    p.js.samples.clear();
     if (samples.isNull()) return out;
     if (!samples.isList()) {
         diags.error(samples.loc, "`samples` must be a list of {variable: value} maps, one per tick");
@@ -322,6 +592,7 @@ std::vector<std::vector<std::pair<std::int32_t, double>>> compileSamples(const V
     }
     for (const auto& s : samples.items()) {
         auto& row = out.emplace_back();
+        auto& textRow = p.js.samples.emplace_back();
         if (s.isNull()) continue;
         if (!s.isMap()) {
             diags.error(s.loc, "a sample must be a map {variable: value}");
@@ -335,7 +606,16 @@ std::vector<std::vector<std::pair<std::int32_t, double>>> compileSamples(const V
                 p.slotNames.push_back(e.key);
                 p.initial.push_back(0.0);
                 p.slotScope.push_back("input");
+                if (js) {
+                    p.js.initial.resize(p.slotNames.size());
+                    p.js.initialLoc.resize(p.slotNames.size());
+                }
                 diags.warning(e.keyLoc, "sample variable `" + e.key + "` is used by no node");
+            }
+            if (js && slot >= p.js.firstVariable) {
+                // A sample sets the whole variable: any YAML value, as JSON.
+                textRow.emplace_back(slot, yamlToValueText(e.value));
+                continue;
             }
             std::optional<double> v = e.value.isScalar() ? parseNumber(e.value.text()) : std::nullopt;
             if (!v) {

@@ -4,6 +4,8 @@
 
 #include "diagnostics.h"
 #include "expression.h"
+#include "js_program.h"
+#include "memory_choice.h"
 #include "node_type.h"
 #include "state.h"
 #include "tree.h"
@@ -16,13 +18,13 @@
 namespace tp {
 
 struct ConditionRule {
-    std::int32_t expr = -1; // index into Program::exprs; -1 = `default` (always true)
+    std::int32_t expr = -1; // index into Program::exprs (js.functions on the JavaScript memory)
     State state = State::Running;
 };
 
 struct Assignment {
-    std::int32_t slot = 0;
-    std::int32_t expr = 0;
+    std::int32_t slot = 0; // -1 on the JavaScript memory: the statement assigns what it assigns
+    std::int32_t expr = 0; // index into Program::exprs, or into js.functions on the JavaScript memory
 };
 
 struct ExecNode {
@@ -34,7 +36,9 @@ struct ExecNode {
 };
 
 struct Program {
-    // Memory: one slot per variable; __STATE__N slots included.
+    MemoryKind memory = MemoryKind::Numeric;
+    // Memory: one slot per variable; __STATE__N slots included. On the JavaScript memory the variables'
+    // values live in the heap (js_memory.h) and `initial`/`samples` hold only the node states'.
     std::vector<std::string> slotNames;
     std::unordered_map<std::string, std::int32_t> slotByName;
     std::vector<double> initial;
@@ -46,6 +50,7 @@ struct Program {
     std::vector<Assignment> assigns;
     std::vector<CompiledExpr> exprs;
     int root = -1;
+    JsProgram js; // the JavaScript memory's sources, initial values and samples
 
     // Samples: one list of (slot, value) per tick.
     std::vector<std::vector<std::pair<std::int32_t, double>>> samples;
@@ -59,15 +64,22 @@ struct Program {
 
 struct CompileOptions {
     bool strict = false; // a variable read but declared nowhere is an error (else a warning)
+    MemoryKind memory = MemoryKind::Numeric;
+    std::vector<JsScript> scripts; // JavaScript memory: run in order before the variables are set
 };
 
 // Compiles conditions, actions, initial values and samples. On any error the program is not runnable.
 Program compileProgram(const Tree& tree, Diagnostics& diags, const CompileOptions& opt = {});
 
 // Reads a sample list ({variable: value} maps) into (slot, value) pairs; unknown variables get slots
-// only when `program` can still grow (before compile finishes), otherwise they are reported.
+// only when `program` can still grow (before compile finishes), otherwise they are reported. On the
+// JavaScript memory a variable's value may be any YAML value (a map is an object, a list an array) and
+// goes to program.js.samples as a value text; node states stay numbers.
 std::vector<std::vector<std::pair<std::int32_t, double>>>
 compileSamples(const Value& samples, Program& program, Diagnostics& diags);
+
+// A sample value as a JavaScript value text (JSON): numbers, true/false, null, strings, maps, lists.
+std::string yamlToValueText(const Value& v);
 
 // A number as written in a file: 12, -1.5, 1e3, true/false, a state name, or a constant expression.
 std::optional<double> parseNumber(const std::string& text);

@@ -33,18 +33,32 @@ class TemplateLibrary {
 // The built-in template library (resources/templates), parsed once.
 const TemplateLibrary& builtinTemplates();
 
+// A JavaScript file listed in ABTM-2's `import: {memory: {scripts: [...]}}`, for the JavaScript memory.
+struct ScriptRef {
+    std::string written; // as written in import.memory.scripts
+    std::string path;    // resolved absolute path; empty when not found
+    std::string source;  // file contents ("" when not found)
+    SourceLoc loc;       // where it was written
+};
+
 // What a document can see: built-ins, imports, its own templates; and the variables its imports declare.
 struct Library {
     TemplateLibrary templates;
     std::vector<VariableDecl> importedVariables;
     std::vector<std::string> importedFiles; // absolute paths, in load order
+    std::vector<ScriptRef> scripts; // import.memory.scripts of the document and of its imports, in load
+                                    // order (the document's first), each path once
+    SourceLoc memoryImport;         // the first `import.memory` seen (document first, then imports);
+                                    // !known() if none
 };
 
-// Builds the library of `doc`: loads its imports (paths relative to doc.path) and reports missing files,
-// import cycles, and own templates that override imported ones (a warning).
+// Builds the library of `doc`: loads its imports and scripts and reports missing files, import cycles,
+// and own templates that override imported ones (a warning). A relative path is looked for beside the
+// importing file, then from each folder above it in turn (a warning says which path was used).
 Library buildLibrary(const Document& doc, Diagnostics& diags);
 
-// The variables a document declares itself (`vars`, `variables`, `set`), in order, with their scopes.
+// The variables a document declares itself (`vars`, `variables`, `set`, then the `ros:` topics' variables:
+// subscribers' are inputs, publishers' outputs), in order, with their scopes.
 std::vector<VariableDecl> declaredVariables(const Document& doc, Diagnostics& diags);
 
 } // namespace tp

@@ -28,6 +28,8 @@ struct TemplateInstance {
     std::string templateName;
     SourceLoc loc;
     Value args;                      // the templated node's fields as written, without `type`
+    Value viewArgs;                  // what its hidden view shows: its `$name` node's `view:` map, else
+                                     // `args` without `view_exclude` and the fields of every node
     int parentInstance = -1;         // the instance whose template wrote this one, -1 for the file's
     int rootNode = -1;               // the `$name` node (what the parent ticks)
     std::vector<int> members;        // every primary node it generated, nested instances' included

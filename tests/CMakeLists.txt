@@ -10,6 +10,7 @@ foreach(src ${TEST_SOURCES})
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 600)
 endforeach()
+target_compile_definitions(test_abtm2_load PRIVATE TREEPLATE_SHARED_EXAMPLES="${CMAKE_SOURCE_DIR}/../shared/examples")
 
 # GUI benchmarks (QBENCHMARK on the real widgets, offscreen): built, never run by ctest.
 file(GLOB GUI_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/guibench_*.cpp)

@@ -20,6 +20,14 @@ if [[ -f tests/bench_layout.cpp ]]; then
         echo "warning: bench_layout did not build; skipped" >&2
     fi
 fi
+# bench_js (the JavaScript memory): likewise optional.
+if [[ -f tests/bench_js.cpp ]]; then
+    if cmake --build "$build" --target bench_js >&2; then
+        benches+=(bench_js)
+    else
+        echo "warning: bench_js did not build; skipped" >&2
+    fi
+fi
 
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -40,6 +48,7 @@ TARGETS = {
     "BM_BuildLatches/10000": ("time", 0.5e9, "< 0.5 s"),
     "BM_TickRandom/1024": ("time", 10e3, "< 10 µs"),
     "BM_TraceMemory": ("memory", 100e6, "< 100 MB"),
+    "BM_JsTickCompiled/1000": ("time", 0.6e6, "< 0.6 ms, >= 20x eval"),
 }
 
 

@@ -420,10 +420,13 @@ nodes:
         add("expr: after an escaped line break",
             "nodes:\n  c: {type: condition, S: \"x = 1 \\\n      & y = = 1\", R: default}\n", "error", 3, 13,
             "expected an operand after `=`, found `=`", {.errors = 1});
-        add("expr: after '' in single quotes", "nodes:\n  c: {type: action, expr: 'a = ''; b = = 2'}\n",
-            "error", 2, 40, "expected an operand, found `=`", {.errors = 2});
-        add("expr: after \\\" in double quotes", "nodes:\n  c: {type: action, expr: \"a = \\\"; b = = 2\"}\n",
-            "error", 2, 40, "expected an operand, found `=`", {.errors = 2});
+        // A quote reads as JavaScript (README: which memory): these two ask for the calculator by name.
+        add("expr: after '' in single quotes",
+            "memory: numeric\nnodes:\n  c: {type: action, expr: 'a = ''; b = = 2'}\n", "error", 3, 40,
+            "expected an operand, found `=`", {.errors = 2});
+        add("expr: after \\\" in double quotes",
+            "memory: numeric\nnodes:\n  c: {type: action, expr: \"a = \\\"; b = = 2\"}\n", "error", 3, 40,
+            "expected an operand, found `=`", {.errors = 2});
         // Inside a template, the column is in the text as written there; a character that an argument's
         // text put there is at its `$arg`.
         add("expr: inside a template, after ~",

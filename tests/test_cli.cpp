@@ -124,6 +124,10 @@ class TestCli : public QObject {
     void dotStatesAt();
     void badArguments_data();
     void badArguments();
+    void validateSaysWhichMemory();
+    void runJavaScriptValues();
+    void runReportsEvaluationErrors();
+    void javaScriptSyntaxErrorIsLocated();
 };
 
 void TestCli::initTestCase() {
@@ -379,7 +383,7 @@ void TestCli::validateBrokenFile() {
         {"nodes:\n  r: {type: sequence, children: [a]}\n  a: {type: condition, S: x = = 1, R: default}\n",
          ":3:31: error: expected an operand after `=`, found `=` in `x = = 1`"},
         {"nodes:\n  a: {type: action\n  b: 1\n", ":3:4: error: YAML syntax error"},
-        {"- just\n- a list\n", ":1:1: error: the top level must be a map"},
+        {"just a scalar\n", ":1:1: error: the top level must be a map"},
     };
     static const QRegularExpression shape(QStringLiteral(R"(^.+:\d+:\d+: (error|warning): .+$)"));
     for (const auto& [contents, first] : broken) {
@@ -390,10 +394,14 @@ void TestCli::validateBrokenFile() {
         const QStringList lines = outLines(r);
         QVERIFY2(lines.size() >= 2, qPrintable(describe(r)));
         QVERIFY2(lines[0].startsWith(file + first), qPrintable(describe(r)));
-        // Every line but the summary is `file:line:col: severity: message`; the summary counts the errors.
-        for (qsizetype i = 0; i + 1 < lines.size(); ++i)
+        // Every line but the last two is `file:line:col: severity: message`; then the memory it runs on;
+        // the summary counts the errors.
+        for (qsizetype i = 0; i + 2 < lines.size(); ++i)
             QVERIFY2(shape.match(lines[i]).hasMatch(), qPrintable(lines[i]));
-        QVERIFY2(lines.last().startsWith(file + QStringLiteral(": %1 error").arg(lines.size() - 1)),
+        if (lines.size() >= 3)
+            QVERIFY2(lines[lines.size() - 2].startsWith(file + QStringLiteral(": runs on ")), qPrintable(describe(r)));
+        const qsizetype located = lines.size() >= 3 ? lines.size() - 2 : lines.size() - 1;
+        QVERIFY2(lines.last().startsWith(file + QStringLiteral(": %1 error").arg(located)),
                  qPrintable(describe(r)));
     }
 }
@@ -549,6 +557,62 @@ void TestCli::dotStatesAt() {
     // Expanded after tick 4: the mask is S too, so more nodes are green than hidden.
     RUN_OK(exp4, {"dot", latch(), "--expanded", "--states-at", "4"});
     QVERIFY(exp4.out.count(success) > at3.out.count(success));
+}
+
+// validate names the memory and the reason, one line, and --memory overrides the document.
+void TestCli::validateSaysWhichMemory() {
+    RUN_OK(numeric, {"validate", latch()});
+    QVERIFY2(numeric.out.contains(": runs on numeric memory: "), qPrintable(describe(numeric)));
+    const QString js = resource(QStringLiteral("examples/delivery_js.yaml"));
+    RUN_OK(r, {"validate", js});
+    QVERIFY2(r.out.contains((js + ": runs on JavaScript memory: the document's `memory: javascript` (").toUtf8()),
+             qPrintable(describe(r)));
+    RUN_OK(forced, {"validate", latch(), "--memory", "javascript"});
+    QVERIFY2(forced.out.contains("runs on JavaScript memory: chosen on the command line"), qPrintable(describe(forced)));
+    const Result bad = cli({"validate", latch(), "--memory", "python"});
+    QCOMPARE(bad.code, 2);
+    QVERIFY2(bad.err.contains("--memory must be javascript or numeric, not `python`"), qPrintable(describe(bad)));
+}
+
+// On the JavaScript memory run prints values as JSON, in every format.
+void TestCli::runJavaScriptValues() {
+    const QString js = resource(QStringLiteral("examples/delivery_js.yaml"));
+    RUN_OK(text, {"run", js, "--ticks", "1"});
+    QVERIFY2(text.out.startsWith("tick 1: mission = RUNNING  | pose={\"position\":{\"x\":1,"), qPrintable(describe(text)));
+    QVERIFY2(text.out.contains(" mode=\"moving\" battery=95"), qPrintable(describe(text)));
+    RUN_OK(jsonl, {"run", js, "--ticks", "7", "--format", "jsonl"});
+    const QList<QByteArray> lines = jsonl.out.trimmed().split('\n');
+    QCOMPARE(lines.size(), 7);
+    const QJsonObject first = QJsonDocument::fromJson(lines[0]).object();
+    QCOMPARE(first.value("changed").toObject().value("pose").toObject().value("position").toObject().value("x").toDouble(), 1.0);
+    QCOMPARE(first.value("changed").toObject().value("mode").toString(), QStringLiteral("moving"));
+    const QJsonObject last = QJsonDocument::fromJson(lines[6]).object();
+    QCOMPARE(last.value("root").toString(), QStringLiteral("SUCCESS"));
+    QCOMPARE(last.value("changed").toObject().value("log").toArray().first().toString(),
+             QStringLiteral("delivered at battery 60"));
+}
+
+// A condition that throws does not stop the run: the error names the tick and node, the node is F.
+void TestCli::runReportsEvaluationErrors() {
+    QTemporaryDir dir;
+    const QString file = dir.filePath(QStringLiteral("throws.yaml"));
+    QVERIFY(writeFile(file, "memory: javascript\nvars: {n: 0}\nnodes:\n  root: {type: selector, children: [bad, count]}\n"
+                            "  bad: {type: condition, expr: \"ghost.x > 1\", true_state: S, false_state: F}\n"
+                            "  count: {type: action, expr: \"n++\"}\n"));
+    RUN_OK(r, {"run", file, "--ticks", "2", "--states"});
+    QVERIFY2(r.out.contains("tick 2: root = SUCCESS  | n=2"), qPrintable(describe(r)));
+    QVERIFY2(r.out.contains("bad=F"), qPrintable(describe(r)));
+    QVERIFY2(r.err.contains((file + ":5:33: error: tick 1: node `bad`: ReferenceError").toUtf8()), qPrintable(describe(r)));
+    QVERIFY2(r.err.contains("tick 2: node `bad`"), qPrintable(describe(r)));
+}
+
+void TestCli::javaScriptSyntaxErrorIsLocated() {
+    QTemporaryDir dir;
+    const QString file = dir.filePath(QStringLiteral("syntax.yaml"));
+    QVERIFY(writeFile(file, "memory: javascript\nnodes:\n  a: {type: action, expr: \"y = {a: 1; z = 2\"}\n"));
+    const Result r = cli({"validate", file});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.out.startsWith((file + ":3:").toUtf8()) && r.out.contains(": error: SyntaxError"), qPrintable(describe(r)));
 }
 
 void TestCli::badArguments_data() {

@@ -12,6 +12,7 @@
 #include "inspector_panel.h"
 #include "library_panel.h"
 #include "make_template_dialog.h"
+#include "memory_menu.h"
 #include "memory_panel.h"
 #include "samples_panel.h"
 #include "template_tab.h"
@@ -293,6 +294,8 @@ void MainWindow::createMenus() {
     for (QDockWidget* d : findChildren<QDockWidget*>()) viewMenu_->addAction(d->toggleViewAction());
     QMenu* debug = menuBar()->addMenu(tr("&Debug"));
     for (const char* n : {"step", "run", "stepBack", "reset"}) debug->addAction(action(n));
+    debug->addSeparator();
+    debug->addMenu(makeMemoryMenu(session_, this));
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About Treeplate"), this, [this] {
         QMessageBox::about(this, tr("About Treeplate"),

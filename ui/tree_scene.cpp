@@ -71,7 +71,7 @@ NodeItem::Content contentOf(const Tree& tree, const ViewItem& v, int viewIndex) 
         c.instance = v.index;
         c.name = qs(in.name);
         c.templateName = qs(in.templateName);
-        c.details = argumentLines(in.args);
+        c.details = argumentLines(in.viewArgs);
     } else {
         c.name = qs(n.name);
         const QString summary = qs(leafSummary(n));
@@ -625,7 +625,7 @@ QString TreeScene::toolTipFor(const NodeItem* item) const {
     if (item->kind() == NodeItem::Kind::Instance) {
         const TemplateInstance& in = tree.instances[item->instance()];
         lines << qs(in.name) + QStringLiteral(" — templated node <") + qs(in.templateName) + QLatin1Char('>');
-        const QStringList args = argumentLines(in.args);
+        const QStringList args = argumentLines(in.viewArgs);
         for (const QString& a : args) lines << QStringLiteral("  ") + a;
         lines << QStringLiteral("%1 nodes inside; shows the state of its $name node (%2)")
                      .arg(in.members.size())
