@@ -76,11 +76,8 @@ JsMemory::JsMemory(const Program& p, Diagnostics* diags, JsLimits limits) : heap
         heap_.setNumber(names_[s], p.initial[s]);
     for (std::size_t s = static_cast<std::size_t>(js.firstVariable); s < slots; ++s) {
         const std::string& src = s < js.initial.size() ? js.initial[s] : std::string();
-        if (src.empty()) {
-            // Declared without a value: 0, unless a script already defined it.
-            if (heap_.text(names_[s]) == "undefined") heap_.setNumber(names_[s], 0);
-            continue;
-        }
+        if (src.empty()) continue; // not declared: created by the sample or action that sets it
+        if (src == "0" && heap_.text(names_[s]) != "undefined") continue; // declared; a script defined it
         if (!heap_.setFromSource(names_[s], src, p.slotNames[s], e) && diags)
             diags->warning(s < js.initialLoc.size() ? js.initialLoc[s] : SourceLoc{},
                            "initial value `" + src + "` of `" + p.slotNames[s] + "` failed: " + e.message +

@@ -80,26 +80,6 @@ bool isAssignOp(std::string_view p) {
                         p != "===" && p != "!==");
 }
 
-// The token after a member chain starting at `i` (an identifier): skips `.name` and `[...]`.
-std::size_t afterMemberChain(const std::vector<Token>& t, std::size_t i) {
-    std::size_t j = i + 1;
-    while (j < t.size()) {
-        if (t[j].text == "." && j + 1 < t.size() && t[j + 1].kind == Token::Ident) {
-            j += 2;
-        } else if (t[j].text == "[") {
-            int depth = 0;
-            for (; j < t.size(); ++j) {
-                if (t[j].text == "[") ++depth;
-                if (t[j].text == "]" && --depth == 0) break;
-            }
-            ++j;
-        } else {
-            break;
-        }
-    }
-    return j;
-}
-
 bool precededByDot(const std::vector<Token>& t, std::size_t i) { return i > 0 && t[i - 1].text == "."; }
 
 } // namespace
@@ -152,10 +132,28 @@ SyntaxHint syntaxHint(std::string_view text, bool condition) {
 std::vector<std::string> assignedGlobals(std::string_view text) {
     const std::vector<Token> t = tokenize(text);
     std::vector<std::string> locals, out;
-    for (std::size_t i = 0; i + 1 < t.size(); ++i)
-        if (t[i].kind == Token::Ident && (t[i].text == "var" || t[i].text == "let" || t[i].text == "const") &&
-            t[i + 1].kind == Token::Ident)
-            locals.emplace_back(t[i + 1].text);
+    // `var a = 1, b = f(x, y);` declares a and b: the names after the keyword and after each comma that
+    // is not inside brackets, up to the end of the statement.
+    for (std::size_t i = 0; i + 1 < t.size(); ++i) {
+        if (t[i].kind != Token::Ident || (t[i].text != "var" && t[i].text != "let" && t[i].text != "const"))
+            continue;
+        int depth = 0;
+        bool expectName = true;
+        for (std::size_t j = i + 1; j < t.size(); ++j) {
+            const std::string_view p = t[j].text;
+            if (p == "(" || p == "[" || p == "{") ++depth;
+            else if (p == ")" || p == "]" || p == "}") {
+                if (--depth < 0) break;
+            } else if (depth == 0 && p == ";") break;
+            else if (depth == 0 && p == ",") expectName = true;
+            else if (expectName && t[j].kind == Token::Ident) {
+                locals.emplace_back(p);
+                expectName = false;
+            } else if (t[j].kind != Token::Comment) {
+                expectName = false;
+            }
+        }
+    }
     auto add = [&](std::string_view name) {
         std::string n(name);
         if (isKeyword(n) || std::find(locals.begin(), locals.end(), n) != locals.end()) return;
@@ -163,11 +161,14 @@ std::vector<std::string> assignedGlobals(std::string_view text) {
     };
     for (std::size_t i = 0; i < t.size(); ++i) {
         if (t[i].kind != Token::Ident || precededByDot(t, i)) continue;
+        // Only the name itself: `a.b = 1` assigns a member of `a`, which must exist already (else, as in
+        // ABTM-2, a ReferenceError tells so).
+        const std::size_t j = i + 1;
+        const bool member = j < t.size() && (t[j].text == "." || t[j].text == "[");
         const bool prefixed = i > 0 && (t[i - 1].text == "++" || t[i - 1].text == "--");
-        const std::size_t j = afterMemberChain(t, i);
         const bool assigned =
             j < t.size() && t[j].kind == Token::Punct && (isAssignOp(t[j].text) || t[j].text == "++" || t[j].text == "--");
-        if (assigned || prefixed) add(t[i].text);
+        if (!member && (assigned || prefixed)) add(t[i].text);
     }
     return out;
 }

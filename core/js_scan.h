@@ -26,8 +26,8 @@ struct SyntaxHint {
 // `condition`: a condition's expression (where `=` alone compares), else an action's.
 SyntaxHint syntaxHint(std::string_view text, bool condition);
 
-// The globals an action's statements assign (`x = ...`, `a.b += 1`, `n++`: x, a, n), first use first;
-// names declared with var, let or const in the text are local and left out.
+// The globals an action's statements assign (`x = ...`, `n++`, `k += 1`: x, n, k), first use first; a
+// member assignment (`a.b = 1`) does not count, and names declared with var, let or const are local.
 std::vector<std::string> assignedGlobals(std::string_view text);
 
 // Every identifier of the text that starts with __STATE__ (a node's state), in order, once each.

@@ -421,9 +421,13 @@ void Compiler::declareJsVariables() {
     p_.js.firstVariable = static_cast<std::int32_t>(tree_.nodes.size());
     std::set<std::string> warnedRos;
     const bool haveScripts = !opt_.scripts.empty();
+    std::vector<std::int32_t> withoutValue; // declared, no value given: 0 (SPEC §3) unless given later
     for (const auto& v : tree_.variables) {
         std::int32_t s = slotFor(v.name, v.scope);
-        if (v.initial.empty()) continue;
+        if (v.initial.empty()) {
+            withoutValue.push_back(s);
+            continue;
+        }
         if (s < p_.js.firstVariable) { // a node's state: a number, as on the numeric memory
             if (std::optional<double> num = parseNumber(v.initial)) p_.initial[s] = *num;
             else diags_.warning(v.loc, "initial state `" + v.initial + "` of `" + v.name + "` is not a state; ∅ is used");
@@ -442,6 +446,16 @@ void Compiler::declareJsVariables() {
                     diags_.warning(v.loc, "ROS message `" + r.message +
                                               "` has no built-in shape and no script defines it: it is an empty object");
     }
+    for (std::int32_t s : withoutValue) {
+        if (s < p_.js.firstVariable) continue;
+        if (p_.js.initial.size() <= static_cast<std::size_t>(s)) {
+            p_.js.initial.resize(s + 1);
+            p_.js.initialLoc.resize(s + 1);
+        }
+        if (p_.js.initial[s].empty()) p_.js.initial[s] = "0";
+    }
+    // Variables only a sample sets or an action assigns are not created before that, as in ABTM-2: until
+    // then reading one is a ReferenceError.
     if (tree_.samples.isList())
         for (const auto& smp : tree_.samples.items())
             if (smp.isMap())
@@ -451,7 +465,8 @@ void Compiler::declareJsVariables() {
         if (const Value* x = n.fields.find("expr"); x && x->isScalar())
             for (const std::string& g : assignedGlobals(x->text())) slotFor(g);
         if (const Value* a = n.fields.find("assign"); a && a->isMap())
-            for (const auto& en : a->entries()) slotFor(en.key.substr(0, en.key.find_first_of(".[")));
+            for (const auto& en : a->entries())
+                if (en.key.find_first_of(".[") == std::string::npos) slotFor(en.key);
     }
 }
 

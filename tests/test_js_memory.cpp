@@ -490,9 +490,10 @@ samples:
     QVERIFY2(recorded, "a sample's value is a change of its tick");
     ex.tick();
     QCOMPARE_S(textOf(ex, *b, "m"), std::string(R"({"c":3})")); // the whole variable, not merged
-    // Step back to before the samples: the heap has the initial values again.
+    // Step back to before the samples: the heap has the initial values again (a variable only samples set
+    // does not exist before its first sample, as in ABTM-2).
     ex.rewindTo(0);
-    QCOMPARE_S(textOf(ex, *b, "m"), std::string("0"));
+    QCOMPARE_S(textOf(ex, *b, "m"), std::string("undefined"));
     ex.rewindTo(0);
     ex.tick();
     QCOMPARE_S(textOf(ex, *b, "m"), std::string(R"({"a":1,"b":[1,"two"]})"));

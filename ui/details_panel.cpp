@@ -3,6 +3,7 @@
 #include "document_session.h"
 #include "find_bar.h"
 #include "state_colors.h"
+#include "value_text.h"
 
 #include <QFileInfo>
 #include <QScrollBar>
@@ -202,6 +203,21 @@ void DetailsPanel::rebuild() {
 
     if (!node.children.empty()) h.row(tr("Children"), esc(nodeList(tree, node.children)));
 
+    // JavaScript memory: the ticks (up to the shown one) in which its condition or action threw.
+    if (const std::vector<EvalError> errors = session_->nodeErrors(n); !errors.empty()) {
+        h.heading(tr("Evaluation errors (%1)").arg(errors.size()));
+        const std::size_t first = errors.size() > kMaxErrorsShown ? errors.size() - kMaxErrorsShown : 0;
+        if (first > 0) h.paragraph(esc(tr("\u2026 %1 earlier ones not shown").arg(first)));
+        for (std::size_t i = first; i < errors.size(); ++i) {
+            const EvalError& e = errors[i];
+            QString msg = QStringLiteral("<span style=\"color:#8b1a1a;\">%1</span>").arg(esc(e.message));
+            if (const QString p = place(e.loc); !p.isEmpty())
+                msg += QStringLiteral(" <span style=\"color:#777;\">(%1)</span>").arg(esc(p));
+            if (e.tick == tick) msg = QStringLiteral("<b>%1</b>").arg(msg);
+            h.row(tr("tick %1").arg(e.tick), msg);
+        }
+    }
+
     // Fields as substituted; children and type are shown above.
     bool anyField = false;
     for (const auto& e : node.fields.entries()) {
@@ -222,8 +238,10 @@ void DetailsPanel::rebuild() {
     if (!vars.isEmpty() && session_->build()) {
         const Program& prog = session_->build()->program;
         const std::vector<double>& mem = session_->shownMemory();
+        const std::vector<std::string>& texts = session_->shownTexts();
         std::vector<int> changed;
         for (const auto& c : session_->shownChanges()) changed.push_back(c.first);
+        for (const auto& c : session_->shownTextChanges()) changed.push_back(c.first);
         QStringList parts;
         for (const QString& v : vars) {
             const int slot = prog.slot(v.toStdString());
@@ -231,7 +249,11 @@ void DetailsPanel::rebuild() {
             if (slot < 0 || slot >= static_cast<int>(mem.size())) {
                 item += QStringLiteral("?");
             } else {
-                const QString value = qs(formatNumber(mem[static_cast<std::size_t>(slot)]));
+                // A JavaScript variable's value text, cut short: an object can be big.
+                const QString value =
+                    session_->isTextSlot(slot) && slot < static_cast<int>(texts.size())
+                        ? valuetext::shortened(qs(texts[static_cast<std::size_t>(slot)]), 80)
+                        : qs(formatNumber(mem[static_cast<std::size_t>(slot)]));
                 item += std::find(changed.begin(), changed.end(), slot) != changed.end()
                             ? QStringLiteral("<b>%1</b>").arg(esc(value))
                             : esc(value);

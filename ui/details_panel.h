@@ -3,6 +3,7 @@
 // it uses with their values, where it was written, and its templates. The `$name` node of a templated
 // node (what the canvas selects for a hidden templated node) also shows the templated node: template,
 // arguments as written, member count, view children; a member shows which templated node generated it.
+// On the JavaScript memory it lists the ticks in which the node's condition or action threw, and why.
 #pragma once
 
 #include <QString>
@@ -18,6 +19,7 @@ class DetailsPanel : public QWidget {
     Q_OBJECT
   public:
     static constexpr int kHistoryLength = 20;
+    static constexpr std::size_t kMaxErrorsShown = 10; // the latest evaluation errors of the node
 
     explicit DetailsPanel(DocumentSession* session, QWidget* parent = nullptr);
 

@@ -392,7 +392,9 @@ std::unique_ptr<Build> DocumentSession::adopt(std::unique_ptr<Build> b, const QS
     view_ = ViewOptions::initial(build_->tree);
     shownTick_ = 0;
     shownMemoryCacheTick_ = static_cast<std::size_t>(-1);
+    shownTextsCacheTick_ = static_cast<std::size_t>(-1);
     pending_.clear();
+    pendingTexts_.clear();
     breakpoints_.clear();
     selected_ = -1;
     if (restore) restore();
@@ -500,6 +502,50 @@ std::vector<Trace::Change> DocumentSession::shownChanges() const {
     return executor_->trace().changesAt(shownTick_);
 }
 
+const std::vector<std::string>& DocumentSession::shownTexts() const {
+    static const std::vector<std::string> none;
+    if (!executor_ || !isJavaScript()) return none;
+    if (shownTick_ == executor_->tickCount()) return executor_->texts();
+    if (shownTextsCacheTick_ != shownTick_) {
+        shownTextsCache_ = executor_->textTrace().textsAt(shownTick_);
+        shownTextsCacheTick_ = shownTick_;
+    }
+    return shownTextsCache_;
+}
+
+std::vector<std::string> DocumentSession::textsAt(std::size_t tick) const {
+    if (!executor_ || !isJavaScript()) return {};
+    if (tick == shownTick_) return shownTexts();
+    return executor_->textTrace().textsAt(std::min(tick, executor_->tickCount()));
+}
+
+std::vector<TextTrace::Change> DocumentSession::shownTextChanges() const {
+    if (!executor_ || !isJavaScript() || shownTick_ == 0) return {};
+    return executor_->textTrace().changesAt(shownTick_);
+}
+
+const std::vector<EvalError>& DocumentSession::runErrors() const {
+    static const std::vector<EvalError> none;
+    return executor_ ? executor_->errors() : none;
+}
+
+std::vector<EvalError> DocumentSession::shownErrors() const {
+    const std::vector<EvalError>& all = runErrors();
+    // In tick order: the shown tick's are one run of them.
+    auto first = std::lower_bound(all.begin(), all.end(), shownTick_,
+                                  [](const EvalError& e, std::size_t t) { return e.tick < t; });
+    std::vector<EvalError> out;
+    for (auto it = first; it != all.end() && it->tick == shownTick_; ++it) out.push_back(*it);
+    return out;
+}
+
+std::vector<EvalError> DocumentSession::nodeErrors(int node) const {
+    std::vector<EvalError> out;
+    for (const EvalError& e : runErrors())
+        if (e.node == node && e.tick <= shownTick_) out.push_back(e);
+    return out;
+}
+
 std::vector<State> DocumentSession::stateHistory(int node, int count) const {
     std::vector<State> out;
     if (!executor_ || node < 0) return out;
@@ -535,6 +581,8 @@ bool DocumentSession::tickOnce() {
     for (const auto& b : breakpoints_) before.push_back(executor_->state(b.node));
     for (const auto& [slot, v] : pending_) executor_->queueWrite(slot, v);
     pending_.clear();
+    for (const auto& [slot, text] : pendingTexts_) executor_->queueText(slot, text);
+    pendingTexts_.clear();
     executor_->tick();
     for (std::size_t i = 0; i < breakpoints_.size(); ++i) {
         const Breakpoint& b = breakpoints_[i];
@@ -588,7 +636,9 @@ void DocumentSession::reset() {
     setRunning(false);
     if (executor_) executor_->reset();
     pending_.clear();
+    pendingTexts_.clear();
     shownMemoryCacheTick_ = static_cast<std::size_t>(-1);
+    shownTextsCacheTick_ = static_cast<std::size_t>(-1);
     showTick(0);
 }
 
@@ -630,9 +680,24 @@ void DocumentSession::dropFuture() {
     if (!executor_) return;
     if (shownTick_ < executor_->tickCount()) executor_->rewindTo(shownTick_);
     shownMemoryCacheTick_ = static_cast<std::size_t>(-1);
+    shownTextsCacheTick_ = static_cast<std::size_t>(-1);
+}
+
+void DocumentSession::writeText(int slot, const std::string& valueText) {
+    if (!executor_ || !isTextSlot(slot) || static_cast<std::size_t>(slot) >= executor_->texts().size())
+        return;
+    dropFuture();
+    std::erase_if(pendingTexts_, [&](const auto& p) { return p.first == slot; });
+    pendingTexts_.emplace_back(slot, valueText);
+    emit tickChanged();
 }
 
 void DocumentSession::writeVariable(int slot, double value) {
+    if (isTextSlot(slot)) {
+        // Its value lives in the JavaScript heap, not in the numeric memory.
+        writeText(slot, numberText(value));
+        return;
+    }
     if (!executor_ || slot < 0 || static_cast<std::size_t>(slot) >= executor_->memory().size()) return;
     dropFuture();
     pending_.erase(

@@ -120,7 +120,23 @@ class DocumentSession : public QObject {
     const std::vector<double>& shownMemory() const;
     State shownState(int node) const;
     bool tickedInShownTick(int node) const;
-    std::vector<Trace::Change> shownChanges() const; // what the shown tick changed
+    std::vector<Trace::Change> shownChanges() const; // what the shown tick changed (numbers)
+    // The JavaScript memory (SPEC §9): variables hold value texts (JSON, or undefined / NaN / Infinity /
+    // -Infinity / function, see js_heap.h); slots below firstVariable() are node states (numbers).
+    bool isJavaScript() const { return build_ && build_->program.memory == MemoryKind::JavaScript; }
+    int firstVariable() const { return isJavaScript() ? build_->program.js.firstVariable : 0; }
+    bool isTextSlot(int slot) const { return isJavaScript() && slot >= firstVariable(); }
+    // Every slot's value text at the shown tick (empty on the numeric memory, or when it cannot run).
+    const std::vector<std::string>& shownTexts() const;
+    // Every slot's value text after any recorded tick (0: the initial values; empty as above).
+    std::vector<std::string> textsAt(std::size_t tick) const;
+    // The value texts the shown tick changed (empty on the numeric memory).
+    std::vector<TextTrace::Change> shownTextChanges() const;
+    // Conditions and actions that threw: in the whole run recorded so far (tick order), in the shown
+    // tick, and those of one node up to the shown tick.
+    const std::vector<EvalError>& runErrors() const;
+    std::vector<EvalError> shownErrors() const;
+    std::vector<EvalError> nodeErrors(int node) const;
     // The state of `node` in each of the last `count` ticks up to the shown one (oldest first).
     std::vector<State> stateHistory(int node, int count) const;
     // Index into samples() of the sample the shown tick applied (-1: none).
@@ -138,6 +154,11 @@ class DocumentSession : public QObject {
     // tick is dropped (it would no longer be true).
     void writeVariable(int slot, double value);
     std::vector<std::pair<int, double>> pendingWrites() const { return pending_; }
+    // The same for a variable of the JavaScript memory: a value text (evaluateJsLiteral makes one).
+    // writeVariable on such a variable queues the number's text.
+    void writeText(int slot, const std::string& valueText);
+    const std::vector<std::pair<int, std::string>>& pendingTexts() const { return pendingTexts_; }
+    std::size_t pendingCount() const { return pending_.size() + pendingTexts_.size(); }
 
     // Samples (the input scenario): a list of {variable: value} maps.
     const Value& samples() const;
@@ -217,6 +238,9 @@ class DocumentSession : public QObject {
     mutable std::vector<double> shownMemoryCache_;
     mutable std::size_t shownMemoryCacheTick_ = static_cast<std::size_t>(-1);
     std::vector<std::pair<int, double>> pending_;
+    mutable std::vector<std::string> shownTextsCache_;
+    mutable std::size_t shownTextsCacheTick_ = static_cast<std::size_t>(-1);
+    std::vector<std::pair<int, std::string>> pendingTexts_;
     std::vector<Breakpoint> breakpoints_;
     int selected_ = -1;
     QTimer timer_;

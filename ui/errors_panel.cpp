@@ -24,7 +24,11 @@ QString qs(const std::string& s) {
 } // namespace
 
 ErrorsPanel::ErrorsPanel(DocumentSession* session, QWidget* parent)
-    : QWidget(parent), session_(session), header_(new QLabel(this)), list_(new QTreeWidget(this)) {
+    : QWidget(parent), session_(session), memory_(new QLabel(this)), header_(new QLabel(this)),
+      list_(new QTreeWidget(this)) {
+    memory_->setWordWrap(true);
+    memory_->setMargin(4);
+    memory_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     header_->setWordWrap(true);
     header_->setMargin(4);
     header_->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -43,11 +47,13 @@ ErrorsPanel::ErrorsPanel(DocumentSession* session, QWidget* parent)
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(2);
+    layout->addWidget(memory_);
     layout->addWidget(header_);
     layout->addWidget(list_);
 
     connect(list_, &QTreeWidget::itemActivated, this, [this](QTreeWidgetItem* it) { activate(it); });
     connect(session_, &DocumentSession::diagnosticsChanged, this, &ErrorsPanel::rebuild);
+    connect(session_, &DocumentSession::tickChanged, this, &ErrorsPanel::refreshRunErrors);
     rebuild();
 }
 
@@ -59,12 +65,29 @@ QString ErrorsPanel::headerText() const {
     return header_->text();
 }
 
+QString ErrorsPanel::memoryText() const {
+    return memory_->text();
+}
+
 void ErrorsPanel::rebuild() {
     list_->clear();
+    diagnosticRows_ = runErrorRows_ = 0;
+    shownRunErrors_ = shownLastTick_ = 0;
     if (!session_->hasDocument()) {
         header_->setText(tr("No document"));
         header_->setStyleSheet({});
+        memory_->hide();
         return;
+    }
+    const Build* b = session_->build();
+    memory_->setVisible(session_->document() != nullptr);
+    if (b && session_->document()) {
+        QString line = qs(describeMemory(b->memory));
+        if (!line.isEmpty()) line[0] = line[0].toUpper();
+        memory_->setText(line);
+        memory_->setStyleSheet(b->memory.kind == MemoryKind::JavaScript
+                                   ? QStringLiteral("QLabel { background: #fff6d5; color: #5d4300; }")
+                                   : QString());
     }
     const auto& all = session_->diagnostics().all();
     // In the order they are written (file, line, column), which is how one fixes them; the stages of
@@ -108,13 +131,75 @@ void ErrorsPanel::rebuild() {
     }
     list_->addTopLevelItems(items);
     list_->resizeColumnToContents(FileColumn);
+    diagnosticRows_ = static_cast<int>(items.size());
+    errors_ = errors;
+    warnings_ = warnings;
+    refreshRunErrors();
+    updateHeader();
+}
 
+void ErrorsPanel::refreshRunErrors() {
+    if (!session_->hasDocument()) return;
+    const std::vector<EvalError>& all = session_->runErrors();
+    const std::size_t lastTick = all.empty() ? 0 : all.back().tick;
+    if (all.size() == shownRunErrors_ && lastTick == shownLastTick_) return;
+    shownRunErrors_ = all.size();
+    shownLastTick_ = lastTick;
+    // Rebuilt as a whole: the run only grows, or a step back into history with new input cut it.
+    while (list_->topLevelItemCount() > diagnosticRows_)
+        delete list_->takeTopLevelItem(list_->topLevelItemCount() - 1);
+    const Tree& tree = session_->tree();
+    const QIcon icon = style()->standardIcon(QStyle::SP_MessageBoxCritical);
+    const std::size_t first = all.size() > kMaxRunErrorRows ? all.size() - kMaxRunErrorRows : 0;
+    QList<QTreeWidgetItem*> items;
+    items.reserve(static_cast<qsizetype>(all.size() - first));
+    for (std::size_t i = first; i < all.size(); ++i) {
+        const EvalError& e = all[i];
+        auto* it = new QTreeWidgetItem;
+        it->setIcon(SeverityColumn, icon);
+        it->setText(SeverityColumn, tr("run error"));
+        const QString path = qs(e.loc.fileName());
+        it->setText(FileColumn, QFileInfo(path).fileName());
+        it->setToolTip(FileColumn, path);
+        it->setData(FileColumn, kPathRole, path);
+        if (e.loc.line > 0) it->setData(LineColumn, Qt::DisplayRole, e.loc.line);
+        if (e.loc.column > 0) it->setData(ColumnColumn, Qt::DisplayRole, e.loc.column);
+        it->setData(LineColumn, Qt::UserRole, e.loc.line);
+        it->setData(ColumnColumn, Qt::UserRole, e.loc.column);
+        it->setTextAlignment(LineColumn, Qt::AlignRight | Qt::AlignVCenter);
+        it->setTextAlignment(ColumnColumn, Qt::AlignRight | Qt::AlignVCenter);
+        const QString node = e.node >= 0 && e.node < static_cast<int>(tree.nodes.size())
+                                 ? qs(tree.nodes[static_cast<std::size_t>(e.node)].name)
+                                 : QStringLiteral("?");
+        const QString message = tr("tick %1: node `%2`: %3").arg(e.tick).arg(node, qs(e.message));
+        it->setText(MessageColumn, message);
+        it->setToolTip(
+            MessageColumn,
+            message + QStringLiteral("\n") +
+                tr("The node returned its false state. Double-click to show tick %1.").arg(e.tick));
+        it->setData(SeverityColumn, DiagnosticIndexRole, -1);
+        it->setData(SeverityColumn, RunErrorIndexRole, static_cast<int>(i));
+        items.append(it);
+    }
+    list_->addTopLevelItems(items);
+    if (!items.isEmpty()) list_->resizeColumnToContents(FileColumn);
+    runErrorRows_ = static_cast<int>(items.size());
+    updateHeader();
+}
+
+void ErrorsPanel::updateHeader() {
+    const int errors = errors_, warnings = warnings_;
     const QString counts = (errors == 1 ? tr("1 error") : tr("%1 errors").arg(errors)) +
                            QStringLiteral(", ") +
                            (warnings == 1 ? tr("1 warning") : tr("%1 warnings").arg(warnings));
     if (session_->runnable()) {
-        header_->setText(QStringLiteral("\u2714 ") + tr("Ready to run") + QStringLiteral(" \u2014 ") +
-                         counts);
+        const std::size_t run = session_->runErrors().size();
+        header_->setText(
+            QStringLiteral("\u2714 ") + tr("Ready to run") + QStringLiteral(" \u2014 ") + counts +
+            (run == 0
+                 ? QString()
+                 : QStringLiteral(" \u00b7 ") + (run == 1 ? tr("1 evaluation error in the run")
+                                                          : tr("%1 evaluation errors in the run").arg(run))));
         header_->setStyleSheet(QStringLiteral("QLabel { background: #e3f5e3; color: #1b5e20; }"));
     } else {
         // The session's sentence already says "It cannot run: …"; a bare reason gets the prefix.
@@ -157,6 +242,17 @@ void ErrorsPanel::activate(QTreeWidgetItem* item) {
     const int line = item->data(LineColumn, Qt::UserRole).toInt();
     const int column = item->data(ColumnColumn, Qt::UserRole).toInt();
     emit locationActivated(path, line, column);
+    const QVariant run = item->data(SeverityColumn, RunErrorIndexRole);
+    if (run.isValid()) {
+        // The node that threw, at the tick it threw in.
+        const auto i = static_cast<std::size_t>(run.toInt());
+        if (i < session_->runErrors().size()) {
+            const EvalError e = session_->runErrors()[i];
+            session_->jumpTo(e.tick);
+            session_->select(session_->reveal(e.node));
+        }
+        return;
+    }
     if (int node = nodeAt(path, line, column); node >= 0) session_->select(node);
 }
 

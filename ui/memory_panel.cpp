@@ -9,6 +9,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QTableView>
+#include <QTreeView>
 #include <QVBoxLayout>
 
 namespace tp::ui {
@@ -17,7 +18,7 @@ MemoryPanel::MemoryPanel(DocumentSession* session, QWidget* parent)
     : QWidget(parent), session_(session), model_(new MemoryModel(session, this)),
       proxy_(new MemoryFilterModel(this)), filter_(new QLineEdit(this)),
       showState_(new QCheckBox(tr("Show __STATE__ variables"), this)), view_(new QTableView(this)),
-      status_(new QLabel(this)) {
+      tree_(new QTreeView(this)), status_(new QLabel(this)) {
     proxy_->setSourceModel(model_);
 
     filter_->setPlaceholderText(tr("Filter variables"));
@@ -43,7 +44,25 @@ MemoryPanel::MemoryPanel(DocumentSession* session, QWidget* parent)
     view_->setColumnWidth(MemoryModel::ValueColumn, 160);
     view_->setColumnWidth(MemoryModel::ScopeColumn, 90);
 
+    tree_->setModel(proxy_);
+    tree_->setSortingEnabled(true);
+    tree_->sortByColumn(-1, Qt::AscendingOrder);
+    tree_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    tree_->setEditTriggers(view_->editTriggers());
+    tree_->setWordWrap(false);
+    tree_->setUniformRowHeights(true); // no per-row size hints, as in the table
+    tree_->setTextElideMode(Qt::ElideMiddle);
+    tree_->setAllColumnsShowFocus(true);
+    // The values take the room here: objects are long, and names are short members under their variable.
+    tree_->setIndentation(14);
+    tree_->header()->setStretchLastSection(false);
+    tree_->header()->setSectionResizeMode(MemoryModel::ValueColumn, QHeaderView::Stretch);
+    tree_->setColumnWidth(MemoryModel::NameColumn, 150);
+    tree_->setColumnWidth(MemoryModel::ScopeColumn, 60);
+    tree_->hide();
+
     status_->setMargin(2);
+    status_->setWordWrap(true);
 
     auto* top = new QHBoxLayout;
     top->addWidget(filter_, 1);
@@ -53,6 +72,7 @@ MemoryPanel::MemoryPanel(DocumentSession* session, QWidget* parent)
     layout->setSpacing(2);
     layout->addLayout(top);
     layout->addWidget(view_, 1);
+    layout->addWidget(tree_, 1);
     layout->addWidget(status_);
 
     connect(filter_, &QLineEdit::textChanged, this, [this](const QString& t) {
@@ -63,20 +83,44 @@ MemoryPanel::MemoryPanel(DocumentSession* session, QWidget* parent)
         proxy_->setShowStateVariables(on);
         updateStatus();
     });
-    connect(model_, &MemoryModel::editRejected, this, [this](const QString& text) {
+    connect(model_, &MemoryModel::editRejected, this, [this](const QString& text, const QString& reason) {
         rejected_ = text;
+        rejectedReason_ = reason;
         updateStatus();
     });
     connect(model_, &MemoryModel::variableWritten, this, [this] {
         rejected_ = QString();
         updateStatus();
     });
+    connect(model_, &MemoryModel::textWritten, this, [this] {
+        rejected_ = QString();
+        updateStatus();
+    });
     connect(model_, &QAbstractItemModel::modelReset, this, &MemoryPanel::updateStatus);
+    connect(session_, &DocumentSession::documentChanged, this, &MemoryPanel::chooseView);
     connect(session_, &DocumentSession::tickChanged, this, [this] {
         rejected_.clear();
         updateStatus();
     });
+    chooseView();
     updateStatus();
+}
+
+void MemoryPanel::chooseView() {
+    const bool tree = session_->isJavaScript();
+    const bool focused = view_->hasFocus() || tree_->hasFocus();
+    view_->setVisible(!tree);
+    tree_->setVisible(tree);
+    if (focused) currentView()->setFocus();
+}
+
+QAbstractItemView* MemoryPanel::currentView() const {
+    if (session_->isJavaScript()) return tree_;
+    return view_;
+}
+
+QModelIndex MemoryPanel::indexOfPath(const QString& path, int column) const {
+    return proxy_->mapFromSource(model_->indexOfPath(path, column));
 }
 
 int MemoryPanel::rowCount() const {
@@ -95,7 +139,10 @@ QString MemoryPanel::statusText() const {
 
 void MemoryPanel::updateStatus() {
     if (!rejected_.isNull()) {
-        status_->setText(tr("\u201c%1\u201d is not a number: nothing was written").arg(rejected_));
+        status_->setText(session_->isJavaScript() && rejectedReason_ != tr("not a number")
+                             ? tr("\u201c%1\u201d is not a value (%2): nothing was written")
+                                   .arg(rejected_, rejectedReason_)
+                             : tr("\u201c%1\u201d is not a number: nothing was written").arg(rejected_));
         status_->setStyleSheet(QStringLiteral("QLabel { color: #a01010; }"));
         return;
     }
@@ -107,7 +154,7 @@ void MemoryPanel::updateStatus() {
         text += QStringLiteral(" (") + tr("%1 __STATE__ hidden").arg(session_->tree().nodes.size()) +
                 QStringLiteral(")");
     text += QStringLiteral(" \u00b7 ") + tr("tick %1").arg(session_->shownTick());
-    const auto pending = session_->pendingWrites().size();
+    const auto pending = session_->pendingCount();
     if (pending > 0) text += QStringLiteral(" \u00b7 ") + tr("%1 queued for the next tick").arg(pending);
     status_->setText(text);
 }

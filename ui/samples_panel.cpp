@@ -1,6 +1,7 @@
 #include "samples_panel.h"
 
 #include "document_session.h"
+#include "yaml_reader.h"
 
 #include <QAbstractTableModel>
 #include <QFileDialog>
@@ -38,6 +39,30 @@ QString cellOf(const Value& v) {
     return {};
 }
 
+// A sample value on the JavaScript memory, as YAML flow text that reads back as the same value: 5, true,
+// 'text', {a: 1}, [1, 2].
+QString flowCell(const Value& v) {
+    switch (v.kind()) {
+    case Value::Kind::Null:
+        return QStringLiteral("null");
+    case Value::Kind::Scalar:
+        if (!v.quoted) return qs(v.text());
+        return QStringLiteral("'") + qs(v.text()).replace(QStringLiteral("'"), QStringLiteral("''")) +
+               QStringLiteral("'");
+    case Value::Kind::List: {
+        QStringList parts;
+        for (const Value& i : v.items()) parts << flowCell(i);
+        return QStringLiteral("[") + parts.join(QStringLiteral(", ")) + QStringLiteral("]");
+    }
+    case Value::Kind::Map: {
+        QStringList parts;
+        for (const auto& e : v.entries()) parts << qs(e.key) + QStringLiteral(": ") + flowCell(e.value);
+        return QStringLiteral("{") + parts.join(QStringLiteral(", ")) + QStringLiteral("}");
+    }
+    }
+    return {};
+}
+
 } // namespace
 
 // A view of session->samples() itself (no copy), with columns that only grow while a document is open:
@@ -69,7 +94,8 @@ class SamplesModel : public QAbstractTableModel {
             return {};
         const Value& sample = v->items()[static_cast<std::size_t>(row)];
         const Value* x = sample.isMap() ? sample.find(columns_[column].toStdString()) : nullptr;
-        return x ? cellOf(*x) : QString();
+        if (!x) return {};
+        return session_->isJavaScript() ? flowCell(*x) : cellOf(*x);
     }
 
     QVariant data(const QModelIndex& index, int role) const override {
@@ -88,8 +114,9 @@ class SamplesModel : public QAbstractTableModel {
                 return f;
             }
             return {};
-        case Qt::TextAlignmentRole:
-            return QVariant(Qt::AlignRight | Qt::AlignVCenter);
+        case Qt::TextAlignmentRole: // numbers right; the JavaScript memory's values read from the left
+            return session_->isJavaScript() ? QVariant(Qt::AlignLeft | Qt::AlignVCenter)
+                                            : QVariant(Qt::AlignRight | Qt::AlignVCenter);
         case Qt::ToolTipRole:
             return cell(index.row(), index.column()).isEmpty()
                        ? tr("Not set by this sample: %1 keeps its value").arg(columns_[index.column()])
@@ -319,6 +346,11 @@ void SamplesPanel::commit(const Value& samples, int row) {
 bool SamplesPanel::setCell(int row, const QString& variable, const QString& rawText) {
     if (!session_->hasDocument() || row < 0 || row >= rowCount() || variable.isEmpty()) return false;
     const QString text = rawText.trimmed();
+    const Build* b = session_->build();
+    const int slot = b ? b->program.slot(variable.toStdString()) : -1;
+    // The JavaScript memory's variables take any YAML value; node states (and the numeric memory) numbers.
+    if (!text.isEmpty() && session_->isJavaScript() && (slot < 0 || session_->isTextSlot(slot)))
+        return setValueCell(row, variable, text);
     if (!text.isEmpty() && !parseNumber(text.toStdString())) {
         status_->setText(tr("\u201c%1\u201d is not a number: the sample was not changed.").arg(text));
         status_->setStyleSheet(QStringLiteral("QLabel { color: #a01010; }"));
@@ -336,6 +368,31 @@ bool SamplesPanel::setCell(int row, const QString& variable, const QString& rawT
         v->quoted = false;
     } else {
         sample.set(key, Value::scalar(text.toStdString()));
+    }
+    commit(all, row);
+    return true;
+}
+
+bool SamplesPanel::setValueCell(int row, const QString& variable, const QString& text) {
+    Diagnostics diags;
+    std::optional<Value> value = readYaml(text.toStdString(), "sample", diags);
+    if (!value || diags.hasErrors()) {
+        const QString why = diags.all().empty() ? tr("it does not read as YAML")
+                                                : QString::fromStdString(diags.all().front().message);
+        status_->setText(
+            tr("\u201c%1\u201d is not a value (%2): the sample was not changed.").arg(text, why));
+        status_->setStyleSheet(QStringLiteral("QLabel { color: #a01010; }"));
+        return false;
+    }
+    Value all = session_->samples();
+    Value& sample = all.items()[static_cast<std::size_t>(row)];
+    if (!sample.isMap()) sample = Value::map(sample.loc);
+    const std::string key = variable.toStdString();
+    if (Value* v = sample.find(key)) {
+        if (flowCell(*v) == flowCell(*value)) return true;
+        *v = std::move(*value); // in place: keeps the key's position in the sample
+    } else {
+        sample.set(key, std::move(*value));
     }
     commit(all, row);
     return true;

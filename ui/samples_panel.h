@@ -3,6 +3,8 @@
 // The row the shown tick applied is highlighted. Every edit builds a new sample list and hands it to
 // DocumentSession::setSamples, which keeps the history up to the shown tick and drops the rest.
 // Edits keep each sample's own key order, so that a saved file does not change more than was edited.
+// On the JavaScript memory a variable's cell takes any YAML value (5, true, 'text', {a: 1}, [1, 2]) and
+// shows it in the same flow form; node states and numeric documents take numbers only.
 #pragma once
 
 #include <QStringList>
@@ -43,8 +45,9 @@ class SamplesPanel : public QWidget {
     void removeSelected();
     void moveSelectedUp();
     void moveSelectedDown();
-    // Sets one cell: a number as the file format writes one; "" removes the variable from the sample.
-    // Returns false (and changes nothing) when the text is not a number.
+    // Sets one cell: a number as the file format writes one (on the JavaScript memory a YAML value for a
+    // variable); "" removes the variable from the sample. Returns false (and changes nothing) when the
+    // text is not one, with the reason in statusText().
     bool setCell(int row, const QString& variable, const QString& text);
     // Adds an empty column for a variable no sample sets yet (it stays until the document changes).
     void addVariable(const QString& name);
@@ -57,6 +60,7 @@ class SamplesPanel : public QWidget {
 
   private:
     void commit(const Value& samples, int currentRow);
+    bool setValueCell(int row, const QString& variable, const QString& text);
     void updateHighlight();
     void updateButtons();
     int currentRow() const;
