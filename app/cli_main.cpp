@@ -3,6 +3,7 @@
 #include "document_io.h"
 #include "dot_writer.h"
 #include "executor.h"
+#include "js_heap.h"
 #include "view_tree.h"
 
 #include <cstdio>
@@ -269,38 +270,17 @@ int cmdExpand(const Args& a) {
     return emit(a, saveDocument(expandedDocument(*b)));
 }
 
-std::string jsonString(const std::string& s) {
-    std::string out = "\"";
-    for (unsigned char c : s) {
-        if (c == '"' || c == '\\')
-            out += '\\', out += static_cast<char>(c);
-        else if (c < 0x20) {
-            char buf[8];
-            std::snprintf(buf, sizeof buf, "\\u%04x", c);
-            out += buf;
-        } else
-            out += static_cast<char>(c);
-    }
-    return out + '"';
-}
+std::string jsonString(const std::string& s) { return jsonQuote(s); }
 
 std::string jsonNumberText(const std::string& s) {
     return (s == "nan" || s == "inf" || s == "-inf") ? jsonString(s) : s;
 }
 
 // A JavaScript value text as JSON: the values JSON cannot write become strings naming them.
-std::string jsonValue(const std::string& text) {
-    if (text == "undefined" || text == "NaN" || text == "Infinity" || text == "-Infinity" || text == "function")
-        return jsonString(text);
-    return text;
-}
+std::string jsonValue(const std::string& text) { return isSpecialValueText(text) ? jsonString(text) : text; }
 
 // JSON is YAML's flow style, except for the names JSON cannot write; those are quoted.
-std::string yamlFlow(const std::string& text) {
-    if (text == "undefined" || text == "NaN" || text == "Infinity" || text == "-Infinity" || text == "function")
-        return "'" + text + "'";
-    return text;
-}
+std::string yamlFlow(const std::string& text) { return isSpecialValueText(text) ? "'" + text + "'" : text; }
 
 std::string locText(const SourceLoc& l, const std::string& file) {
     if (!l.known()) return file;
@@ -336,8 +316,11 @@ int cmdRun(const Args& a) {
             if (static_cast<std::size_t>(slot) >= nodeSlots) changed.emplace_back(p.slotNames[slot], formatNumber(v), false);
         for (const auto& [slot, text] : ex.textTrace().changesAt(ex.tickCount()))
             changed.emplace_back(p.slotNames[slot], text, true);
-        for (; reported < ex.errors().size(); ++reported) {
-            const EvalError& e = ex.errors()[reported];
+        for (; reported < ex.errorTotal(); ++reported) {
+            // errors() keeps the latest ones; the ones not printed yet are at its end.
+            const std::size_t back = ex.errorTotal() - reported;
+            if (back > ex.errors().size()) continue;
+            const EvalError& e = ex.errors()[ex.errors().size() - back];
             std::cerr << locText(e.loc, a.file) << ": error: tick " << e.tick << ": node `" << t.nodes[e.node].name
                       << "`: " << e.message << "\n";
         }

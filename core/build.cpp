@@ -79,8 +79,9 @@ Document expandedDocument(const Build& build) {
         out.imports = Value::map();
         out.imports.set("memory", memoryImport);
     }
-    if (build.memory.kind == MemoryKind::JavaScript) {
-        out.memory = Value::scalar("javascript");
+    // Written whenever the expansion could read otherwise: on JavaScript, or with an `import.memory` kept.
+    if (build.memory.kind == MemoryKind::JavaScript || !memoryImport.isNull()) {
+        out.memory = Value::scalar(build.memory.kind == MemoryKind::JavaScript ? "javascript" : "numeric");
         if (std::find(out.sectionOrder.begin(), out.sectionOrder.end(), "memory") == out.sectionOrder.end())
             out.sectionOrder.insert(out.sectionOrder.begin(), "memory");
     }

@@ -2,6 +2,7 @@
 
 #include "build.h" // formatNumber
 
+#include <algorithm>
 #include <cstring>
 
 namespace tp {
@@ -13,6 +14,7 @@ Executor::Executor(const Program& program) : program_(program) {
 void Executor::reset() {
     memory_ = program_.initial;
     errors_.clear();
+    errorTotal_ = 0;
     queuedTexts_.clear();
     if (program_.memory == MemoryKind::JavaScript) {
         // A fresh heap: scripts and initial values run again, so a reset is exact.
@@ -65,7 +67,9 @@ void Executor::rewindTo(std::size_t tick) {
             js_->setState(s, memory_[s]);
         }
         queuedTexts_.clear();
+        const std::size_t before = errors_.size();
         std::erase_if(errors_, [&](const EvalError& er) { return er.tick > tick; });
+        errorTotal_ -= before - errors_.size();
     }
     tickCount_ = tick;
     queued_.clear();
@@ -151,8 +155,12 @@ bool Executor::callJs(std::uint32_t node, std::int32_t fn, bool* truthy) {
         }
     if (!ok) {
         if (errors_.size() >= kMaxErrors) errors_.erase(errors_.begin(), errors_.begin() + kMaxErrors / 2);
-        errors_.push_back({tickCount_ + 1, static_cast<int>(node), e.message,
-                           program_.js.locate(static_cast<std::size_t>(fn), e.line)});
+        // Thrown inside a script's function: its line is the script's, not the expression's.
+        const bool inScript = !e.file.empty() && e.file.front() != '<' && e.file.rfind("node ", 0) != 0;
+        const SourceLoc at = inScript ? SourceLoc{internPath(e.file), std::max(e.line, 1), 1}
+                                      : program_.js.locate(static_cast<std::size_t>(fn), e.line);
+        errors_.push_back({tickCount_ + 1, static_cast<int>(node), e.message, at});
+        ++errorTotal_;
     }
     return ok;
 }

@@ -50,8 +50,10 @@ class Executor {
     const TextTrace& textTrace() const { return textTrace_; }
     // A slot's value now as text: a number, or a JavaScript value text.
     std::string valueText(std::int32_t slot) const;
-    // Conditions and actions that threw, in tick order (the last kMaxErrors).
+    // Conditions and actions that threw, in tick order (the last ones: at most kMaxErrors are kept).
     const std::vector<EvalError>& errors() const { return errors_; }
+    // How many threw in the run so far (errors() may have let the oldest go).
+    std::size_t errorTotal() const { return errorTotal_; }
     static constexpr std::size_t kMaxErrors = 10000;
     const Program& program() const { return program_; }
     std::size_t samplesLeft() const {
@@ -94,6 +96,7 @@ class Executor {
     TextTrace textTrace_;
     std::vector<std::pair<std::int32_t, std::string>> queuedTexts_;
     std::vector<EvalError> errors_;
+    std::size_t errorTotal_ = 0;
 };
 
 } // namespace tp

@@ -17,6 +17,9 @@ struct JsHeap::Impl {
     duk_context* ctx = nullptr;
     // Allocation bookkeeping: every block carries its size in a header, so the cap can be kept.
     std::size_t used = 0;
+    // The cap holds while script code runs (inside protected calls, where running out is a catchable
+    // error); Treeplate's own small pushes between calls may pass it rather than abort the process.
+    bool capped = false;
     // The current call's deadline; the time point's maximum when no call runs.
     std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
     bool timedOut = false;
@@ -25,11 +28,13 @@ struct JsHeap::Impl {
 
     bool inTick = false; // between beginTick and endTick the deadline is the tick's, set once
     void arm() {
+        capped = true;
         if (inTick && deadline != std::chrono::steady_clock::time_point::max()) return;
         timedOut = false;
         deadline = std::chrono::steady_clock::now() + limits.callTime;
     }
     void disarm() {
+        capped = false;
         if (!inTick) deadline = std::chrono::steady_clock::time_point::max();
     }
     // After a call was stopped the next one gets a full time limit again.
@@ -40,6 +45,7 @@ struct JsHeap::Impl {
         }
     }
     void takeError(JsError& e);
+    bool run(const std::string& source, const std::string& name, unsigned flags, JsError& e);
     std::string textAt(duk_idx_t idx, double* numberOut);
     // Pushes the global `name` (undefined when reading it threw); true when it did not throw.
     bool get(int name);
@@ -62,7 +68,7 @@ tp::JsHeap::Impl* implOf(void* udata) { return static_cast<tp::JsHeap::Impl*>(ud
 
 void* heapAlloc(void* udata, duk_size_t size) {
     auto* d = implOf(udata);
-    if (size > d->limits.heapBytes || d->used + size > d->limits.heapBytes) return nullptr;
+    if (d->capped && (size > d->limits.heapBytes || d->used + size > d->limits.heapBytes)) return nullptr;
     auto* p = static_cast<unsigned char*>(std::malloc(size + kHeader));
     if (!p) return nullptr;
     std::memcpy(p, &size, sizeof size);
@@ -89,7 +95,7 @@ void* heapRealloc(void* udata, void* ptr, duk_size_t size) {
     auto* p = static_cast<unsigned char*>(ptr) - kHeader;
     std::size_t old;
     std::memcpy(&old, p, sizeof old);
-    if (size > old && d->used - old + size > d->limits.heapBytes) return nullptr;
+    if (d->capped && size > old && d->used - old + size > d->limits.heapBytes) return nullptr;
     auto* q = static_cast<unsigned char*>(std::realloc(p, size + kHeader));
     if (!q) return nullptr;
     std::memcpy(q, &size, sizeof size);
@@ -101,6 +107,19 @@ void* heapRealloc(void* udata, void* ptr, duk_size_t size) {
 void heapFatal(void*, const char* msg) {
     std::fprintf(stderr, "treeplate: fatal JavaScript engine error: %s\n", msg ? msg : "");
     std::abort();
+}
+
+// [thrown] -> [] ; fills the JsError that udata points to.
+duk_ret_t describeError(duk_context* ctx, void* udata) {
+    auto* e = static_cast<tp::JsError*>(udata);
+    if (duk_is_error(ctx, -1)) {
+        if (duk_get_prop_string(ctx, -1, "lineNumber")) e->line = duk_to_int(ctx, -1);
+        duk_pop(ctx);
+        if (duk_get_prop_string(ctx, -1, "fileName") && duk_is_string(ctx, -1)) e->file = duk_get_string(ctx, -1);
+        duk_pop(ctx);
+    }
+    e->message = duk_to_string(ctx, -1);
+    return 0;
 }
 
 duk_ret_t encodeTop(duk_context* ctx, void*) {
@@ -121,6 +140,14 @@ duk_ret_t getGlobal(duk_context* ctx, void*) {
     duk_dup(ctx, -2);            // [key, global, key]
     duk_get_prop(ctx, -2);       // [key, global, value]
     return 1;
+}
+
+// [key] -> []
+duk_ret_t deleteGlobal(duk_context* ctx, void*) {
+    duk_push_global_object(ctx); // [key, global]
+    duk_dup(ctx, -2);
+    duk_del_prop(ctx, -2);
+    return 0;
 }
 
 // [key, value] -> []
@@ -148,13 +175,23 @@ namespace tp {
 void JsHeap::Impl::takeError(JsError& e) {
     e = {};
     e.timeout = timedOut;
-    if (duk_is_error(ctx, -1)) {
-        if (duk_get_prop_string(ctx, -1, "lineNumber")) e.line = duk_to_int(ctx, -1);
+    if (e.timeout) {
         duk_pop(ctx);
+        e.message = "stopped after " + std::to_string(limits.callTime.count()) + " ms (an endless loop?)";
+        return;
     }
-    e.message = duk_safe_to_string(ctx, -1);
+    // What was thrown may run code when read (a getter on lineNumber, a toString that loops): read it in a
+    // protected call under a short deadline of its own, then give the caller's deadline back.
+    const auto saved = deadline;
+    const bool savedCap = capped;
+    deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(100);
+    capped = true;
+    if (duk_safe_call(ctx, describeError, &e, 1, 1) != DUK_EXEC_SUCCESS)
+        e.message = "an error that cannot be described (what was thrown itself throws)";
     duk_pop(ctx);
-    if (e.timeout) e.message = "stopped after " + std::to_string(limits.callTime.count()) + " ms (an endless loop?)";
+    deadline = saved;
+    capped = savedCap;
+    timedOut = false;
 }
 
 std::string JsHeap::Impl::textAt(duk_idx_t idx, double* numberOut) {
@@ -181,6 +218,7 @@ std::string JsHeap::Impl::textAt(duk_idx_t idx, double* numberOut) {
     const bool ok = duk_safe_call(ctx, encodeTop, nullptr, 1, 1) == DUK_EXEC_SUCCESS;
     disarm();
     if (!ok) {
+        rearmAfterTimeout();
         std::string why = timedOut ? std::string("stopped after ") + std::to_string(limits.callTime.count()) + " ms"
                                     : duk_safe_to_string(ctx, -1);
         duk_pop(ctx);
@@ -202,6 +240,7 @@ bool JsHeap::Impl::get(int name) {
     if (!ok) {
         duk_pop(ctx);
         duk_push_undefined(ctx);
+        rearmAfterTimeout();
     }
     return ok;
 }
@@ -212,6 +251,7 @@ bool JsHeap::Impl::put(int name, JsError* error) {
     arm();
     const bool ok = duk_safe_call(ctx, putGlobal, nullptr, 2, 1) == DUK_EXEC_SUCCESS;
     disarm();
+    if (!ok) rearmAfterTimeout();
     if (!ok && error) {
         takeError(*error); // pops the error
         return false;
@@ -235,21 +275,24 @@ JsHeap::~JsHeap() {
     if (d_->ctx) duk_destroy_heap(d_->ctx);
 }
 
-bool JsHeap::runScript(const std::string& source, const std::string& name, JsError& error) {
-    duk_context* ctx = d_->ctx;
+// Compiles `source` (global code, or an expression with DUK_COMPILE_EVAL) and runs it under the time limit;
+// true leaves its result on the stack, false fills `e`.
+bool JsHeap::Impl::run(const std::string& source, const std::string& name, unsigned flags, JsError& e) {
     duk_push_string(ctx, name.c_str());
-    if (duk_pcompile_lstring_filename(ctx, 0, source.data(), source.size()) != 0) {
-        d_->takeError(error);
+    if (duk_pcompile_lstring_filename(ctx, flags, source.data(), source.size()) != 0) {
+        takeError(e);
         return false;
     }
-    d_->arm();
+    arm();
     const bool ok = duk_pcall(ctx, 0) == DUK_EXEC_SUCCESS;
-    d_->disarm();
-    if (!ok) {
-        d_->takeError(error);
-        return false;
-    }
-    duk_pop(ctx);
+    disarm();
+    if (!ok) takeError(e);
+    return ok;
+}
+
+bool JsHeap::runScript(const std::string& source, const std::string& name, JsError& error) {
+    if (!d_->run(source, name, 0, error)) return false;
+    duk_pop(d_->ctx);
     return true;
 }
 
@@ -322,9 +365,21 @@ std::string JsHeap::text(int name, double* numberOut) {
 bool JsHeap::setText(int name, const std::string& valueText, JsError& error) {
     duk_context* ctx = d_->ctx;
     if (valueText == "function") return true; // a function is not recorded: it stays as it is
-    if (valueText == "undefined")
-        duk_push_undefined(ctx);
-    else if (valueText == "NaN")
+    if (valueText == "undefined") {
+        // Not there (or undefined): removed, so that reading it is a ReferenceError again, as before
+        // the sample or action that created it.
+        duk_dup(ctx, d_->names[static_cast<std::size_t>(name)]);
+        d_->arm();
+        const bool ok = duk_safe_call(ctx, deleteGlobal, nullptr, 1, 1) == DUK_EXEC_SUCCESS;
+        d_->disarm();
+        if (!ok) {
+            d_->takeError(error);
+            return false;
+        }
+        duk_pop(ctx);
+        return true;
+    }
+    if (valueText == "NaN")
         duk_push_nan(ctx);
     else if (valueText == "Infinity" || valueText == "-Infinity")
         duk_push_number(ctx, valueText[0] == '-' ? -HUGE_VAL : HUGE_VAL);
@@ -339,40 +394,14 @@ bool JsHeap::setText(int name, const std::string& valueText, JsError& error) {
 }
 
 bool JsHeap::setFromSource(int name, const std::string& source, const std::string& where, JsError& error) {
-    duk_context* ctx = d_->ctx;
-    std::string code = "(" + source + "\n)";
-    duk_push_string(ctx, where.c_str());
-    if (duk_pcompile_lstring_filename(ctx, DUK_COMPILE_EVAL, code.data(), code.size()) != 0) {
-        d_->takeError(error);
-        return false;
-    }
-    d_->arm();
-    const bool ok = duk_pcall(ctx, 0) == DUK_EXEC_SUCCESS;
-    d_->disarm();
-    if (!ok) {
-        d_->takeError(error);
-        return false;
-    }
+    if (!d_->run("(" + source + "\n)", where, DUK_COMPILE_EVAL, error)) return false;
     return d_->put(name, &error);
 }
 
 std::optional<std::string> JsHeap::evaluate(const std::string& source, JsError& error) {
-    duk_context* ctx = d_->ctx;
-    std::string code = "(" + source + "\n)";
-    duk_push_string(ctx, "value");
-    if (duk_pcompile_lstring_filename(ctx, DUK_COMPILE_EVAL, code.data(), code.size()) != 0) {
-        d_->takeError(error);
-        return std::nullopt;
-    }
-    d_->arm();
-    const bool ok = duk_pcall(ctx, 0) == DUK_EXEC_SUCCESS;
-    d_->disarm();
-    if (!ok) {
-        d_->takeError(error);
-        return std::nullopt;
-    }
+    if (!d_->run("(" + source + "\n)", "value", DUK_COMPILE_EVAL, error)) return std::nullopt;
     std::string t = d_->textAt(-1, nullptr);
-    duk_pop(ctx);
+    duk_pop(d_->ctx);
     return t;
 }
 
@@ -387,6 +416,10 @@ void JsHeap::beginTick() {
 void JsHeap::endTick() {
     d_->inTick = false;
     d_->disarm();
+}
+
+bool isSpecialValueText(std::string_view t) {
+    return t == "undefined" || t == "NaN" || t == "Infinity" || t == "-Infinity" || t == "function";
 }
 
 // ECMAScript's Number::toString: the shortest digits that read back, placed as JavaScript places them.

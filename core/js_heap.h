@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace tp {
 
@@ -18,6 +19,7 @@ namespace tp {
 struct JsError {
     std::string message;
     int line = 0;
+    std::string file; // the compiled text's name where it was thrown (a function's, or a script's path)
     bool timeout = false;
 };
 
@@ -49,7 +51,7 @@ class JsHeap {
     std::optional<double> number(int name);
     // The global's value as a value text (see valueText below); `numberOut` receives it when a number.
     std::string text(int name, double* numberOut = nullptr);
-    // Sets a global from a value text (JSON, or undefined / NaN / Infinity / -Infinity).
+    // Sets a global from a value text (JSON, or NaN / Infinity / -Infinity); `undefined` removes it.
     bool setText(int name, const std::string& valueText, JsError& error);
     // Evaluates an expression's source and sets the global to its result (a `vars:` initial value).
     bool setFromSource(int name, const std::string& source, const std::string& where, JsError& error);
@@ -72,5 +74,7 @@ class JsHeap {
 // JSON cannot write is `undefined`, `NaN`, `Infinity`, `-Infinity` or `function`. Two values are the same
 // when their texts are (ABTM-2 compares JSON.stringify texts to decide that a variable changed).
 std::string numberText(double v);
+// The value texts that are not JSON: undefined, NaN, Infinity, -Infinity, function.
+bool isSpecialValueText(std::string_view text);
 
 } // namespace tp

@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cctype>
 #include <cstring>
-#include <mutex>
 
 namespace tp {
 
@@ -76,8 +75,13 @@ JsMemory::JsMemory(const Program& p, Diagnostics* diags, JsLimits limits) : heap
         heap_.setNumber(names_[s], p.initial[s]);
     for (std::size_t s = static_cast<std::size_t>(js.firstVariable); s < slots; ++s) {
         const std::string& src = s < js.initial.size() ? js.initial[s] : std::string();
-        if (src.empty()) continue; // not declared: created by the sample or action that sets it
-        if (src == "0" && heap_.text(names_[s]) != "undefined") continue; // declared; a script defined it
+        if (src.empty()) {
+            // Declared without a value: 0, unless a script defined it. Not declared: created by the sample
+            // or action that sets it.
+            if (s < js.declared.size() && js.declared[s] && heap_.text(names_[s]) == "undefined")
+                heap_.setNumber(names_[s], 0);
+            continue;
+        }
         if (!heap_.setFromSource(names_[s], src, p.slotNames[s], e) && diags)
             diags->warning(s < js.initialLoc.size() ? js.initialLoc[s] : SourceLoc{},
                            "initial value `" + src + "` of `" + p.slotNames[s] + "` failed: " + e.message +
@@ -86,7 +90,7 @@ JsMemory::JsMemory(const Program& p, Diagnostics* diags, JsLimits limits) : heap
     functionIndex_.reserve(js.functions.size());
     for (std::size_t f = 0; f < js.functions.size(); ++f) {
         const JsFunction& fn = js.functions[f];
-        std::optional<int> i = heap_.compileFunction(fn.source, p.slotNames[fn.node].substr(9), e);
+        std::optional<int> i = heap_.compileFunction(fn.source, "node " + p.slotNames[fn.node].substr(9), e);
         if (!i) {
             ready_ = false;
             functionIndex_.push_back(-1);
@@ -129,24 +133,18 @@ bool JsMemory::setText(std::int32_t slot, const std::string& text, JsError& erro
 }
 
 std::optional<std::string> evaluateJsLiteral(const std::string& text, std::string& error) {
-    // One small heap for every check: the prelude once, and nothing the user typed is kept.
-    static std::mutex lock;
-    static JsHeap* heap = [] {
-        auto* h = new JsHeap(JsLimits{std::chrono::milliseconds(200), std::size_t(64) << 20});
-        JsError e;
-        h->runScript(jsConstantsPrelude(), "<constants>", e);
-        h->runScript(jsRosPrelude(), "<ROS messages>", e);
-        return h;
-    }();
-    std::lock_guard<std::mutex> g(lock);
     std::string trimmed = text;
     while (!trimmed.empty() && std::isspace(static_cast<unsigned char>(trimmed.back()))) trimmed.pop_back();
     if (trimmed.find_first_not_of(" \t\r\n") == std::string::npos) {
         error = "a value is needed (a number, 'text', true, null, {...} or [...])";
         return std::nullopt;
     }
+    // A heap of its own for each check (a few hundred microseconds): nothing typed before is kept.
+    JsHeap heap(JsLimits{std::chrono::milliseconds(200), std::size_t(64) << 20});
     JsError e;
-    std::optional<std::string> v = heap->evaluate(trimmed, e);
+    heap.runScript(jsConstantsPrelude(), "<constants>", e);
+    heap.runScript(jsRosPrelude(), "<ROS messages>", e);
+    std::optional<std::string> v = heap.evaluate(trimmed, e);
     if (!v) error = e.message;
     return v;
 }

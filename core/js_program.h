@@ -33,6 +33,7 @@ struct JsProgram {
     std::int32_t firstVariable = 0;    // slots [0, firstVariable) are node states (numbers)
     std::vector<std::string> initial;  // per slot: the initial value's JavaScript source ("" = 0)
     std::vector<SourceLoc> initialLoc; // where it is written
+    std::vector<char> declared;        // per slot: declared (vars, variables, set, ros:), with a value or not
     // One list per tick: (slot, value text) of the input sample.
     std::vector<std::vector<std::pair<std::int32_t, std::string>>> samples;
 

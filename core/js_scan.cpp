@@ -18,9 +18,9 @@ bool identStart(char c) { return std::isalpha(static_cast<unsigned char>(c)) || 
 bool identPart(char c) { return identStart(c) || std::isdigit(static_cast<unsigned char>(c)); }
 
 // Longest first, so that `===` is not read as `==` then `=`.
-constexpr std::array<std::string_view, 24> kPuncts = {
-    ">>>=", "===", "!==", "**=", "<<=", ">>=", ">>>", "==", "!=", "<=", ">=", "&&",
-    "||",   "+=",  "-=",  "*=",  "/=",  "%=",  "++",  "--", "=>", ":=", "<<", ">>"};
+constexpr std::array<std::string_view, 27> kPuncts = {
+    ">>>=", "===", "!==", "**=", "<<=", ">>=", ">>>", "&&=", "||=", "==", "!=", "<=", ">=", "&&",
+    "||",   "+=",  "-=",  "*=",  "/=",  "%=",  "&=",  "|=",  "^=",  "++", "--", "=>", ":="};
 
 std::vector<Token> tokenize(std::string_view s) {
     std::vector<Token> out;
@@ -82,6 +82,14 @@ bool isAssignOp(std::string_view p) {
 
 bool precededByDot(const std::vector<Token>& t, std::size_t i) { return i > 0 && t[i - 1].text == "."; }
 
+// Whether token i follows an operand (a name, a number, a string, a closing bracket): a `!` there is binary.
+bool afterOperand(const std::vector<Token>& t, std::size_t i) {
+    if (i == 0) return false;
+    const Token& p = t[i - 1];
+    return (p.kind == Token::Ident && !isKeyword(p.text)) || p.kind == Token::Number || p.kind == Token::String ||
+           p.text == ")" || p.text == "]";
+}
+
 } // namespace
 
 SyntaxHint syntaxHint(std::string_view text, bool condition) {
@@ -118,8 +126,8 @@ SyntaxHint syntaxHint(std::string_view text, bool condition) {
         case Token::Punct:
             if (p == "==" || p == "!=" || p == "&&" || p == "||")
                 note(shared, SyntaxHint::Shared, tok, std::string(p));
-            else if (p == ":=" || p == "&" || p == "|" || (p == "=" && condition))
-                note(strong, SyntaxHint::NumericOnly, tok, std::string(p));
+            else if (p == ":=" || p == "&" || p == "|" || (p == "=" && condition) || (p == "!" && afterOperand(t, i)))
+                note(strong, SyntaxHint::NumericOnly, tok, std::string(p)); // binary `!` is the calculator's ≠
             else if (p == "===" || p == "!==" || p == "++" || p == "--" || p == "{" || p == "[" ||
                      (p == ";" && condition) || (isAssignOp(p) && p != "="))
                 note(strong, SyntaxHint::JsOnly, tok, std::string(p));

@@ -43,7 +43,7 @@ void scanExpressions(const Document& doc, const Tree& tree, Found& jsOnly, Found
     };
     for (const TreeNode& n : tree.nodes) {
         // The built-in templates are written for the numeric grammar and run on either memory.
-        if (n.loc.file && n.loc.file->rfind("<built-in>/", 0) == 0) continue;
+        if (fromBuiltinTemplate(n.loc)) continue;
         if (n.type == NodeType::Condition || n.type == NodeType::Action) node(n.fields, n.type == NodeType::Condition);
     }
     if (!tree.nodes.empty()) return;
@@ -56,6 +56,8 @@ void scanExpressions(const Document& doc, const Tree& tree, Found& jsOnly, Found
 }
 
 } // namespace
+
+bool fromBuiltinTemplate(const SourceLoc& loc) { return loc.file && loc.file->rfind("<built-in>/", 0) == 0; }
 
 std::optional<MemoryKind> parseMemoryKind(std::string_view text) {
     const std::string t = lower(text);

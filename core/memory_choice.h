@@ -30,6 +30,9 @@ const char* memoryKindName(MemoryKind k); // "JavaScript" / "numeric"
 MemoryChoice chooseMemory(const Document& doc, const SourceLoc& memoryImport, const Tree& tree,
                           std::optional<MemoryKind> forced);
 
+// Whether `loc` is inside the built-in template library (written for the numeric grammar, run on both).
+bool fromBuiltinTemplate(const SourceLoc& loc);
+
 // One line for validate and the Errors panel: "runs on JavaScript memory: `import.memory` (file:2:3)".
 std::string describeMemory(const MemoryChoice& c);
 

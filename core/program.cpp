@@ -4,11 +4,29 @@
 #include "js_prelude.h"
 #include "js_scan.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <set>
 
 namespace tp {
+
+// The whole of `s` as a double, whatever the C locale says (Qt sets it from the environment, and a German
+// one would read `1.5` as 1 with strtod). A leading `+` is accepted, as strtod did.
+bool readDouble(std::string_view s, double& out) {
+    if (!s.empty() && s[0] == '+') s.remove_prefix(1);
+    if (s.empty() || s[0] == '+' || s[0] == ' ') return false;
+    const bool negative = s[0] == '-';
+    std::string_view body = negative ? s.substr(1) : s;
+    if (body.size() > 2 && body[0] == '0' && (body[1] == 'x' || body[1] == 'X')) { // hexadecimal, as strtod
+        body.remove_prefix(2);
+        const auto r = std::from_chars(body.data(), body.data() + body.size(), out, std::chars_format::hex);
+        if (negative) out = -out;
+        return r.ec == std::errc() && r.ptr == body.data() + body.size();
+    }
+    const auto r = std::from_chars(s.data(), s.data() + s.size(), out);
+    return r.ec == std::errc() && r.ptr == s.data() + s.size();
+}
 
 std::optional<double> parseNumber(const std::string& raw) {
     std::string text = raw;
@@ -17,9 +35,8 @@ std::optional<double> parseNumber(const std::string& raw) {
     if (start == std::string::npos)
         return text.empty() && raw.empty() ? std::optional<double>(0.0) : std::nullopt;
     text = text.substr(start);
-    char* end = nullptr;
-    double v = std::strtod(text.c_str(), &end);
-    if (end && *end == '\0' && !std::isnan(v)) return v;
+    double v = 0;
+    if (readDouble(text, v) && !std::isnan(v)) return v;
     if (text == "true" || text == "True" || text == "TRUE" || text == "yes") return 1.0;
     if (text == "false" || text == "False" || text == "FALSE" || text == "no") return 0.0;
     if (std::optional<State> s = parseState(text)) return static_cast<double>(*s);
@@ -80,7 +97,8 @@ class Compiler {
     void buildCondition(const TreeNode& n, ExecNode& e);
     void buildAction(const TreeNode& n, ExecNode& e, const std::vector<RawAssign>& assigns);
     // The JavaScript memory's forms of the above: each expression becomes one compiled function.
-    std::int32_t jsFunction(const TreeNode& n, const Value& v, std::string text, bool condition);
+    std::int32_t jsFunction(const TreeNode& n, const Value& v, std::string text, bool condition,
+                            const std::string& lead = {});
     void buildJsCondition(const TreeNode& n, ExecNode& e);
     void buildJsAction(const TreeNode& n, ExecNode& e);
     void declareJsVariables();
@@ -275,7 +293,6 @@ void Compiler::buildCondition(const TreeNode& n, ExecNode& e) {
 
 namespace {
 
-bool fromBuiltin(const TreeNode& n) { return n.loc.file && n.loc.file->rfind("<built-in>/", 0) == 0; }
 
 // The built-in templates are written in the numeric grammar; on the JavaScript memory their expressions
 // are read with the same meaning: `=` compares, binary `!` is `!=`, `&` and `|` are logical.
@@ -315,21 +332,23 @@ std::string numericToJs(const std::string& text) {
 
 } // namespace
 
-std::int32_t Compiler::jsFunction(const TreeNode& n, const Value& v, std::string text, bool condition) {
-    if (fromBuiltin(n)) text = numericToJs(text);
+std::int32_t Compiler::jsFunction(const TreeNode& n, const Value& v, std::string text, bool condition,
+                                  const std::string& lead) {
+    if (fromBuiltinTemplate(n.loc)) text = numericToJs(text);
     JsFunction f;
     f.node = static_cast<std::int32_t>(&n - tree_.nodes.data());
     // The expression starts on the function's first line, so a line inside it is a line of the source.
-    const std::string head = condition ? "function () { return (" : "function () {";
-    f.source = head + text + (condition ? "\n) != false; }" : "\n}");
+    // `lead` (an assignment's `target = (`) comes before it on that line and is not the user's text.
+    const std::string head = (condition ? "function () { return (" : "function () {") + lead;
+    f.source = head + text + (condition ? "\n) != false; }" : lead.empty() ? "\n}" : "\n); }");
     f.textBegin = head.size();
     f.textSize = text.size();
     f.where = v;
     f.lines.push_back(v.locate(0));
     for (std::size_t i = 0; i < text.size(); ++i)
         if (text[i] == '\n') f.lines.push_back(v.locate(static_cast<int>(i + 1)));
-    if (mayAssign(text))
-        for (const std::string& name : stateMentions(text))
+    if (mayAssign(lead + text))
+        for (const std::string& name : stateMentions(lead + text))
             if (std::int32_t slot = p_.slot(name); slot >= 0 && slot < p_.js.firstVariable) f.stateSlots.push_back(slot);
     p_.js.functions.push_back(std::move(f));
     return static_cast<std::int32_t>(p_.js.functions.size() - 1);
@@ -397,9 +416,7 @@ void Compiler::buildJsAction(const TreeNode& n, ExecNode& e) {
                     continue;
                 }
                 std::string rhs = trim(en.value.text()) == "default" ? std::string("1") : en.value.text();
-                // `target = (` precedes the expression on its line: the line numbers stay the expression's.
-                const Value shifted = en.value;
-                p_.assigns.push_back({-1, jsFunction(n, shifted, en.key + " = (" + rhs + "\n);", false)});
+                p_.assigns.push_back({-1, jsFunction(n, en.value, rhs, false, en.key + " = (")});
             }
         }
     }
@@ -447,12 +464,8 @@ void Compiler::declareJsVariables() {
                                               "` has no built-in shape and no script defines it: it is an empty object");
     }
     for (std::int32_t s : withoutValue) {
-        if (s < p_.js.firstVariable) continue;
-        if (p_.js.initial.size() <= static_cast<std::size_t>(s)) {
-            p_.js.initial.resize(s + 1);
-            p_.js.initialLoc.resize(s + 1);
-        }
-        if (p_.js.initial[s].empty()) p_.js.initial[s] = "0";
+        if (p_.js.declared.size() <= static_cast<std::size_t>(s)) p_.js.declared.resize(s + 1);
+        p_.js.declared[s] = 1;
     }
     // Variables only a sample sets or an action assigns are not created before that, as in ABTM-2: until
     // then reading one is a ReferenceError.
@@ -529,6 +542,7 @@ Program Compiler::run() {
     if (js()) {
         p_.js.initial.resize(p_.slotNames.size());
         p_.js.initialLoc.resize(p_.slotNames.size());
+        p_.js.declared.resize(p_.slotNames.size());
         // Sets a heap up once: syntax errors in every function, scripts and initial values that throw.
         JsMemory check(p_, &diags_);
         if (!check.ready()) failed_ = true;
@@ -539,8 +553,6 @@ Program Compiler::run() {
 }
 
 } // namespace
-
-namespace {
 
 std::string jsonQuote(const std::string& s) {
     std::string out = "\"";
@@ -560,8 +572,6 @@ std::string jsonQuote(const std::string& s) {
     return out + "\"";
 }
 
-} // namespace
-
 std::string yamlToValueText(const Value& v) {
     switch (v.kind()) {
     case Value::Kind::Null:
@@ -572,10 +582,8 @@ std::string yamlToValueText(const Value& v) {
         if (t == "true" || t == "True" || t == "TRUE") return "true";
         if (t == "false" || t == "False" || t == "FALSE") return "false";
         if (t == "null" || t == "Null" || t == "NULL" || t == "~" || t.empty()) return "null";
-        char* end = nullptr;
-        double d = std::strtod(t.c_str(), &end);
-        if (end && *end == '\0' && !std::isspace(static_cast<unsigned char>(t[0])) && std::isfinite(d))
-            return numberText(d);
+        double d = 0;
+        if (readDouble(t, d) && std::isfinite(d)) return numberText(d);
         if (t == ".inf" || t == ".Inf") return "Infinity";
         if (t == "-.inf" || t == "-.Inf") return "-Infinity";
         return jsonQuote(t);

@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -78,8 +79,14 @@ Program compileProgram(const Tree& tree, Diagnostics& diags, const CompileOption
 std::vector<std::vector<std::pair<std::int32_t, double>>>
 compileSamples(const Value& samples, Program& program, Diagnostics& diags);
 
+// `s` as a JSON string ("..." with \" \\ and control characters escaped).
+std::string jsonQuote(const std::string& s);
+
 // A sample value as a JavaScript value text (JSON): numbers, true/false, null, strings, maps, lists.
 std::string yamlToValueText(const Value& v);
+
+// The whole of `s` as a double (locale-independent); false when it is not exactly one.
+bool readDouble(std::string_view s, double& out);
 
 // A number as written in a file: 12, -1.5, 1e3, true/false, a state name, or a constant expression.
 std::optional<double> parseNumber(const std::string& text);

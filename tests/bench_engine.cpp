@@ -7,6 +7,8 @@
 #include "executor.h"
 #include "trace.h"
 
+#include "bench_text.h"
+
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -18,16 +20,13 @@
 #include <string>
 #include <vector>
 
+using tp::benchtext::cat;
+using tp::benchtext::thousands;
+
 namespace {
 
 constexpr std::uint32_t kSeed = 20240611;
 
-// Concatenation by appending (GCC 12's -Wrestrict misfires on `"literal" + std::string` at -O2 and above).
-template <class... Parts> std::string cat(const Parts&... parts) {
-    std::string s;
-    (s.append(parts), ...);
-    return s;
-}
 
 // `count` latches under one parallel root: root -> l<K> (t/latch) -> c<K> (a condition on x).
 std::string latchText(int count) {
@@ -138,15 +137,6 @@ struct Inputs {
     }
 };
 
-std::string thousands(long long n) {
-    const std::string digits = std::to_string(n);
-    std::string s;
-    for (std::size_t i = 0; i < digits.size(); ++i) {
-        if (i > 0 && (digits.size() - i) % 3 == 0) s += ',';
-        s += digits[i];
-    }
-    return s;
-}
 
 // ---- Loading --------------------------------------------------------------------------------------------
 

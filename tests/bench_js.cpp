@@ -9,6 +9,8 @@
 #include "js_heap.h"
 #include "js_prelude.h"
 
+#include "bench_text.h"
+
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -17,24 +19,12 @@
 #include <string>
 #include <vector>
 
+using tp::benchtext::cat;
+using tp::benchtext::thousands;
+
 namespace {
 
-// Concatenation by appending (GCC 12's -Wrestrict misfires on `"literal" + std::string` at -O2 and above).
-template <class... Parts> std::string cat(const Parts&... parts) {
-    std::string s;
-    (s.append(parts), ...);
-    return s;
-}
 
-std::string thousands(long long n) {
-    const std::string digits = std::to_string(n);
-    std::string s;
-    for (std::size_t i = 0; i < digits.size(); ++i) {
-        if (i > 0 && (digits.size() - i) % 3 == 0) s += ',';
-        s += digits[i];
-    }
-    return s;
-}
 
 // This thread's CPU time in seconds: what Google Benchmark's CPU column reports, so that the ratio in the
 // label does not depend on how loaded the machine is.

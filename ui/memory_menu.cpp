@@ -65,7 +65,11 @@ QMenu* makeMemoryMenu(DocumentSession* session, QWidget* parent) {
     // The checks and the reason follow the document each time the menu opens.
     QObject::connect(menu, &QMenu::aboutToShow, menu, [=] {
         const Document* doc = session->document();
-        const QString key = doc && doc->memory.isScalar() ? QString::fromStdString(doc->memory.text()) : QString();
+        // The key as the file spells it (`js`, `JavaScript`): checked by the kind it names.
+        std::optional<MemoryKind> kind;
+        if (doc && doc->memory.isScalar()) kind = parseMemoryKind(doc->memory.text());
+        const QString key = !kind ? QString() : *kind == MemoryKind::JavaScript ? QStringLiteral("javascript")
+                                                                              : QStringLiteral("numeric");
         for (QAction* a : group->actions()) a->setChecked(a->data().toString() == key);
         const Build* b = session->build();
         why->setText(b ? QString::fromStdString(describeMemory(b->memory)) : QObject::tr("No document"));
