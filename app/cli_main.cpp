@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -29,6 +30,7 @@ Commands:
   expand FILE      print the template-free (expanded) YAML
   run FILE         tick the tree and print each tick
   dot FILE         print Graphviz DOT of the tree
+  format FILE      rewrite FILE in the canonical style (--check: only say whether it is)
 
 Run `treeplate-cli COMMAND --help` for a command's options.
 Exit status: 0 success, 1 the file has errors, 2 bad command line.
@@ -67,6 +69,16 @@ node returns its false state and the run goes on.
   --memory M         javascript or numeric, instead of the document's choice
 )";
 
+constexpr const char* kFormatHelp = R"(Usage: treeplate-cli format FILE [-o OUT] [--check]
+
+Rewrites FILE in Treeplate's canonical style (the style of Edit > Format Document): the same document,
+sections in the order read, flow-style leaves, quoting only where YAML needs it. Comments other than a
+template's are not kept. Without -o, FILE is replaced atomically.
+  -o, --output OUT   write to OUT instead of FILE ("-" for standard output)
+  --check            write nothing; exit 1 when FILE is not in the canonical style (for CI)
+Exit status: 0 formatted (or already so), 1 the file does not read as YAML or is not formatted (--check).
+)";
+
 constexpr const char* kDotHelp =
     R"(Usage: treeplate-cli dot FILE [--expanded] [--states-at TICK] [--positions] [-o OUT]
 
@@ -82,7 +94,7 @@ struct Args {
     std::string command, file, output, samples, format = "text";
     std::optional<MemoryKind> memory;
     long ticks = -1, statesAt = -1;
-    bool strict = false, states = false, expanded = false, positions = false, help = false;
+    bool strict = false, states = false, expanded = false, positions = false, help = false, check = false;
 };
 
 int usageError(const std::string& msg, const std::string& command = {}) {
@@ -103,6 +115,7 @@ const char* helpFor(const std::string& cmd) {
     if (cmd == "expand") return kExpandHelp;
     if (cmd == "run") return kRunHelp;
     if (cmd == "dot") return kDotHelp;
+    if (cmd == "format") return kFormatHelp;
     return nullptr;
 }
 
@@ -121,7 +134,7 @@ std::optional<int> parseArgs(int argc, char** argv, Args& a) {
     a.command = v[0];
     const char* help = helpFor(a.command);
     if (!help)
-        return usageError("unknown command `" + a.command + "` (expected validate, expand, run or dot)");
+        return usageError("unknown command `" + a.command + "` (expected validate, expand, run, dot or format)");
     for (std::size_t i = 1; i < v.size(); ++i) {
         const std::string& s = v[i];
         auto value = [&](const char* what) -> std::optional<std::string> {
@@ -142,7 +155,9 @@ std::optional<int> parseArgs(int argc, char** argv, Args& a) {
             a.expanded = true;
         else if (s == "--positions" && a.command == "dot")
             a.positions = true;
-        else if ((s == "-o" || s == "--output") && (a.command == "expand" || a.command == "dot")) {
+        else if (s == "--check" && a.command == "format")
+            a.check = true;
+        else if ((s == "-o" || s == "--output") && (a.command == "expand" || a.command == "dot" || a.command == "format")) {
             auto x = value("file");
             if (!x) return need(s);
             a.output = *x;
@@ -380,6 +395,39 @@ int cmdRun(const Args& a) {
     return 0;
 }
 
+int cmdFormat(const Args& a) {
+    std::ifstream in(a.file, std::ios::binary);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (!in.good() && !in.eof()) {
+        std::cerr << a.file << ": error: cannot read the file\n";
+        return 1;
+    }
+    Diagnostics d;
+    std::optional<Document> doc = parseDocument(text, a.file, d);
+    if (!doc || d.hasErrors()) {
+        printDiagnostics(d, std::cerr);
+        std::cerr << a.file << ": not formatted: the file does not read\n";
+        return 1;
+    }
+    const std::string formatted = saveDocument(*doc);
+    if (a.check) {
+        if (formatted == text) return 0;
+        std::cout << a.file << ": not in the canonical style (`treeplate-cli format " << a.file << "` rewrites it)\n";
+        return 1;
+    }
+    if (a.output == "-") {
+        std::cout << formatted;
+        return 0;
+    }
+    const std::string target = a.output.empty() ? a.file : a.output;
+    if (target == a.file && formatted == text) return 0; // nothing to write
+    if (!writeFileAtomically(target, formatted)) {
+        std::cerr << target << ": error: cannot write the file\n";
+        return 1;
+    }
+    return 0;
+}
+
 int cmdDot(const Args& a) {
     auto b = load(a);
     printDiagnostics(b->diags, std::cerr);
@@ -420,6 +468,7 @@ int main(int argc, char** argv) {
         if (a.command == "validate") return cmdValidate(a);
         if (a.command == "expand") return cmdExpand(a);
         if (a.command == "run") return cmdRun(a);
+        if (a.command == "format") return cmdFormat(a);
         return cmdDot(a);
     } catch (const std::exception& e) {
         std::cerr << a.file << ": internal error: " << e.what() << "\n";

@@ -52,6 +52,8 @@ std::optional<double> parseNumber(const std::string& raw) {
 
 namespace {
 
+constexpr std::size_t kMaxJsHeld = 900000;
+
 bool isIdentifier(std::string_view s) {
     if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
     for (char c : s)
@@ -543,9 +545,18 @@ Program Compiler::run() {
         p_.js.initial.resize(p_.slotNames.size());
         p_.js.initialLoc.resize(p_.slotNames.size());
         p_.js.declared.resize(p_.slotNames.size());
-        // Sets a heap up once: syntax errors in every function, scripts and initial values that throw.
-        JsMemory check(p_, &diags_);
-        if (!check.ready()) failed_ = true;
+        // Every name and compiled function holds a slot of Duktape's value stack, which stops at 1,000,000.
+        const std::size_t held = p_.slotNames.size() + p_.js.functions.size();
+        if (held > kMaxJsHeld) {
+            diags_.error({tree_.root >= 0 ? tree_.nodes[tree_.root].loc : SourceLoc{}},
+                         "the tree is too large for the JavaScript memory: " + std::to_string(held) +
+                             " variables, node states and expressions (at most " + std::to_string(kMaxJsHeld) + ")");
+            failed_ = true;
+        } else {
+            // Sets a heap up once: syntax errors in every function, scripts and initial values that throw.
+            JsMemory check(p_, &diags_);
+            if (!check.ready()) failed_ = true;
+        }
     }
     p_.root = tree_.root;
     if (failed_ || diags_.hasErrors()) p_.root = -1;

@@ -128,6 +128,7 @@ class TestCli : public QObject {
     void runJavaScriptValues();
     void runReportsEvaluationErrors();
     void javaScriptSyntaxErrorIsLocated();
+    void formatRewritesAndChecks();
 };
 
 void TestCli::initTestCase() {
@@ -613,6 +614,39 @@ void TestCli::javaScriptSyntaxErrorIsLocated() {
     const Result r = cli({"validate", file});
     QCOMPARE(r.code, 1);
     QVERIFY2(r.out.startsWith((file + ":3:").toUtf8()) && r.out.contains(": error: SyntaxError"), qPrintable(describe(r)));
+}
+
+// format: --check fails on a hand-written file and passes after format rewrote it in place; -o writes elsewhere.
+void TestCli::formatRewritesAndChecks() {
+    QTemporaryDir dir;
+    const QString file = dir.filePath(QStringLiteral("latch.yaml"));
+    QVERIFY(QFile::copy(latch(), file));
+    const Result check = cli({"format", file, "--check"});
+    QCOMPARE(check.code, 1);
+    QVERIFY2(check.out.contains("not in the canonical style"), qPrintable(describe(check)));
+    const QString copy = dir.filePath(QStringLiteral("copy.yaml"));
+    RUN_OK(toCopy, {"format", file, "-o", copy});
+    RUN_OK(inPlace, {"format", file});
+    QFile a(file), b(copy);
+    QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
+    const QByteArray formatted = a.readAll();
+    QCOMPARE(formatted, b.readAll());
+    QFile original(latch());
+    QVERIFY(original.open(QIODevice::ReadOnly));
+    QVERIFY(formatted != original.readAll()); // rewritten...
+    QVERIFY(formatted.contains("templates:") && formatted.contains("example:")); // ...the same sections
+    RUN_OK(again, {"format", file, "--check"});
+    // The formatted file runs as the original did.
+    RUN_OK(before, {"run", latch()});
+    RUN_OK(after, {"run", file});
+    QCOMPARE(after.out, before.out);
+    QFile broken(dir.filePath(QStringLiteral("broken.yaml")));
+    QVERIFY(broken.open(QIODevice::WriteOnly));
+    broken.write("nodes:\n  a: {type: action\n");
+    broken.close();
+    const Result bad = cli({"format", broken.fileName()});
+    QCOMPARE(bad.code, 1);
+    QVERIFY2(bad.err.contains("does not read"), qPrintable(describe(bad)));
 }
 
 void TestCli::badArguments_data() {

@@ -200,13 +200,23 @@ void MainWindow::createActions() {
         session_->prepareChange();
         session_->undoStack()->redo();
     });
-    redoAction->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence::Redo});
+    // Ctrl+Shift+Z, and Ctrl+Y as on Windows; QKeySequence::Redo is one of the two on each platform (on
+    // X11 Ctrl+Shift+Z itself), and a key bound twice is an ambiguous shortcut that does nothing.
+    QList<QKeySequence> redoKeys{QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)};
+    redoAction->setShortcuts(redoKeys);
     auto updateUndo = [this, undo, undoAction, redoAction] {
         undoAction->setEnabled(undo->canUndo());
         redoAction->setEnabled(undo->canRedo());
         undoAction->setText(undo->canUndo() ? tr("&Undo %1").arg(undo->undoText()) : tr("&Undo"));
         redoAction->setText(undo->canRedo() ? tr("&Redo %1").arg(undo->redoText()) : tr("&Redo"));
     };
+    // Rewrites the whole file in the canonical style (treeplate-cli format writes the same), one undo step.
+    make("formatDocument", tr("&Format Document"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_I), [this] {
+        QString why;
+        if (!session_->edit(tr("Format Document"), [](Document&, std::string&) { return true; }, &why))
+            statusBar()->showMessage(why == tr("Nothing changed.") ? tr("The document is already formatted.") : why,
+                                     6000);
+    });
     connect(undo, &QUndoStack::indexChanged, this, updateUndo);
     connect(undo, &QUndoStack::cleanChanged, this, updateUndo);
     updateUndo();
@@ -283,6 +293,8 @@ void MainWindow::createMenus() {
     for (const char* n :
          {"quickAdd", "addChild", "insertParent", "moveUp", "moveDown", "rename", "inlineInstance"})
         editMenu_->addAction(action(n));
+    editMenu_->addSeparator();
+    editMenu_->addAction(action("formatDocument"));
     viewMenu_ = menuBar()->addMenu(tr("&View"));
     for (const char* n : {"zoomIn", "zoomOut", "fit"}) viewMenu_->addAction(action(n));
     viewMenu_->addSeparator();
