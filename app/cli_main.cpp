@@ -1,9 +1,11 @@
 // treeplate-cli: validate, expand, run and draw behavior-tree files from the command line.
 #include "build.h"
+#include "document_edit.h"
 #include "document_io.h"
 #include "dot_writer.h"
 #include "executor.h"
 #include "js_heap.h"
+#include "text_patch.h"
 #include "view_tree.h"
 
 #include <cstdio>
@@ -31,6 +33,7 @@ Commands:
   run FILE         tick the tree and print each tick
   dot FILE         print Graphviz DOT of the tree
   format FILE      rewrite FILE in the canonical style (--check: only say whether it is)
+  rename FILE OLD NEW   rename a node (--template: a template) and every reference to it
 
 Run `treeplate-cli COMMAND --help` for a command's options.
 Exit status: 0 success, 1 the file has errors, 2 bad command line.
@@ -79,6 +82,17 @@ template's are not kept. Without -o, FILE is replaced atomically.
 Exit status: 0 formatted (or already so), 1 the file does not read as YAML or is not formatted (--check).
 )";
 
+constexpr const char* kRenameHelp = R"(Usage: treeplate-cli rename FILE OLD NEW [--template] [-o OUT]
+
+Renames node OLD to NEW with every reference to it (children lists, the root, arguments, `__STATE__OLD`
+in expressions, samples), as F2 in the app does; with --template, template OLD and every `t/OLD`. When
+only names change, only the places where they are written are rewritten: comments, style and layout stay.
+Without -o, FILE is replaced atomically.
+  --template         rename a template instead of a node
+  -o, --output OUT   write to OUT instead of FILE ("-" for standard output)
+Exit status: 0 renamed, 1 the file does not read or the rename is refused (the reason is printed).
+)";
+
 constexpr const char* kDotHelp =
     R"(Usage: treeplate-cli dot FILE [--expanded] [--states-at TICK] [--positions] [-o OUT]
 
@@ -92,9 +106,11 @@ template's name and arguments) unless --expanded.
 
 struct Args {
     std::string command, file, output, samples, format = "text";
+    std::vector<std::string> names; // rename: OLD NEW
     std::optional<MemoryKind> memory;
     long ticks = -1, statesAt = -1;
-    bool strict = false, states = false, expanded = false, positions = false, help = false, check = false;
+    bool strict = false, states = false, expanded = false, positions = false, help = false, check = false,
+         templ = false;
 };
 
 int usageError(const std::string& msg, const std::string& command = {}) {
@@ -116,6 +132,7 @@ const char* helpFor(const std::string& cmd) {
     if (cmd == "run") return kRunHelp;
     if (cmd == "dot") return kDotHelp;
     if (cmd == "format") return kFormatHelp;
+    if (cmd == "rename") return kRenameHelp;
     return nullptr;
 }
 
@@ -134,7 +151,7 @@ std::optional<int> parseArgs(int argc, char** argv, Args& a) {
     a.command = v[0];
     const char* help = helpFor(a.command);
     if (!help)
-        return usageError("unknown command `" + a.command + "` (expected validate, expand, run, dot or format)");
+        return usageError("unknown command `" + a.command + "` (expected validate, expand, run, dot, format or rename)");
     for (std::size_t i = 1; i < v.size(); ++i) {
         const std::string& s = v[i];
         auto value = [&](const char* what) -> std::optional<std::string> {
@@ -157,7 +174,10 @@ std::optional<int> parseArgs(int argc, char** argv, Args& a) {
             a.positions = true;
         else if (s == "--check" && a.command == "format")
             a.check = true;
-        else if ((s == "-o" || s == "--output") && (a.command == "expand" || a.command == "dot" || a.command == "format")) {
+        else if (s == "--template" && a.command == "rename")
+            a.templ = true;
+        else if ((s == "-o" || s == "--output") && (a.command == "expand" || a.command == "dot" || a.command == "format" ||
+                                                  a.command == "rename")) {
             auto x = value("file");
             if (!x) return need(s);
             a.output = *x;
@@ -192,12 +212,15 @@ std::optional<int> parseArgs(int argc, char** argv, Args& a) {
             return usageError("unknown option `" + s + "` for " + a.command, a.command);
         } else if (a.file.empty()) {
             a.file = s;
+        } else if (a.command == "rename" && a.names.size() < 2) {
+            a.names.push_back(s);
         } else {
             return usageError("more than one FILE given (`" + a.file + "` and `" + s + "`)", a.command);
         }
     }
     if (a.help) return std::nullopt;
     if (a.file.empty()) return usageError(a.command + " needs a FILE", a.command);
+    if (a.command == "rename" && a.names.size() != 2) return usageError("rename needs FILE OLD NEW", a.command);
     if (!std::filesystem::exists(a.file)) {
         std::cerr << a.file << ": error: no such file\n";
         return 1;
@@ -395,37 +418,67 @@ int cmdRun(const Args& a) {
     return 0;
 }
 
-int cmdFormat(const Args& a) {
+// Reads FILE as text and as a document; nullopt (with the reason printed) when it does not read.
+std::optional<std::pair<std::string, Document>> readDocument(const Args& a) {
     std::ifstream in(a.file, std::ios::binary);
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (!in.good() && !in.eof()) {
         std::cerr << a.file << ": error: cannot read the file\n";
-        return 1;
+        return std::nullopt;
     }
     Diagnostics d;
     std::optional<Document> doc = parseDocument(text, a.file, d);
     if (!doc || d.hasErrors()) {
         printDiagnostics(d, std::cerr);
-        std::cerr << a.file << ": not formatted: the file does not read\n";
+        std::cerr << a.file << ": the file does not read\n";
+        return std::nullopt;
+    }
+    return std::make_pair(std::move(text), std::move(*doc));
+}
+
+// Writes `text` where -o says (FILE itself without it, atomically; "-" is standard output).
+int writeResult(const Args& a, const std::string& text, const std::string& unchanged) {
+    if (a.output == "-") {
+        std::cout << text;
+        return 0;
+    }
+    const std::string target = a.output.empty() ? a.file : a.output;
+    if (target == a.file && text == unchanged) return 0;
+    if (!writeFileAtomically(target, text)) {
+        std::cerr << target << ": error: cannot write the file\n";
         return 1;
     }
-    const std::string formatted = saveDocument(*doc);
+    return 0;
+}
+
+int cmdRename(const Args& a) {
+    auto read = readDocument(a);
+    if (!read) return 1;
+    auto& [text, before] = *read;
+    Document after = before;
+    std::string why;
+    const bool ok = a.templ ? renameTemplate(after, a.names[0], a.names[1], &why)
+                            : renameNode(after, a.names[0], a.names[1], &why);
+    if (!ok) {
+        std::cerr << a.file << ": error: cannot rename `" << a.names[0] << "`: " << why << "\n";
+        return 1;
+    }
+    // The same patch as the app's F2: only the places that hold the names, when that is all that changed.
+    const std::optional<std::string> patched = patchScalars(text, before, after);
+    return writeResult(a, patched ? *patched : saveDocument(after), text);
+}
+
+int cmdFormat(const Args& a) {
+    auto read = readDocument(a);
+    if (!read) return 1;
+    const auto& [text, doc] = *read;
+    const std::string formatted = saveDocument(doc);
     if (a.check) {
         if (formatted == text) return 0;
         std::cout << a.file << ": not in the canonical style (`treeplate-cli format " << a.file << "` rewrites it)\n";
         return 1;
     }
-    if (a.output == "-") {
-        std::cout << formatted;
-        return 0;
-    }
-    const std::string target = a.output.empty() ? a.file : a.output;
-    if (target == a.file && formatted == text) return 0; // nothing to write
-    if (!writeFileAtomically(target, formatted)) {
-        std::cerr << target << ": error: cannot write the file\n";
-        return 1;
-    }
-    return 0;
+    return writeResult(a, formatted, text);
 }
 
 int cmdDot(const Args& a) {
@@ -469,6 +522,7 @@ int main(int argc, char** argv) {
         if (a.command == "expand") return cmdExpand(a);
         if (a.command == "run") return cmdRun(a);
         if (a.command == "format") return cmdFormat(a);
+        if (a.command == "rename") return cmdRename(a);
         return cmdDot(a);
     } catch (const std::exception& e) {
         std::cerr << a.file << ": internal error: " << e.what() << "\n";

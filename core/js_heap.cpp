@@ -64,7 +64,9 @@ namespace {
 
 constexpr std::size_t kHeader = 16; // keeps the blocks 16-byte aligned
 
-tp::JsHeap::Impl* implOf(void* udata) { return static_cast<tp::JsHeap::Impl*>(udata); }
+tp::JsHeap::Impl* implOf(void* udata) {
+    return static_cast<tp::JsHeap::Impl*>(udata);
+}
 
 void* heapAlloc(void* udata, duk_size_t size) {
     auto* d = implOf(udata);
@@ -115,7 +117,8 @@ duk_ret_t describeError(duk_context* ctx, void* udata) {
     if (duk_is_error(ctx, -1)) {
         if (duk_get_prop_string(ctx, -1, "lineNumber")) e->line = duk_to_int(ctx, -1);
         duk_pop(ctx);
-        if (duk_get_prop_string(ctx, -1, "fileName") && duk_is_string(ctx, -1)) e->file = duk_get_string(ctx, -1);
+        if (duk_get_prop_string(ctx, -1, "fileName") && duk_is_string(ctx, -1))
+            e->file = duk_get_string(ctx, -1);
         duk_pop(ctx);
     }
     e->message = duk_to_string(ctx, -1);
@@ -154,7 +157,7 @@ duk_ret_t deleteGlobal(duk_context* ctx, void*) {
 duk_ret_t putGlobal(duk_context* ctx, void*) {
     duk_push_global_object(ctx); // [key, value, global]
     duk_dup(ctx, -3);
-    duk_dup(ctx, -3);            // [key, value, global, key, value]
+    duk_dup(ctx, -3); // [key, value, global, key, value]
     duk_put_prop(ctx, -3);
     return 0;
 }
@@ -219,8 +222,9 @@ std::string JsHeap::Impl::textAt(duk_idx_t idx, double* numberOut) {
     disarm();
     if (!ok) {
         rearmAfterTimeout();
-        std::string why = timedOut ? std::string("stopped after ") + std::to_string(limits.callTime.count()) + " ms"
-                                    : duk_safe_to_string(ctx, -1);
+        std::string why =
+            timedOut ? std::string("stopped after ") + std::to_string(limits.callTime.count()) + " ms"
+                     : duk_safe_to_string(ctx, -1);
         duk_pop(ctx);
         std::string quoted = "\"<not writable as JSON: ";
         for (char c : why)
@@ -296,7 +300,8 @@ bool JsHeap::runScript(const std::string& source, const std::string& name, JsErr
     return true;
 }
 
-std::optional<int> JsHeap::compileFunction(const std::string& source, const std::string& name, JsError& error) {
+std::optional<int> JsHeap::compileFunction(const std::string& source, const std::string& name,
+                                           JsError& error) {
     duk_context* ctx = d_->ctx;
     duk_push_string(ctx, name.c_str());
     if (duk_pcompile_lstring_filename(ctx, DUK_COMPILE_FUNCTION, source.data(), source.size()) != 0) {
@@ -405,7 +410,9 @@ std::optional<std::string> JsHeap::evaluate(const std::string& source, JsError& 
     return t;
 }
 
-std::size_t JsHeap::heapBytes() const { return d_->used; }
+std::size_t JsHeap::heapBytes() const {
+    return d_->used;
+}
 
 void JsHeap::beginTick() {
     d_->inTick = false;
@@ -441,7 +448,8 @@ std::string numberText(double v) {
     if (k <= n && n <= 21)
         out = digits + std::string(static_cast<std::size_t>(n - k), '0');
     else if (0 < n && n <= 21)
-        out = digits.substr(0, static_cast<std::size_t>(n)) + "." + digits.substr(static_cast<std::size_t>(n));
+        out =
+            digits.substr(0, static_cast<std::size_t>(n)) + "." + digits.substr(static_cast<std::size_t>(n));
     else if (-6 < n && n <= 0)
         out = "0." + std::string(static_cast<std::size_t>(-n), '0') + digits;
     else

@@ -24,7 +24,8 @@ struct JsError {
 };
 
 struct JsLimits {
-    std::chrono::milliseconds callTime{1000}; // one call (a condition, an action, a script), or a tick's calls
+    std::chrono::milliseconds callTime{
+        1000}; // one call (a condition, an action, a script), or a tick's calls
     std::size_t heapBytes = std::size_t(512) << 20;
 };
 

@@ -3,16 +3,18 @@
 #include "js_prelude.h"
 #include "program.h"
 
-#include <cmath>
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstring>
 
 namespace tp {
 
 namespace {
 
-SourceLoc scriptLoc(const std::string& name, int line) { return {internPath(name), line > 0 ? line : 1, 1}; }
+SourceLoc scriptLoc(const std::string& name, int line) {
+    return {internPath(name), line > 0 ? line : 1, 1};
+}
 
 // Duktape names only the line of a syntax error. The character is found by compiling prefixes of the
 // expression without their closing: a prefix that merely stops early fails at "end of input" (or an
@@ -30,8 +32,10 @@ SourceLoc syntaxErrorLoc(JsHeap& heap, const JsFunction& f, int line, const Sour
     if (!failsHere(hi)) return f.where.locate(static_cast<int>(f.textSize)); // it failed at its end
     while (lo < hi) {
         const std::size_t mid = (lo + hi) / 2;
-        if (failsHere(mid)) hi = mid;
-        else lo = mid + 1;
+        if (failsHere(mid))
+            hi = mid;
+        else
+            lo = mid + 1;
     }
     (void)line;
     SourceLoc at = f.where.locate(static_cast<int>(lo - 1));

@@ -23,7 +23,9 @@ class JsMemory {
     JsMemory(const Program& program, Diagnostics* diags, JsLimits limits = {});
 
     // Calls function `fn` (a condition when `truthy` is given). False: it threw, `error` says why.
-    bool call(int fn, JsError& error, bool* truthy = nullptr) { return heap_.call(functionIndex_[fn], error, truthy); }
+    bool call(int fn, JsError& error, bool* truthy = nullptr) {
+        return heap_.call(functionIndex_[fn], error, truthy);
+    }
     void beginTick() { heap_.beginTick(); }
     void endTick() { heap_.endTick(); }
     // A node state as the executor set it: mirrored into `__STATE__<node>`.
@@ -47,7 +49,7 @@ class JsMemory {
     std::vector<int> names_;         // per slot: the interned global name
     std::vector<int> functionIndex_; // per JsProgram function: the heap's function index
     std::vector<std::string> texts_;
-    std::vector<double> numbers_;    // per slot: the number last read (NaN bits when not a number)
+    std::vector<double> numbers_; // per slot: the number last read (NaN bits when not a number)
     std::vector<char> isNumber_;
     bool ready_ = true;
 };

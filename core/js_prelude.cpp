@@ -69,17 +69,32 @@ struct Known {
     std::string_view package, message;
 };
 constexpr std::array<Known, 21> kKnown = {{
-    {"std_msgs", "Bool"},           {"std_msgs", "Int32"},          {"std_msgs", "Int64"},
-    {"std_msgs", "Float32"},        {"std_msgs", "Float64"},        {"std_msgs", "String"},
-    {"std_msgs", "Header"},         {"std_msgs", "Empty"},          {"geometry_msgs", "Point"},
-    {"geometry_msgs", "Quaternion"}, {"geometry_msgs", "Pose"},      {"geometry_msgs", "PoseStamped"},
-    {"geometry_msgs", "Twist"},     {"geometry_msgs", "Vector3"},   {"actionlib_msgs", "GoalID"},
-    {"actionlib_msgs", "GoalStatus"}, {"move_base_msgs", "MoveBaseGoal"},
-    {"move_base_msgs", "MoveBaseActionGoal"}, {"move_base_msgs", "MoveBaseActionFeedback"},
-    {"move_base_msgs", "MoveBaseActionResult"}, {"rosgraph_msgs", "Clock"},
+    {"std_msgs", "Bool"},
+    {"std_msgs", "Int32"},
+    {"std_msgs", "Int64"},
+    {"std_msgs", "Float32"},
+    {"std_msgs", "Float64"},
+    {"std_msgs", "String"},
+    {"std_msgs", "Header"},
+    {"std_msgs", "Empty"},
+    {"geometry_msgs", "Point"},
+    {"geometry_msgs", "Quaternion"},
+    {"geometry_msgs", "Pose"},
+    {"geometry_msgs", "PoseStamped"},
+    {"geometry_msgs", "Twist"},
+    {"geometry_msgs", "Vector3"},
+    {"actionlib_msgs", "GoalID"},
+    {"actionlib_msgs", "GoalStatus"},
+    {"move_base_msgs", "MoveBaseGoal"},
+    {"move_base_msgs", "MoveBaseActionGoal"},
+    {"move_base_msgs", "MoveBaseActionFeedback"},
+    {"move_base_msgs", "MoveBaseActionResult"},
+    {"rosgraph_msgs", "Clock"},
 }};
 
-bool identChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+bool identChar(char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+}
 
 } // namespace
 

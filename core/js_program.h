@@ -13,8 +13,8 @@
 namespace tp {
 
 struct JsFunction {
-    std::string source;                   // a function expression: `function () { ... }`
-    std::size_t textBegin = 0;            // the expression's text is source[textBegin, textBegin + textSize)
+    std::string source;        // a function expression: `function () { ... }`
+    std::size_t textBegin = 0; // the expression's text is source[textBegin, textBegin + textSize)
     std::size_t textSize = 0;
     Value where;                          // the scalar it was written as: locates a character of the text
     std::int32_t node = -1;               // the node whose condition or action it is
@@ -23,7 +23,7 @@ struct JsFunction {
 };
 
 struct JsScript {
-    std::string name;   // the path, for messages
+    std::string name; // the path, for messages
     std::string source;
 };
 
@@ -41,7 +41,8 @@ struct JsProgram {
     SourceLoc locate(std::size_t fn, int line) const {
         const auto& l = functions[fn].lines;
         if (l.empty()) return {};
-        return l[static_cast<std::size_t>(line >= 1 && static_cast<std::size_t>(line) <= l.size() ? line - 1 : 0)];
+        return l[static_cast<std::size_t>(line >= 1 && static_cast<std::size_t>(line) <= l.size() ? line - 1
+                                                                                                  : 0)];
     }
 };
 

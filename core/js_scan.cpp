@@ -14,8 +14,12 @@ struct Token {
     int offset;
 };
 
-bool identStart(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_' || c == '$'; }
-bool identPart(char c) { return identStart(c) || std::isdigit(static_cast<unsigned char>(c)); }
+bool identStart(char c) {
+    return std::isalpha(static_cast<unsigned char>(c)) || c == '_' || c == '$';
+}
+bool identPart(char c) {
+    return identStart(c) || std::isdigit(static_cast<unsigned char>(c));
+}
 
 // Longest first, so that `===` is not read as `==` then `=`.
 constexpr std::array<std::string_view, 27> kPuncts = {
@@ -70,24 +74,26 @@ std::vector<Token> tokenize(std::string_view s) {
 
 bool isKeyword(std::string_view w) {
     static constexpr std::array<std::string_view, 17> kw = {
-        "var",    "let", "const", "for",      "while", "if",         "else", "function", "return",
-        "typeof", "new", "in",    "instanceof", "do",  "switch",     "break", "continue"};
+        "var",    "let", "const", "for",        "while", "if",     "else",  "function", "return",
+        "typeof", "new", "in",    "instanceof", "do",    "switch", "break", "continue"};
     return std::find(kw.begin(), kw.end(), w) != kw.end();
 }
 
 bool isAssignOp(std::string_view p) {
-    return p == "=" || (p.size() >= 2 && p.back() == '=' && p != "==" && p != "!=" && p != "<=" && p != ">=" &&
-                        p != "===" && p != "!==");
+    return p == "=" || (p.size() >= 2 && p.back() == '=' && p != "==" && p != "!=" && p != "<=" &&
+                        p != ">=" && p != "===" && p != "!==");
 }
 
-bool precededByDot(const std::vector<Token>& t, std::size_t i) { return i > 0 && t[i - 1].text == "."; }
+bool precededByDot(const std::vector<Token>& t, std::size_t i) {
+    return i > 0 && t[i - 1].text == ".";
+}
 
 // Whether token i follows an operand (a name, a number, a string, a closing bracket): a `!` there is binary.
 bool afterOperand(const std::vector<Token>& t, std::size_t i) {
     if (i == 0) return false;
     const Token& p = t[i - 1];
-    return (p.kind == Token::Ident && !isKeyword(p.text)) || p.kind == Token::Number || p.kind == Token::String ||
-           p.text == ")" || p.text == "]";
+    return (p.kind == Token::Ident && !isKeyword(p.text)) || p.kind == Token::Number ||
+           p.kind == Token::String || p.text == ")" || p.text == "]";
 }
 
 } // namespace
@@ -126,8 +132,10 @@ SyntaxHint syntaxHint(std::string_view text, bool condition) {
         case Token::Punct:
             if (p == "==" || p == "!=" || p == "&&" || p == "||")
                 note(shared, SyntaxHint::Shared, tok, std::string(p));
-            else if (p == ":=" || p == "&" || p == "|" || (p == "=" && condition) || (p == "!" && afterOperand(t, i)))
-                note(strong, SyntaxHint::NumericOnly, tok, std::string(p)); // binary `!` is the calculator's ≠
+            else if (p == ":=" || p == "&" || p == "|" || (p == "=" && condition) ||
+                     (p == "!" && afterOperand(t, i)))
+                note(strong, SyntaxHint::NumericOnly, tok,
+                     std::string(p)); // binary `!` is the calculator's ≠
             else if (p == "===" || p == "!==" || p == "++" || p == "--" || p == "{" || p == "[" ||
                      (p == ";" && condition) || (isAssignOp(p) && p != "="))
                 note(strong, SyntaxHint::JsOnly, tok, std::string(p));
@@ -149,11 +157,14 @@ std::vector<std::string> assignedGlobals(std::string_view text) {
         bool expectName = true;
         for (std::size_t j = i + 1; j < t.size(); ++j) {
             const std::string_view p = t[j].text;
-            if (p == "(" || p == "[" || p == "{") ++depth;
+            if (p == "(" || p == "[" || p == "{")
+                ++depth;
             else if (p == ")" || p == "]" || p == "}") {
                 if (--depth < 0) break;
-            } else if (depth == 0 && p == ";") break;
-            else if (depth == 0 && p == ",") expectName = true;
+            } else if (depth == 0 && p == ";")
+                break;
+            else if (depth == 0 && p == ",")
+                expectName = true;
             else if (expectName && t[j].kind == Token::Ident) {
                 locals.emplace_back(p);
                 expectName = false;
@@ -174,8 +185,8 @@ std::vector<std::string> assignedGlobals(std::string_view text) {
         const std::size_t j = i + 1;
         const bool member = j < t.size() && (t[j].text == "." || t[j].text == "[");
         const bool prefixed = i > 0 && (t[i - 1].text == "++" || t[i - 1].text == "--");
-        const bool assigned =
-            j < t.size() && t[j].kind == Token::Punct && (isAssignOp(t[j].text) || t[j].text == "++" || t[j].text == "--");
+        const bool assigned = j < t.size() && t[j].kind == Token::Punct &&
+                              (isAssignOp(t[j].text) || t[j].text == "++" || t[j].text == "--");
         if (!member && (assigned || prefixed)) add(t[i].text);
     }
     return out;
@@ -192,7 +203,8 @@ std::vector<std::string> stateMentions(std::string_view text) {
 
 bool mayAssign(std::string_view text) {
     for (const Token& tok : tokenize(text))
-        if (tok.kind == Token::Punct && (isAssignOp(tok.text) || tok.text == "++" || tok.text == "--")) return true;
+        if (tok.kind == Token::Punct && (isAssignOp(tok.text) || tok.text == "++" || tok.text == "--"))
+            return true;
     return false;
 }
 

@@ -24,8 +24,6 @@ using tp::benchtext::thousands;
 
 namespace {
 
-
-
 // This thread's CPU time in seconds: what Google Benchmark's CPU column reports, so that the ratio in the
 // label does not depend on how loaded the machine is.
 double cpuSeconds() {
@@ -40,8 +38,10 @@ std::string fixed(double v, int digits) {
     return buf;
 }
 
-constexpr const char* kJsVars = "mode: \"'moving'\", pose: \"{x: 10.2, y: 3.5, z: 0}\", limit: 0.5, speed: 1.5";
-constexpr const char* kJsGlobals = "var mode = 'moving', pose = {x: 10.2, y: 3.5, z: 0}, limit = 0.5, speed = 1.5;\n";
+constexpr const char* kJsVars =
+    "mode: \"'moving'\", pose: \"{x: 10.2, y: 3.5, z: 0}\", limit: 0.5, speed: 1.5";
+constexpr const char* kJsGlobals =
+    "var mode = 'moving', pose = {x: 10.2, y: 3.5, z: 0}, limit = 0.5, speed = 1.5;\n";
 
 // Condition k's JavaScript expression: a string comparison, a call, property reads, a few variables.
 std::string jsCondition(int k) {
@@ -80,14 +80,17 @@ std::string parallelTree(int count, const std::string& head, bool js) {
     for (int k = 0; k < count; ++k) {
         const std::string K = std::to_string(k);
         if (js)
-            y += cat("  c", K, ": {type: condition, expr: \"", jsCondition(k), "\", true_state: S, false_state: F}\n");
+            y += cat("  c", K, ": {type: condition, expr: \"", jsCondition(k),
+                     "\", true_state: S, false_state: F}\n");
         else
             y += cat("  c", K, ": {type: condition, S: \"", numericCondition(k), "\", F: default}\n");
     }
     return y;
 }
 
-std::string jsTree(int count) { return parallelTree(count, cat("memory: javascript\nvars: {", kJsVars, "}\n"), true); }
+std::string jsTree(int count) {
+    return parallelTree(count, cat("memory: javascript\nvars: {", kJsVars, "}\n"), true);
+}
 std::string numericTree(int count) {
     return parallelTree(count, "vars: {mode: 1, px: 10.2, py: 3.5, pz: 0, limit: 0.5, speed: 1.5}\n", false);
 }
@@ -101,7 +104,8 @@ struct EvalBaseline {
 
     explicit EvalBaseline(int count) {
         tp::JsError e;
-        ok = heap.runScript(tp::jsConstantsPrelude(), "<constants>", e) && heap.runScript(kJsGlobals, "<vars>", e);
+        ok = heap.runScript(tp::jsConstantsPrelude(), "<constants>", e) &&
+             heap.runScript(kJsGlobals, "<vars>", e);
         if (!ok) error = e.message;
         for (int k = 0; k < count; ++k) sources.push_back(cat("(", jsCondition(k), "\n) != false"));
     }
@@ -177,9 +181,10 @@ void BM_JsTickCompiled(benchmark::State& state) {
     state.counters["ticks/s"] =
         benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
     state.counters["eval/compiled"] = compiled > 0 ? eval / compiled : 0;
-    state.SetLabel(cat("tick, ", thousands(count), " JS conditions under a parallel, compiled: ",
-                       fixed(compiled * 1e3, 3), " ms/tick (CPU) vs eval per tick ", fixed(eval * 1e3, 2), " ms = ",
-                       fixed(compiled > 0 ? eval / compiled : 0, 1), "x faster (target < 0.6 ms, >= 20x)"));
+    state.SetLabel(cat(
+        "tick, ", thousands(count), " JS conditions under a parallel, compiled: ", fixed(compiled * 1e3, 3),
+        " ms/tick (CPU) vs eval per tick ", fixed(eval * 1e3, 2),
+        " ms = ", fixed(compiled > 0 ? eval / compiled : 0, 1), "x faster (target < 0.6 ms, >= 20x)"));
 }
 
 // (b) The same condition texts evaluated from source every tick.
@@ -199,7 +204,8 @@ void BM_JsTickEval(benchmark::State& state) {
     state.counters["ticks/s"] =
         benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
     state.counters["true"] = trues;
-    state.SetLabel(cat("eval per tick baseline: ", thousands(count), " JS condition texts via JsHeap::evaluate"));
+    state.SetLabel(
+        cat("eval per tick baseline: ", thousands(count), " JS condition texts via JsHeap::evaluate"));
 }
 
 // A numeric tree of as many conditions, for comparison.

@@ -129,6 +129,7 @@ class TestCli : public QObject {
     void runReportsEvaluationErrors();
     void javaScriptSyntaxErrorIsLocated();
     void formatRewritesAndChecks();
+    void renameChangesOnlyTheNamesLines();
 };
 
 void TestCli::initTestCase() {
@@ -647,6 +648,34 @@ void TestCli::formatRewritesAndChecks() {
     const Result bad = cli({"format", broken.fileName()});
     QCOMPARE(bad.code, 1);
     QVERIFY2(bad.err.contains("does not read"), qPrintable(describe(bad)));
+}
+
+// rename: `diff` of the file shows only the lines that hold the name (issue 10's steps); a refused rename
+// says why and leaves the file alone.
+void TestCli::renameChangesOnlyTheNamesLines() {
+    QTemporaryDir dir;
+    const QString file = dir.filePath(QStringLiteral("latch.yaml"));
+    QVERIFY(QFile::copy(latch(), file));
+    QFile f(latch());
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QList<QByteArray> before = f.readAll().split('\n');
+    RUN_OK(r, {"rename", file, "c", "ready"});
+    QFile g(file);
+    QVERIFY(g.open(QIODevice::ReadOnly));
+    const QList<QByteArray> after = g.readAll().split('\n');
+    QCOMPARE(after.size(), before.size());
+    QStringList changed;
+    for (qsizetype i = 0; i < before.size(); ++i)
+        if (before[i] != after[i]) changed << QString::fromUtf8(after[i]);
+    QCOMPARE(changed, (QStringList{"  example: {type: t/latch, child: ready}",
+                                   "  ready: {type: condition, S: x = 1, F: x = 2, R: default}"}));
+    RUN_OK(run, {"run", file});
+    QVERIFY2(run.out.contains("tick 4: example = SUCCESS"), qPrintable(describe(run)));
+    const Result refused = cli({"rename", file, "ready", "example"});
+    QCOMPARE(refused.code, 1);
+    QVERIFY2(refused.err.contains("cannot rename `ready`"), qPrintable(describe(refused)));
+    const Result usage = cli({"rename", file, "ready"});
+    QCOMPARE(usage.code, 2);
 }
 
 void TestCli::badArguments_data() {

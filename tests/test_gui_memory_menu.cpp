@@ -1,8 +1,8 @@
 // Debug ▸ Memory, driven with the keys a user presses: the choice is written into the document's own
 // `memory:` key as one undoable edit, the build runs on it, and the menu says which memory and why.
+#include "document_session.h"
 #include "gui_test_util.h"
 #include "main_window.h"
-#include "document_session.h"
 
 #include <QMenu>
 #include <QMenuBar>
@@ -96,7 +96,8 @@ void TestGuiMemoryMenu::saysWhyInTheMenu() {
         if (a->isChecked()) checked = a;
     }
     QVERIFY2(checked && checked->text().contains(QStringLiteral("JavaScript")), qPrintable(texts.join('|')));
-    QVERIFY2(texts.last().startsWith(QStringLiteral("runs on JavaScript memory: the document's `memory: javascript`")),
+    QVERIFY2(texts.last().startsWith(
+                 QStringLiteral("runs on JavaScript memory: the document's `memory: javascript`")),
              qPrintable(texts.join('|')));
     QTest::keyClick(memory, Qt::Key_Escape);
 }

@@ -44,9 +44,10 @@ void TestGuiShortcuts::noKeyIsBoundTwice() {
     QStringList clashes;
     int keys = 0;
     for (QAction* a : w_->findChildren<QAction*>()) {
-        QObject* scope = a->shortcutContext() == Qt::WindowShortcut || a->shortcutContext() == Qt::ApplicationShortcut
-                             ? static_cast<QObject*>(w_)
-                             : a->parent();
+        QObject* scope =
+            a->shortcutContext() == Qt::WindowShortcut || a->shortcutContext() == Qt::ApplicationShortcut
+                ? static_cast<QObject*>(w_)
+                : a->parent();
         QStringList own;
         for (const QKeySequence& k : a->shortcuts()) {
             const QString key = k.toString();

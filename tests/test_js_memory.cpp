@@ -31,17 +31,21 @@ using namespace tp;
 using namespace tp::test;
 
 // QCOMPARE of two std::strings that prints both when they differ.
-#define QCOMPARE_S(actual, expected) QCOMPARE(QString::fromStdString(actual), QString::fromStdString(expected))
+#define QCOMPARE_S(actual, expected)                                                                         \
+    QCOMPARE(QString::fromStdString(actual), QString::fromStdString(expected))
 
 namespace {
 
 std::string shared(const std::string& rel) {
-    return QFileInfo(QStringLiteral(TREEPLATE_RESOURCES "/../../shared/examples/abtm2/") + QString::fromStdString(rel))
+    return QFileInfo(QStringLiteral(TREEPLATE_RESOURCES "/../../shared/examples/abtm2/") +
+                     QString::fromStdString(rel))
         .absoluteFilePath()
         .toStdString();
 }
 
-std::string resource(const std::string& rel) { return std::string(TREEPLATE_RESOURCES) + "/" + rel; }
+std::string resource(const std::string& rel) {
+    return std::string(TREEPLATE_RESOURCES) + "/" + rel;
+}
 
 void writeFile(const QString& path, const std::string& text) {
     QDir().mkpath(QFileInfo(path).absolutePath());
@@ -123,15 +127,16 @@ std::string inChild(const std::function<int()>& fn, double seconds) {
         }
         usleep(5000);
     }
-    if (WIFEXITED(status)) return WEXITSTATUS(status) == 0 ? "ok" : "exit " + std::to_string(WEXITSTATUS(status));
+    if (WIFEXITED(status))
+        return WEXITSTATUS(status) == 0 ? "ok" : "exit " + std::to_string(WEXITSTATUS(status));
     if (WIFSIGNALED(status)) return "signal " + std::to_string(WTERMSIG(status));
     return "unknown";
 }
 
 // A one-condition JavaScript document.
 std::string conditionDoc(const std::string& expr, const std::string& states) {
-    return "memory: javascript\nvars: {x: 0}\nnodes:\n  c:\n    type: condition\n    expr: " + yq(expr) + "\n" +
-           states;
+    return "memory: javascript\nvars: {x: 0}\nnodes:\n  c:\n    type: condition\n    expr: " + yq(expr) +
+           "\n" + states;
 }
 
 } // namespace
@@ -199,15 +204,16 @@ class TestJsMemory : public QObject {
     void abtm2Example1();
 };
 
-// ---- Conditions ---------------------------------------------------------------------------------------------
+// ---- Conditions
+// ---------------------------------------------------------------------------------------------
 
 void TestJsMemory::looseTruth_data() {
     QTest::addColumn<QString>("expr");
     QTest::addColumn<QString>("state");
     const char* rows[][2] = {
-        {"0", "F"},         {"''", "F"},    {"false", "F"}, {"'0'", "F"},       {"[]", "F"},  {"' '", "F"},
-        {"undefined", "S"}, {"NaN", "S"},   {"{}", "S"},    {"'x'", "S"},       {"1", "S"},   {"null", "S"},
-        {"true", "S"},      {"x > -1", "S"}, {"x", "F"},    {"'false'", "S"},   {"-1", "S"},  {"[1, 2]", "S"},
+        {"0", "F"},         {"''", "F"},     {"false", "F"}, {"'0'", "F"},     {"[]", "F"}, {"' '", "F"},
+        {"undefined", "S"}, {"NaN", "S"},    {"{}", "S"},    {"'x'", "S"},     {"1", "S"},  {"null", "S"},
+        {"true", "S"},      {"x > -1", "S"}, {"x", "F"},     {"'false'", "S"}, {"-1", "S"}, {"[1, 2]", "S"},
     };
     for (auto& r : rows) QTest::newRow(r[0]) << QString(r[0]) << QString(r[1]);
 }
@@ -232,8 +238,8 @@ void TestJsMemory::trueAndFalseStates() {
     } cases[] = {
         {"1", "    true_state: FAILURE\n    false_state: S\n", 'F'},
         {"0", "    true_state: F\n    false_state: SUCCESS\n", 'S'},
-        {"1", "", 'S'},                                   // missing true_state: S
-        {"0", "", 'R'},                                   // missing false_state: R
+        {"1", "", 'S'}, // missing true_state: S
+        {"0", "", 'R'}, // missing false_state: R
         {"0", "    true_state: F\n", 'R'},
         {"1", "    false_state: F\n", 'S'},
         {"default", "    true_state: F\n    false_state: S\n", 'F'}, // default is true
@@ -280,7 +286,8 @@ samples:
     QVERIFY(ex.errors().empty());
 }
 
-// ---- Actions and node states --------------------------------------------------------------------------------
+// ---- Actions and node states
+// --------------------------------------------------------------------------------
 
 void TestJsMemory::multiStatementActions() {
     auto b = mustBuild(R"Y(memory: javascript
@@ -402,7 +409,8 @@ nodes:
     QVERIFY(!ex.tickedInLastTick(b->tree.find("c")));
 }
 
-// ---- Changes, trace, step back ------------------------------------------------------------------------------
+// ---- Changes, trace, step back
+// ------------------------------------------------------------------------------
 
 void TestJsMemory::changesAreDecidedByJson() {
     auto b = mustBuild(R"Y(memory: javascript
@@ -453,12 +461,14 @@ nodes:
         QVERIFY(ex.textTrace().textsAt(t) == saved[t]);
         // The heap took the values back: the next tick continues from them.
         ex.tick();
-        QVERIFY2(ex.texts() == saved[t + 1], ("texts after rewindTo(" + std::to_string(t) + ") and a tick").c_str());
+        QVERIFY2(ex.texts() == saved[t + 1],
+                 ("texts after rewindTo(" + std::to_string(t) + ") and a tick").c_str());
         QVERIFY(ex.textTrace().textsAt(t + 1) == saved[t + 1]);
     }
 }
 
-// ---- Samples and user edits ---------------------------------------------------------------------------------
+// ---- Samples and user edits
+// ---------------------------------------------------------------------------------
 
 void TestJsMemory::samplesAreWholeValues() {
     auto b = mustBuild(R"Y(memory: javascript
@@ -539,10 +549,22 @@ p: 0.1
                                       "v.yaml", d);
     QVERIFY(v && v->isMap());
     const std::pair<const char*, const char*> expect[] = {
-        {"a", "12"},          {"b", "\"12\""},  {"c", "\"x\""},   {"d", "null"},
-        {"e", "true"},        {"f", "[1,\"a\",null]"}, {"g", "{\"k\":\"v\",\"n\":1.5}"},
-        {"h", "\"hello world\""}, {"i", "\"~\""}, {"j", "-300"},   {"k", "null"},
-        {"l", "\"true\""},    {"m", R"("a\"b\\c")"}, {"n", "null"}, {"o", "false"}, {"p", "0.1"},
+        {"a", "12"},
+        {"b", "\"12\""},
+        {"c", "\"x\""},
+        {"d", "null"},
+        {"e", "true"},
+        {"f", "[1,\"a\",null]"},
+        {"g", "{\"k\":\"v\",\"n\":1.5}"},
+        {"h", "\"hello world\""},
+        {"i", "\"~\""},
+        {"j", "-300"},
+        {"k", "null"},
+        {"l", "\"true\""},
+        {"m", R"("a\"b\\c")"},
+        {"n", "null"},
+        {"o", "false"},
+        {"p", "0.1"},
     };
     for (const auto& [key, text] : expect) {
         const Value* x = v->find(key);
@@ -551,7 +573,8 @@ p: 0.1
     }
 }
 
-// ---- The numeric memory's ABTM-2 dialect --------------------------------------------------------------------
+// ---- The numeric memory's ABTM-2 dialect
+// --------------------------------------------------------------------
 
 void TestJsMemory::calculatorDialect() {
     auto b = mustBuild(R"Y(nodes:
@@ -573,7 +596,8 @@ void TestJsMemory::calculatorDialect() {
     QVERIFY(ex.texts().empty());
 }
 
-// ---- Memory choice ------------------------------------------------------------------------------------------
+// ---- Memory choice
+// ------------------------------------------------------------------------------------------
 
 void TestJsMemory::memoryKeyWinsOverDetection() {
     auto js = buildFromText(R"Y(memory: javascript
@@ -596,13 +620,14 @@ nodes:
 void TestJsMemory::buildOptionOverridesKey() {
     BuildOptions opt;
     opt.memory = MemoryKind::Numeric;
-    auto b = buildFromText("memory: javascript\nnodes:\n  c: {type: condition, S: \"x > 1\", F: default}\n", "o.yaml",
-                           opt);
+    auto b = buildFromText("memory: javascript\nnodes:\n  c: {type: condition, S: \"x > 1\", F: default}\n",
+                           "o.yaml", opt);
     QVERIFY(b->runnable());
     QCOMPARE(b->memory.kind, MemoryKind::Numeric);
     QVERIFY2(b->memory.reason.find("--memory") != std::string::npos, b->memory.reason.c_str());
     opt.memory = MemoryKind::JavaScript;
-    auto c = buildFromText("memory: numeric\nnodes:\n  c: {type: condition, S: \"x > 1\", F: default}\n", "o.yaml", opt);
+    auto c = buildFromText("memory: numeric\nnodes:\n  c: {type: condition, S: \"x > 1\", F: default}\n",
+                           "o.yaml", opt);
     QCOMPARE(c->memory.kind, MemoryKind::JavaScript);
     QCOMPARE(c->program.memory, MemoryKind::JavaScript);
 }
@@ -644,13 +669,14 @@ void TestJsMemory::javaScriptOnlySyntax() {
     auto b = buildFromText(yaml.toStdString(), "s.yaml");
     QVERIFY2(b->runnable(), b->diags.formatAll().c_str());
     QCOMPARE(b->memory.kind, MemoryKind::JavaScript);
-    QVERIFY2(b->memory.reason.find("`" + what.toStdString() + "`") != std::string::npos, b->memory.reason.c_str());
+    QVERIFY2(b->memory.reason.find("`" + what.toStdString() + "`") != std::string::npos,
+             b->memory.reason.c_str());
 }
 
 void TestJsMemory::sharedSyntaxAloneIsJavaScript() {
     for (const char* expr : {"x == 1", "x > 1 && y < 2", "x != 1", "x > 1 || y > 1"}) {
-        auto b = buildFromText(std::string("nodes:\n  c: {type: condition, S: ") + yq(expr) + ", F: default}\n",
-                               "s.yaml");
+        auto b = buildFromText(
+            std::string("nodes:\n  c: {type: condition, S: ") + yq(expr) + ", F: default}\n", "s.yaml");
         QVERIFY2(b->runnable(), expr);
         QVERIFY2(b->memory.kind == MemoryKind::JavaScript, expr);
     }
@@ -670,10 +696,12 @@ void TestJsMemory::sharedSyntaxWithSingleEqualsIsNumeric() {
 }
 
 void TestJsMemory::abtm1FilesAreNumeric() {
-    for (const char* f : {"examples/latch.yaml", "examples/sequence_star.yaml", "examples/abtm/flight_test.yaml"}) {
+    for (const char* f :
+         {"examples/latch.yaml", "examples/sequence_star.yaml", "examples/abtm/flight_test.yaml"}) {
         auto b = buildFromFile(resource(f));
         QVERIFY2(b->runnable(), b->diags.formatAll().c_str());
-        QVERIFY2(b->memory.kind == MemoryKind::Numeric, (std::string(f) + ": " + describeMemory(b->memory)).c_str());
+        QVERIFY2(b->memory.kind == MemoryKind::Numeric,
+                 (std::string(f) + ": " + describeMemory(b->memory)).c_str());
     }
 }
 
@@ -735,20 +763,23 @@ void TestJsMemory::builtinLatchDoesNotDecideForUser() {
 }
 
 void TestJsMemory::describeMemoryNamesReasonAndPlace() {
-    const std::string yaml = "nodes:\n  root: {type: sequence, children: [c]}\n  c: {type: condition, expr: \"m == 'a'\"}\n";
+    const std::string yaml =
+        "nodes:\n  root: {type: sequence, children: [c]}\n  c: {type: condition, expr: \"m == 'a'\"}\n";
     auto b = buildFromText(yaml, "where.yaml");
     QVERIFY(b->runnable());
     const std::string d = describeMemory(b->memory);
     QVERIFY2(d.find("JavaScript") != std::string::npos, d.c_str());
     QVERIFY2(d.find("`'`") != std::string::npos, d.c_str());
     const auto [line, col] = lineAndColumnAfter(yaml, "expr: \"m == ");
-    QVERIFY2(d.find("where.yaml:" + std::to_string(line) + ":" + std::to_string(col)) != std::string::npos, d.c_str());
+    QVERIFY2(d.find("where.yaml:" + std::to_string(line) + ":" + std::to_string(col)) != std::string::npos,
+             d.c_str());
     auto n = buildFromText("nodes:\n  c: {type: condition, S: \"x > 1\", F: default}\n", "plain.yaml");
     const std::string dn = describeMemory(n->memory);
     QVERIFY2(dn.find("numeric") != std::string::npos, dn.c_str());
 }
 
-// ---- ROS ----------------------------------------------------------------------------------------------------
+// ---- ROS
+// ----------------------------------------------------------------------------------------------------
 
 void TestJsMemory::rosShapes_data() {
     QTest::addColumn<QString>("expr");
@@ -777,8 +808,8 @@ void TestJsMemory::rosShapes_data() {
     row("GoalID", "ROS.actionlib_msgs.GoalID()", goalId);
     row("GoalStatus", "ROS.actionlib_msgs.GoalStatus()", goalStatus);
     row("MoveBaseGoal", "ROS.move_base_msgs.MoveBaseGoal()", R"({"target_pose":)" + poseStamped + "}");
-    row("MoveBaseActionGoal position", "ROS.move_base_msgs.MoveBaseActionGoal().goal.target_pose.pose.position",
-        point);
+    row("MoveBaseActionGoal position",
+        "ROS.move_base_msgs.MoveBaseActionGoal().goal.target_pose.pose.position", point);
     row("MoveBaseActionGoal goal_id", "ROS.move_base_msgs.MoveBaseActionGoal().goal_id", goalId);
     row("MoveBaseActionFeedback position",
         "ROS.move_base_msgs.MoveBaseActionFeedback().feedback.base_position.pose.position", point);
@@ -824,9 +855,10 @@ nodes:
     QCOMPARE_S(textOf(ex, *b, "b"), std::string(R"({"data":0})"));
     QCOMPARE_S(textOf(ex, *b, "h2"), std::string(R"({"seq":0,"stamp":{"secs":0,"nsecs":0},"frame_id":""})"));
     std::string error;
-    auto v = evaluateJsLiteral("(function () { var x = ROS.geometry_msgs.PoseStamped(); x.pose.position.x = 3; "
-                               "return ROS.geometry_msgs.PoseStamped().pose.position.x; })()",
-                               error);
+    auto v =
+        evaluateJsLiteral("(function () { var x = ROS.geometry_msgs.PoseStamped(); x.pose.position.x = 3; "
+                          "return ROS.geometry_msgs.PoseStamped().pose.position.x; })()",
+                          error);
     QVERIFY2(v, error.c_str());
     QCOMPARE_S(*v, std::string("0"));
 }
@@ -852,7 +884,8 @@ nodes:
     QCOMPARE_S(textOf(ex, *b, "u2"), std::string("{}"));
 }
 
-// ---- Scripts ------------------------------------------------------------------------------------------------
+// ---- Scripts
+// ------------------------------------------------------------------------------------------------
 
 void TestJsMemory::scriptDefinesFunction() {
     QTemporaryDir dir;
@@ -898,7 +931,8 @@ nodes:
     auto b = buildFromFile(dir.filePath("main.yaml").toStdString());
     const auto d = mentioning(b->diags, "bad script here");
     QVERIFY2(!d.empty(), b->diags.formatAll().c_str());
-    QVERIFY2(d[0].message.find("bad.js") != std::string::npos || d[0].loc.fileName().find("bad.js") != std::string::npos,
+    QVERIFY2(d[0].message.find("bad.js") != std::string::npos ||
+                 d[0].loc.fileName().find("bad.js") != std::string::npos,
              d[0].format().c_str());
     QCOMPARE(d[0].loc.line, 2);
 }
@@ -923,7 +957,8 @@ nodes:
     QCOMPARE_S(textOf(ex, *b, "f"), std::string(R"({"data":43,"mine":true})"));
 }
 
-// ---- Bad input ----------------------------------------------------------------------------------------------
+// ---- Bad input
+// ----------------------------------------------------------------------------------------------
 
 void TestJsMemory::syntaxErrorInConditionIsLocated() {
     const std::string yaml = "memory: javascript\nnodes:\n  root: {type: sequence, children: [c]}\n  c:\n"
@@ -979,7 +1014,8 @@ nodes:
     const EvalError& e = ex.errors()[0];
     QCOMPARE(e.tick, std::size_t(1));
     QCOMPARE(e.node, b->tree.find("c"));
-    QVERIFY2(e.message.find("ReferenceError") != std::string::npos && e.message.find("nosuch") != std::string::npos,
+    QVERIFY2(e.message.find("ReferenceError") != std::string::npos &&
+                 e.message.find("nosuch") != std::string::npos,
              e.message.c_str());
     QCOMPARE(e.loc.line, lineAndColumnAfter(yaml, "expr: \"nosuch >").first);
     QCOMPARE(ex.errors()[1].node, b->tree.find("a"));
@@ -1041,8 +1077,9 @@ void TestJsMemory::endlessLoopIsStopped() {
 }
 
 void TestJsMemory::endlessLoopWithCatchIsStopped() {
-    for (const char* body : {"for(;;){ try { while(true){} } catch(e) {} }",
-                             "for(;;){ try { for(;;){ try { while(true){} } catch(e) {} } } finally { n = n; } }"}) {
+    for (const char* body :
+         {"for(;;){ try { while(true){} } catch(e) {} }",
+          "for(;;){ try { for(;;){ try { while(true){} } catch(e) {} } } finally { n = n; } }"}) {
         auto b = mustBuild(loopDoc(body));
         QVERIFY(b->runnable());
         const std::string r = inChild([&] { return endlessLoopChild(*b); }, 20);
@@ -1089,7 +1126,8 @@ nodes:
 void TestJsMemory::hostileGetterDoesNotHang() {
     // Reading a variable back as JSON runs its getters and toJSON: they must be under the time limit too.
     for (const char* body : {"o = {get x() { for (;;) {} }}", "o = {toJSON: function () { for (;;) {} }}"}) {
-        auto b = mustBuild("memory: javascript\nvars: {o: 0}\nnodes:\n  a: {type: action, expr: " + yq(body) + "}\n");
+        auto b = mustBuild("memory: javascript\nvars: {o: 0}\nnodes:\n  a: {type: action, expr: " + yq(body) +
+                           "}\n");
         QVERIFY(b->runnable());
         const std::string r = inChild(
             [&] {
@@ -1123,7 +1161,8 @@ nodes:
     QCOMPARE_S(r, std::string("ok"));
 }
 
-// ---- Sandbox ------------------------------------------------------------------------------------------------
+// ---- Sandbox
+// ------------------------------------------------------------------------------------------------
 
 void TestJsMemory::noFileOrProcessAccess() {
     JsHeap heap;
@@ -1132,22 +1171,42 @@ void TestJsMemory::noFileOrProcessAccess() {
         std::optional<std::string> v = heap.evaluate(src, e);
         return v ? *v : "<error " + e.message + ">";
     };
-    for (const char* name : {"require", "print", "alert", "process", "module", "exports", "load", "readFile",
-                             "writeFile", "loadFile", "system", "os", "fs", "XMLHttpRequest", "fetch", "setTimeout"})
+    for (const char* name :
+         {"require", "print", "alert", "process", "module", "exports", "load", "readFile", "writeFile",
+          "loadFile", "system", "os", "fs", "XMLHttpRequest", "fetch", "setTimeout"})
         QVERIFY2(eval(std::string("typeof ") + name) == "\"undefined\"", name);
     QCOMPARE_S(eval("typeof Duktape"), std::string("\"object\""));
     for (const char* name : {"fileio", "modSearch", "modLoaded", "readfile", "loadFile"})
         QVERIFY2(eval(std::string("typeof Duktape.") + name) == "\"undefined\"", name);
     // Every global is a standard built-in or Duktape's own object (none of which reads files).
     const std::string globals = eval("Object.getOwnPropertyNames(this).sort().join(' ')");
-    const std::vector<std::string> allowed = {
-        "Array", "ArrayBuffer", "Boolean", "DataView", "Date", "Duktape", "Error", "EvalError", "Float32Array",
-        "Float64Array", "Function", "Infinity", "Int16Array", "Int32Array", "Int8Array", "JSON", "Math", "NaN",
-        "Number", "Object", "Proxy", "RangeError", "ReferenceError", "Reflect", "RegExp", "String", "Symbol",
-        "SyntaxError", "TextDecoder", "TextEncoder", "TypeError", "URIError", "Uint16Array", "Uint32Array",
-        "Uint8Array", "Uint8ClampedArray", "decodeURI", "decodeURIComponent", "encodeURI", "encodeURIComponent",
-        "escape", "eval", "globalThis", "isFinite", "isNaN", "parseFloat", "parseInt", "undefined", "unescape",
-        "Promise", "performance", "CBOR", "Buffer"};
+    const std::vector<std::string> allowed = {"Array",          "ArrayBuffer",
+                                              "Boolean",        "DataView",
+                                              "Date",           "Duktape",
+                                              "Error",          "EvalError",
+                                              "Float32Array",   "Float64Array",
+                                              "Function",       "Infinity",
+                                              "Int16Array",     "Int32Array",
+                                              "Int8Array",      "JSON",
+                                              "Math",           "NaN",
+                                              "Number",         "Object",
+                                              "Proxy",          "RangeError",
+                                              "ReferenceError", "Reflect",
+                                              "RegExp",         "String",
+                                              "Symbol",         "SyntaxError",
+                                              "TextDecoder",    "TextEncoder",
+                                              "TypeError",      "URIError",
+                                              "Uint16Array",    "Uint32Array",
+                                              "Uint8Array",     "Uint8ClampedArray",
+                                              "decodeURI",      "decodeURIComponent",
+                                              "encodeURI",      "encodeURIComponent",
+                                              "escape",         "eval",
+                                              "globalThis",     "isFinite",
+                                              "isNaN",          "parseFloat",
+                                              "parseInt",       "undefined",
+                                              "unescape",       "Promise",
+                                              "performance",    "CBOR",
+                                              "Buffer"};
     std::size_t start = 0;
     while (start < globals.size()) {
         std::size_t end = globals.find(' ', start);
@@ -1155,7 +1214,8 @@ void TestJsMemory::noFileOrProcessAccess() {
         std::string g = globals.substr(start, end - start);
         if (!g.empty() && g.front() == '"') g.erase(0, 1);
         if (!g.empty() && g.back() == '"') g.pop_back();
-        QVERIFY2(std::find(allowed.begin(), allowed.end(), g) != allowed.end(), ("unexpected global " + g).c_str());
+        QVERIFY2(std::find(allowed.begin(), allowed.end(), g) != allowed.end(),
+                 ("unexpected global " + g).c_str());
         start = end + 1;
     }
     // The same in a run's memory.
@@ -1169,7 +1229,8 @@ nodes:
     QCOMPARE(letter(ex, *b, "c"), 'S');
 }
 
-// ---- ABTM-2's files -----------------------------------------------------------------------------------------
+// ---- ABTM-2's files
+// -----------------------------------------------------------------------------------------
 
 void TestJsMemory::abtm2ExamplesValidateAndRun() {
     const QString root = QString::fromStdString(shared(""));
@@ -1187,7 +1248,8 @@ void TestJsMemory::abtm2ExamplesValidateAndRun() {
         QVERIFY2(b->runnable(), path.c_str());
         Executor ex(b->program);
         for (int i = 0; i < 20; ++i) ex.tick();
-        QVERIFY2(ex.errors().empty(), (path + ": " + (ex.errors().empty() ? "" : ex.errors()[0].message)).c_str());
+        QVERIFY2(ex.errors().empty(),
+                 (path + ": " + (ex.errors().empty() ? "" : ex.errors()[0].message)).c_str());
         ++ran;
     }
     QVERIFY(files >= 7);

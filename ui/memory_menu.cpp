@@ -28,7 +28,8 @@ void setMemoryKey(DocumentSession* session, QWidget* parent, const QString& key,
                 std::erase(doc.sectionOrder, "memory");
             } else {
                 doc.memory = Value::scalar(k, doc.memory.loc);
-                if (std::find(doc.sectionOrder.begin(), doc.sectionOrder.end(), "memory") == doc.sectionOrder.end())
+                if (std::find(doc.sectionOrder.begin(), doc.sectionOrder.end(), "memory") ==
+                    doc.sectionOrder.end())
                     doc.sectionOrder.insert(doc.sectionOrder.begin(), "memory");
             }
             return true;
@@ -47,7 +48,8 @@ QMenu* makeMemoryMenu(DocumentSession* session, QWidget* parent) {
         QString label, key, command;
     };
     const Choice choices[] = {
-        {QObject::tr("&Automatic (as the file says)"), QString(), QObject::tr("Choose the memory automatically")},
+        {QObject::tr("&Automatic (as the file says)"), QString(),
+         QObject::tr("Choose the memory automatically")},
         {QObject::tr("&Numeric"), QStringLiteral("numeric"), QObject::tr("Run on numeric memory")},
         {QObject::tr("&JavaScript"), QStringLiteral("javascript"), QObject::tr("Run on JavaScript memory")},
     };
@@ -68,8 +70,9 @@ QMenu* makeMemoryMenu(DocumentSession* session, QWidget* parent) {
         // The key as the file spells it (`js`, `JavaScript`): checked by the kind it names.
         std::optional<MemoryKind> kind;
         if (doc && doc->memory.isScalar()) kind = parseMemoryKind(doc->memory.text());
-        const QString key = !kind ? QString() : *kind == MemoryKind::JavaScript ? QStringLiteral("javascript")
-                                                                              : QStringLiteral("numeric");
+        const QString key = !kind                             ? QString()
+                            : *kind == MemoryKind::JavaScript ? QStringLiteral("javascript")
+                                                              : QStringLiteral("numeric");
         for (QAction* a : group->actions()) a->setChecked(a->data().toString() == key);
         const Build* b = session->build();
         why->setText(b ? QString::fromStdString(describeMemory(b->memory)) : QObject::tr("No document"));
