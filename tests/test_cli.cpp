@@ -310,8 +310,8 @@ void TestCli::runYaml() {
 // ABTM-1's flight test with its separate input file: tick 1 start_tree=1 (nothing yet), tick 2 start_tree=-1
 // makes on_start_tree fail, and with it the sequence and the parallel root.
 void TestCli::runWithSamplesFile() {
-    const QString tree = resource(QStringLiteral("examples/abtm/flight_test.yaml"));
-    const QString input = resource(QStringLiteral("examples/abtm/flight_input.yaml"));
+    const QString tree = resource(QStringLiteral("../../shared/examples/abtm/flight_test.yaml"));
+    const QString input = resource(QStringLiteral("../../shared/examples/abtm/flight_input.yaml"));
     RUN_OK(r, {"run", tree, "--samples", input, "--states"});
     const auto states = rootStates(r);
     QCOMPARE(states.size(), 2);
@@ -331,7 +331,7 @@ void TestCli::runWithSamplesFile() {
 }
 
 void TestCli::runRejectsInputFile() {
-    const Result r = cli({"run", resource(QStringLiteral("examples/abtm/flight_input.yaml"))});
+    const Result r = cli({"run", resource(QStringLiteral("../../shared/examples/abtm/flight_input.yaml"))});
     QVERIFY(r.finished);
     QCOMPARE(r.code, 1);
     QVERIFY(r.out.isEmpty());
@@ -443,8 +443,8 @@ void TestCli::expandRoundTrip_data() {
     QTest::newRow("latch") << resource(QStringLiteral("examples/latch.yaml")) << 1;
     QTest::newRow("sequence_star") << resource(QStringLiteral("examples/sequence_star.yaml")) << 4;
     QTest::newRow("test_template_parser")
-        << resource(QStringLiteral("examples/abtm/test_template_parser.yaml")) << 3;
-    QTest::newRow("flight_test") << resource(QStringLiteral("examples/abtm/flight_test.yaml")) << 0;
+        << resource(QStringLiteral("../../shared/examples/abtm/test_template_parser.yaml")) << 3;
+    QTest::newRow("flight_test") << resource(QStringLiteral("../../shared/examples/abtm/flight_test.yaml")) << 0;
 }
 
 void TestCli::expandRoundTrip() {

@@ -825,7 +825,7 @@ void TestDocumentEdit::renameInTemplate() {
 )"));
     SAME_RUN(before, doc, {{"_example_mask", "_example_guard"}});
     // References by state and by argument inside the template; unpack sections follow too.
-    Document r = load("examples/abtm/test_template_parser.yaml");
+    Document r = load("../../shared/examples/abtm/test_template_parser.yaml");
     Document rBefore = r;
     TemplateDecl& latch = r.templates[0];
     DONE(tp::renameInTemplate(latch, "~seq", "~body", &err));
@@ -868,7 +868,7 @@ nodes: {}
 }
 
 void TestDocumentEdit::renameTemplate() {
-    Document doc = load("examples/abtm/test_template_parser.yaml");
+    Document doc = load("../../shared/examples/abtm/test_template_parser.yaml");
     Document before = doc;
     DONE(tp::renameTemplate(doc, "latch", "memory_latch", &err));
     const std::string s = saveDocument(doc);
@@ -1087,7 +1087,7 @@ void TestDocumentEdit::pasteIntoTemplateCollection() {
 }
 
 void TestDocumentEdit::operationsOnTemplateCollections() {
-    Document doc = load("examples/abtm/test_template_parser.yaml");
+    Document doc = load("../../shared/examples/abtm/test_template_parser.yaml");
     Document before = doc;
     TemplateDecl& latch = doc.templates[0];
     NodeList nodes = templateNodes(latch);
@@ -1273,7 +1273,7 @@ nodes:
 }
 
 void TestDocumentEdit::makeTemplateFlightExample() {
-    Document doc = load("examples/abtm/flight_test.yaml");
+    Document doc = load("../../shared/examples/abtm/flight_test.yaml");
     Diagnostics d;
     doc.samples = parse(R"(samples:
   - {start_tree: 777}
@@ -1425,7 +1425,7 @@ void TestDocumentEdit::inlineSequenceStar() {
 }
 
 void TestDocumentEdit::inlineNestedAndVars() {
-    Document doc = load("examples/abtm/test_template_parser.yaml");
+    Document doc = load("../../shared/examples/abtm/test_template_parser.yaml");
     doc.samples = parse("samples: [{start_tree: 777, SIG_go: 1}, {SIG_go: 1}, {start_tree: 777}]\n").samples;
     Document before = doc;
     DONE(inlineInstance(doc, "seq_latches", &err));
@@ -1494,7 +1494,7 @@ void TestDocumentEdit::inlineRefusals() {
 void TestDocumentEdit::examplesStillLoadAfterEdits_data() {
     QTest::addColumn<QString>("file");
     for (const char* f : {"examples/latch.yaml", "examples/sequence_star.yaml",
-                          "examples/abtm/flight_test.yaml", "examples/abtm/test_template_parser.yaml"})
+                          "../../shared/examples/abtm/flight_test.yaml", "../../shared/examples/abtm/test_template_parser.yaml"})
         QTest::newRow(f) << QString(f);
 }
 

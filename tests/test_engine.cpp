@@ -313,7 +313,7 @@ samples: [{x: 1}, {x: 2}, {again: 1}, {again: 0, x: 0}, {x: 1}]
 }
 
 void TestEngine::nestedTemplatesStackNames() {
-    auto b = buildFromFile(resource("examples/abtm/test_template_parser.yaml"));
+    auto b = buildFromFile(resource("../../shared/examples/abtm/test_template_parser.yaml"));
     QVERIFY2(b->runnable(), b->diags.formatAll().c_str());
     const Tree& t = b->tree;
     QVERIFY(t.find("seq_latches") >= 0);
@@ -410,8 +410,8 @@ nodes:
 
 void TestEngine::flightExampleWithInputSamples() {
     BuildOptions opt;
-    opt.samplesFile = resource("examples/abtm/flight_input.yaml");
-    auto b = buildFromFile(resource("examples/abtm/flight_test.yaml"), opt);
+    opt.samplesFile = resource("../../shared/examples/abtm/flight_input.yaml");
+    auto b = buildFromFile(resource("../../shared/examples/abtm/flight_test.yaml"), opt);
     QVERIFY2(b->runnable(), b->diags.formatAll().c_str());
     QCOMPARE(b->tree.nodes[b->tree.root].name, std::string("main"));
     QCOMPARE(b->program.samples.size(), std::size_t(2));
@@ -426,7 +426,7 @@ void TestEngine::flightExampleWithInputSamples() {
 void TestEngine::everyBundledExampleLoads_data() {
     QTest::addColumn<QString>("file");
     for (const char* f : {"examples/latch.yaml", "examples/sequence_star.yaml",
-                          "examples/abtm/flight_test.yaml", "examples/abtm/test_template_parser.yaml"})
+                          "../../shared/examples/abtm/flight_test.yaml", "../../shared/examples/abtm/test_template_parser.yaml"})
         QTest::newRow(f) << QString(f);
 }
 
@@ -621,7 +621,7 @@ void TestEngine::viewTreeHiddenAndExpanded() {
 }
 
 void TestEngine::collapsedNodeCountsWhatItHides() {
-    auto b = buildFromFile(resource("examples/abtm/flight_test.yaml"));
+    auto b = buildFromFile(resource("../../shared/examples/abtm/flight_test.yaml"));
     const Tree& t = b->tree;
     ViewOptions opt = ViewOptions::initial(t);
     opt.collapsed[t.find("main_sequence")] = 1;

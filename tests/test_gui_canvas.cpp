@@ -480,7 +480,7 @@ class TestGuiCanvas : public QObject {
 
     // ABTM's own example: nested templates give nested frames, each inside the one around it.
     void nestedFrames() {
-        openAndShow(example("abtm/test_template_parser.yaml"), false, {1400, 800});
+        openAndShow(example("../../../shared/examples/abtm/test_template_parser.yaml"), false, {1400, 800});
         const Tree& tree = session->tree();
         QVERIFY(!tree.instances.empty());
         session->expandAll();

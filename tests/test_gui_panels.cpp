@@ -154,7 +154,7 @@ void TestGuiPanels::memoryShowsValuesAndChanges() {
 
 void TestGuiPanels::memoryStateSwitchAndFilter() {
     DocumentSession s;
-    QVERIFY(s.open(resource("examples/abtm/flight_test.yaml")));
+    QVERIFY(s.open(resource("../../shared/examples/abtm/flight_test.yaml")));
     MemoryPanel panel(&s);
     QAbstractItemModelTester tester(panel.proxy(), QAbstractItemModelTester::FailureReportingMode::QtTest);
     showSized(&panel, 460, 360);
@@ -199,7 +199,7 @@ void TestGuiPanels::memoryStateSwitchAndFilter() {
              QStringLiteral("5"));
 
     // A typical picture: tick 1 of the flight with its input file, __STATE__ shown, tick 1's changes marked.
-    QVERIFY(s.loadSamplesFile(resource("examples/abtm/flight_input.yaml")));
+    QVERIFY(s.loadSamplesFile(resource("../../shared/examples/abtm/flight_input.yaml")));
     s.step();
     panel.view()->scrollToTop();
     QVERIFY(panel.indexOf("start_tree", MemoryModel::ValueColumn).data(MemoryModel::ChangedRole).toBool());
@@ -402,12 +402,12 @@ void TestGuiPanels::samplesReorderChangesTheRun() {
 
 void TestGuiPanels::samplesOpenInputFile() {
     DocumentSession s;
-    QVERIFY(s.open(resource("examples/abtm/flight_test.yaml")));
+    QVERIFY(s.open(resource("../../shared/examples/abtm/flight_test.yaml")));
     SamplesPanel panel(&s);
     showSized(&panel, 420, 200);
     QVERIFY(!panel.openInputFile(resource("examples/does_not_exist.yaml")));
     QVERIFY(panel.statusText().contains("Could not read"));
-    QVERIFY(panel.openInputFile(resource("examples/abtm/flight_input.yaml")));
+    QVERIFY(panel.openInputFile(resource("../../shared/examples/abtm/flight_input.yaml")));
     QCOMPARE(panel.rowCount(), 2);
     QCOMPARE(panel.columns(), QStringList{"start_tree"});
     QCOMPARE(panel.cellText(1, "start_tree"), QStringLiteral("-1"));
@@ -547,7 +547,7 @@ void TestGuiPanels::detailsOfMemberAndListArguments() {
 
     // Nested templates (ABTM-1's parser test): a latch written by seq_w_latches.
     DocumentSession n;
-    QVERIFY(n.open(resource("examples/abtm/test_template_parser.yaml")));
+    QVERIFY(n.open(resource("../../shared/examples/abtm/test_template_parser.yaml")));
     QVERIFY(n.runnable());
     DetailsPanel nested(&n);
     n.select(n.tree().find("_seq_latches_latch1"));
@@ -627,7 +627,7 @@ void TestGuiPanels::findWalksThroughMatches() {
 
 void TestGuiPanels::findReachesHiddenMembers() {
     DocumentSession s;
-    QVERIFY(s.open(resource("examples/abtm/flight_test.yaml")));
+    QVERIFY(s.open(resource("../../shared/examples/abtm/flight_test.yaml")));
     FindBar bar(&s);
     QSignalSpy activated(&bar, &FindBar::matchActivated);
     QTest::keyClicks(bar.lineEdit(), "sig_GO");

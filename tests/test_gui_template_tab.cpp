@@ -428,7 +428,7 @@ void TestGuiTemplateTab::removedTemplateIsReported() {
 void TestGuiTemplateTab::everyTemplateOfAnAbtmFileOpens() {
     // ABTM-1's own example, its unfinished `...children` sketch included.
     tab_.reset();
-    QVERIFY(main_->open(example("abtm/test_template_parser.yaml")));
+    QVERIFY(main_->open(example("../../../shared/examples/abtm/test_template_parser.yaml")));
     const std::vector<TemplateDecl> templates = main_->document()->templates;
     QVERIFY(templates.size() >= 3);
     for (const TemplateDecl& t : templates) {

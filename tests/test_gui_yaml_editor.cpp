@@ -647,7 +647,7 @@ void TestGuiYamlEditor::renderWithDiagnostics() {
     qInfo("saved %s", qPrintable(path));
 
     // A longer file, scrolled: the banner over a vertical scroll bar, a highlight across a blank line.
-    e.setTextKeepingView(readFile(resource("examples/abtm/flight_test.yaml")));
+    e.setTextKeepingView(readFile(resource("../../shared/examples/abtm/flight_test.yaml")));
     e.setDiagnostics({{33, 5, 0, true, QStringLiteral("`assign` needs a map")},
                       {35, 1, 0, false, QStringLiteral("a warning on a blank line")}});
     e.highlightLines(31, 35);

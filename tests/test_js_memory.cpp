@@ -697,7 +697,7 @@ void TestJsMemory::sharedSyntaxWithSingleEqualsIsNumeric() {
 
 void TestJsMemory::abtm1FilesAreNumeric() {
     for (const char* f :
-         {"examples/latch.yaml", "examples/sequence_star.yaml", "examples/abtm/flight_test.yaml"}) {
+         {"examples/latch.yaml", "examples/sequence_star.yaml", "../../shared/examples/abtm/flight_test.yaml"}) {
         auto b = buildFromFile(resource(f));
         QVERIFY2(b->runnable(), b->diags.formatAll().c_str());
         QVERIFY2(b->memory.kind == MemoryKind::Numeric,

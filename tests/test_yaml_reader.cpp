@@ -154,8 +154,8 @@ const std::vector<std::string>& corpus() {
         for (int i = 0; i < 40; ++i) many += "  k" + std::to_string(i % 33) + ": " + std::to_string(i) + "\n";
         v.push_back(many);
         for (const char* f : {"templates/latch.yaml", "templates/node_star.yaml", "examples/latch.yaml",
-                              "examples/sequence_star.yaml", "examples/abtm/flight_test.yaml",
-                              "examples/abtm/flight_input.yaml", "examples/abtm/test_template_parser.yaml"}) {
+                              "examples/sequence_star.yaml", "../../shared/examples/abtm/flight_test.yaml",
+                              "../../shared/examples/abtm/flight_input.yaml", "../../shared/examples/abtm/test_template_parser.yaml"}) {
             std::ifstream in(std::string(TREEPLATE_RESOURCES) + "/" + f, std::ios::binary);
             std::ostringstream ss;
             ss << in.rdbuf();
