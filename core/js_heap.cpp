@@ -410,10 +410,6 @@ std::optional<std::string> JsHeap::evaluate(const std::string& source, JsError& 
     return t;
 }
 
-std::size_t JsHeap::heapBytes() const {
-    return d_->used;
-}
-
 void JsHeap::beginTick() {
     d_->inTick = false;
     d_->arm();

@@ -59,7 +59,6 @@ class JsHeap {
     // Evaluates an expression and returns its value text.
     std::optional<std::string> evaluate(const std::string& source, JsError& error);
 
-    std::size_t heapBytes() const;
     // Between these, the calls share one deadline set at beginTick (a call stopped by it gives the next
     // call a full limit again): a tick reads the clock once instead of once per call.
     void beginTick();

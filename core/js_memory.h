@@ -42,7 +42,6 @@ class JsMemory {
     bool setText(std::int32_t slot, const std::string& text, JsError& error);
     // Whether every function compiled: false when the heap could not be set up for running.
     bool ready() const { return ready_; }
-    std::size_t heapBytes() const { return heap_.heapBytes(); }
 
   private:
     JsHeap heap_;

@@ -98,10 +98,9 @@ class Compiler {
     void collectAssignments(const TreeNode& n, std::vector<RawAssign>& out);
     void buildCondition(const TreeNode& n, ExecNode& e);
     void buildAction(const TreeNode& n, ExecNode& e, const std::vector<RawAssign>& assigns);
-    // The JavaScript memory's forms of the above: each expression becomes one compiled function.
+    // The JavaScript memory's form of an expression, and of an action: each becomes one compiled function.
     std::int32_t jsFunction(const TreeNode& n, const Value& v, std::string text, bool condition,
                             const std::string& lead = {});
-    void buildJsCondition(const TreeNode& n, ExecNode& e);
     void buildJsAction(const TreeNode& n, ExecNode& e);
     void declareJsVariables();
     bool js() const { return opt_.memory == MemoryKind::JavaScript; }
@@ -239,6 +238,12 @@ void Compiler::buildAction(const TreeNode& n, ExecNode& e, const std::vector<Raw
 
 void Compiler::buildCondition(const TreeNode& n, ExecNode& e) {
     e.first = static_cast<std::uint32_t>(p_.rules.size());
+    // One rule's expression: compiled for the memory the program runs on (-1: no rule). On the JavaScript
+    // memory an empty expression is false, so it is no rule at all.
+    auto rule = [&](const Value& v) -> std::int32_t {
+        if (!js()) return compile(v, v.text(), 0);
+        return trim(v.text()).empty() ? -1 : jsFunction(n, v, v.text(), true);
+    };
     const Value* x = n.fields.find("expr");
     bool abtm1 = n.fields.find("S") || n.fields.find("F") || n.fields.find("R");
     auto stateField = [&](const char* key, State dflt) {
@@ -269,8 +274,7 @@ void Compiler::buildCondition(const TreeNode& n, ExecNode& e) {
                 haveDefault = true;
                 continue;
             }
-            std::int32_t ex = compile(*v, v->text(), 0);
-            if (ex >= 0) p_.rules.push_back({ex, st});
+            if (std::int32_t ex = rule(*v); ex >= 0) p_.rules.push_back({ex, st});
         }
         if (!haveDefault) e.fallback = State::Running;
     } else if (x) {
@@ -282,8 +286,7 @@ void Compiler::buildCondition(const TreeNode& n, ExecNode& e) {
         } else if (trim(x->text()) == "default") {
             e.fallback = t;
         } else {
-            std::int32_t ex = compile(*x, x->text(), 0);
-            if (ex >= 0) p_.rules.push_back({ex, t});
+            if (std::int32_t ex = rule(*x); ex >= 0) p_.rules.push_back({ex, t});
             e.fallback = f;
         }
     } else {
@@ -294,7 +297,6 @@ void Compiler::buildCondition(const TreeNode& n, ExecNode& e) {
 }
 
 namespace {
-
 
 // The built-in templates are written in the numeric grammar; on the JavaScript memory their expressions
 // are read with the same meaning: `=` compares, binary `!` is `!=`, `&` and `|` are logical.
@@ -351,57 +353,10 @@ std::int32_t Compiler::jsFunction(const TreeNode& n, const Value& v, std::string
         if (text[i] == '\n') f.lines.push_back(v.locate(static_cast<int>(i + 1)));
     if (mayAssign(lead + text))
         for (const std::string& name : stateMentions(lead + text))
-            if (std::int32_t slot = p_.slot(name); slot >= 0 && slot < p_.js.firstVariable) f.stateSlots.push_back(slot);
+            if (std::int32_t slot = p_.slot(name); slot >= 0 && slot < p_.js.firstVariable)
+                f.stateSlots.push_back(slot);
     p_.js.functions.push_back(std::move(f));
     return static_cast<std::int32_t>(p_.js.functions.size() - 1);
-}
-
-void Compiler::buildJsCondition(const TreeNode& n, ExecNode& e) {
-    e.first = static_cast<std::uint32_t>(p_.rules.size());
-    const Value* x = n.fields.find("expr");
-    auto stateField = [&](const char* key, State dflt) {
-        const Value* v = n.fields.find(key);
-        if (!v) return dflt;
-        if (v->isScalar())
-            if (std::optional<State> st = parseState(v->text())) return *st;
-        diags_.error(v->loc, std::string("`") + key + "` of `" + n.name + "` must be a state (S, F, R)");
-        failed_ = true;
-        return dflt;
-    };
-    if (n.fields.find("S") || n.fields.find("F") || n.fields.find("R")) {
-        if (x) diags_.warning(x->loc, "condition `" + n.name + "` has both S/F/R and `expr`: `expr` is ignored");
-        bool haveDefault = false;
-        e.fallback = State::Running;
-        for (const char* key : {"F", "S", "R"}) {
-            const Value* v = n.fields.find(key);
-            if (!v) continue;
-            const State st = *parseState(key);
-            if (!v->isScalar()) {
-                diags_.error(v->loc, std::string("`") + key + "` of `" + n.name + "` must be an expression or `default`");
-                failed_ = true;
-            } else if (trim(v->text()) == "default") {
-                if (!haveDefault) e.fallback = st;
-                haveDefault = true;
-            } else if (!trim(v->text()).empty()) {
-                p_.rules.push_back({jsFunction(n, *v, v->text(), true), st});
-            }
-        }
-    } else if (x) {
-        const State t = stateField("true_state", State::Success), f = stateField("false_state", State::Running);
-        e.fallback = f;
-        if (!x->isScalar()) {
-            diags_.error(x->loc, "`expr` of condition `" + n.name + "` must be an expression");
-            failed_ = true;
-        } else if (trim(x->text()) == "default") {
-            e.fallback = t; // ABTM-2's Duktape rejects `default`; here it is true, as on the calculator
-        } else if (!trim(x->text()).empty()) {
-            p_.rules.push_back({jsFunction(n, *x, x->text(), true), t});
-        }
-    } else {
-        diags_.error(n.loc, "condition `" + n.name + "` has neither S/F/R nor `expr`");
-        failed_ = true;
-    }
-    e.count = static_cast<std::uint32_t>(p_.rules.size()) - e.first;
 }
 
 void Compiler::buildJsAction(const TreeNode& n, ExecNode& e) {
@@ -413,7 +368,8 @@ void Compiler::buildJsAction(const TreeNode& n, ExecNode& e) {
         } else {
             for (const auto& en : a->entries()) {
                 if (!en.value.isScalar()) {
-                    diags_.error(en.value.loc, "the value assigned to `" + en.key + "` must be an expression");
+                    diags_.error(en.value.loc,
+                                 "the value assigned to `" + en.key + "` must be an expression");
                     failed_ = true;
                     continue;
                 }
@@ -432,7 +388,8 @@ void Compiler::buildJsAction(const TreeNode& n, ExecNode& e) {
     }
     e.count = static_cast<std::uint32_t>(p_.assigns.size()) - e.first;
     if (!n.fields.find("assign") && !n.fields.find("expr"))
-        diags_.warning(n.loc, "action `" + n.name + "` has no `expr` (or `assign`): it does nothing and returns S");
+        diags_.warning(n.loc,
+                       "action `" + n.name + "` has no `expr` (or `assign`): it does nothing and returns S");
 }
 
 // The globals the memory keeps and shows: declared ones, sample keys, and what actions assign.
@@ -448,8 +405,11 @@ void Compiler::declareJsVariables() {
             continue;
         }
         if (s < p_.js.firstVariable) { // a node's state: a number, as on the numeric memory
-            if (std::optional<double> num = parseNumber(v.initial)) p_.initial[s] = *num;
-            else diags_.warning(v.loc, "initial state `" + v.initial + "` of `" + v.name + "` is not a state; ∅ is used");
+            if (std::optional<double> num = parseNumber(v.initial))
+                p_.initial[s] = *num;
+            else
+                diags_.warning(v.loc, "initial state `" + v.initial + "` of `" + v.name +
+                                          "` is not a state; ∅ is used");
             continue;
         }
         if (p_.js.initial.size() <= static_cast<std::size_t>(s)) {
@@ -462,8 +422,9 @@ void Compiler::declareJsVariables() {
         if (!haveScripts)
             for (const RosReference& r : unknownRosMessages(v.initial))
                 if (warnedRos.insert(r.message).second)
-                    diags_.warning(v.loc, "ROS message `" + r.message +
-                                              "` has no built-in shape and no script defines it: it is an empty object");
+                    diags_.warning(
+                        v.loc, "ROS message `" + r.message +
+                                   "` has no built-in shape and no script defines it: it is an empty object");
     }
     for (std::int32_t s : withoutValue) {
         if (p_.js.declared.size() <= static_cast<std::size_t>(s)) p_.js.declared.resize(s + 1);
@@ -531,7 +492,7 @@ Program Compiler::run() {
             for (int c : n.children) p_.childIndex.push_back(static_cast<std::uint32_t>(c));
             e.count = static_cast<std::uint32_t>(n.children.size());
         } else if (n.type == NodeType::Condition) {
-            js() ? buildJsCondition(n, e) : buildCondition(n, e);
+            buildCondition(n, e);
         } else {
             js() ? buildJsAction(n, e) : buildAction(n, e, assigns[i]);
         }
@@ -550,7 +511,8 @@ Program Compiler::run() {
         if (held > kMaxJsHeld) {
             diags_.error({tree_.root >= 0 ? tree_.nodes[tree_.root].loc : SourceLoc{}},
                          "the tree is too large for the JavaScript memory: " + std::to_string(held) +
-                             " variables, node states and expressions (at most " + std::to_string(kMaxJsHeld) + ")");
+                             " variables, node states and expressions (at most " +
+                             std::to_string(kMaxJsHeld) + ")");
             failed_ = true;
         } else {
             // Sets a heap up once: syntax errors in every function, scripts and initial values that throw.
@@ -601,13 +563,15 @@ std::string yamlToValueText(const Value& v) {
     }
     case Value::Kind::List: {
         std::string out = "[";
-        for (std::size_t i = 0; i < v.items().size(); ++i) out += (i ? "," : "") + yamlToValueText(v.items()[i]);
+        for (std::size_t i = 0; i < v.items().size(); ++i)
+            out += (i ? "," : "") + yamlToValueText(v.items()[i]);
         return out + "]";
     }
     case Value::Kind::Map: {
         std::string out = "{";
         for (std::size_t i = 0; i < v.entries().size(); ++i)
-            out += (i ? "," : "") + jsonQuote(v.entries()[i].key) + ":" + yamlToValueText(v.entries()[i].value);
+            out +=
+                (i ? "," : "") + jsonQuote(v.entries()[i].key) + ":" + yamlToValueText(v.entries()[i].value);
         return out + "}";
     }
     }

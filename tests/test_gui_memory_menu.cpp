@@ -71,9 +71,16 @@ void TestGuiMemoryMenu::choosesJavaScriptThenUndoes() {
     const int example = s->tree().find("example");
     QVERIFY(example >= 0);
     QCOMPARE(s->build()->program.memory, MemoryKind::JavaScript);
+    QTRY_COMPARE(s->shownTick(), std::size_t(4));
+    // The file's own latch is written for the calculator: on JavaScript `__STATE__c = FAILURE` (its F rule,
+    // tried first) assigns, and is true, so the latch fails where the numeric memory gives S.
+    QCOMPARE(s->shownState(example), State::Failure);
     QTest::keyClick(w_, Qt::Key_Z, Qt::ControlModifier);
     QTRY_COMPARE(s->text(), before);
     QTRY_COMPARE(s->build()->memory.kind, MemoryKind::Numeric);
+    for (int i = 0; i < 4; ++i) QTest::keyClick(w_, Qt::Key_F10);
+    QTRY_COMPARE(s->shownTick(), std::size_t(4));
+    QCOMPARE(s->shownState(s->tree().find("example")), State::Success);
     // Numeric by name, then Automatic removes the key again.
     memory = openMemoryMenu();
     QVERIFY(memory);

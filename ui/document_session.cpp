@@ -141,8 +141,7 @@ void DocumentSession::setText(const QString& text) {
     undo_->push(new TextCommand(this, tr("Edit YAML text"), text_, text, TextCommand::Typing));
 }
 
-bool DocumentSession::edit(const QString& name, const EditFn& fn, QString* error, const std::string& select,
-                           bool canonical) {
+bool DocumentSession::edit(const QString& name, const EditFn& fn, QString* error, const std::string& select) {
     auto fail = [&](const QString& why) {
         if (error) *error = why;
         return false;
@@ -156,8 +155,7 @@ bool DocumentSession::edit(const QString& name, const EditFn& fn, QString* error
     std::string why;
     if (!fn(copy, why)) return fail(QString::fromStdString(why));
     // The edited document in the canonical style. (core patchScalars, which the CLI's rename uses, is not
-    // applied here yet: issue 10, see README; `canonical` is what Format Document asks for either way.)
-    (void)canonical;
+    // applied here yet: issue 10.)
     const QString after = QString::fromStdString(saveDocument(copy));
     if (after == text_) return fail(tr("Nothing changed."));
     prepared_ = buildFromDocument(std::move(copy));

@@ -64,11 +64,9 @@ class DocumentSession : public QObject {
     // does not read (fix it first: nothing typed is overwritten) or when nothing changed.
     // `select`: the node selected in the edited tree (by name) when the views first hear of it, so that
     // they refresh once; otherwise the selection stays on the node it was on.
-    // `canonical`: the whole document in the canonical style whatever the edit (Format Document). Today every
-    // edit is written so; when edits become patches of the text (issue 10), the others will not be.
     using EditFn = std::function<bool(Document& doc, std::string& error)>;
     bool edit(const QString& name, const EditFn& fn, QString* error = nullptr,
-              const std::string& select = {}, bool canonical = false);
+              const std::string& select = {});
     // Before anything replaces the text (an edit, undo, redo, save): views holding typing not yet handed
     // over (the text pane) hand it over now, on aboutToChangeText.
     void prepareChange() { emit aboutToChangeText(); }

@@ -21,6 +21,23 @@ QString qs(const std::string& s) {
     return QString::fromStdString(s);
 }
 
+// A row's file, line and column, for a file diagnostic and a run error alike.
+QTreeWidgetItem* locatedItem(const SourceLoc& loc) {
+    auto* it = new QTreeWidgetItem;
+    const QString path = qs(loc.fileName());
+    it->setText(ErrorsPanel::FileColumn, QFileInfo(path).fileName());
+    it->setToolTip(ErrorsPanel::FileColumn, path);
+    it->setData(ErrorsPanel::FileColumn, kPathRole, path);
+    // Numbers as ints so that they read (and would sort) as numbers; 0 means "unknown": left blank.
+    if (loc.line > 0) it->setData(ErrorsPanel::LineColumn, Qt::DisplayRole, loc.line);
+    if (loc.column > 0) it->setData(ErrorsPanel::ColumnColumn, Qt::DisplayRole, loc.column);
+    it->setData(ErrorsPanel::LineColumn, Qt::UserRole, loc.line);
+    it->setData(ErrorsPanel::ColumnColumn, Qt::UserRole, loc.column);
+    it->setTextAlignment(ErrorsPanel::LineColumn, Qt::AlignRight | Qt::AlignVCenter);
+    it->setTextAlignment(ErrorsPanel::ColumnColumn, Qt::AlignRight | Qt::AlignVCenter);
+    return it;
+}
+
 } // namespace
 
 ErrorsPanel::ErrorsPanel(DocumentSession* session, QWidget* parent)
@@ -110,20 +127,9 @@ void ErrorsPanel::rebuild() {
         const Diagnostic& d = all[i];
         const bool isError = d.severity == Severity::Error;
         (isError ? errors : warnings)++;
-        auto* it = new QTreeWidgetItem;
+        QTreeWidgetItem* it = locatedItem(d.loc);
         it->setIcon(SeverityColumn, isError ? errorIcon : warningIcon);
         it->setText(SeverityColumn, isError ? tr("error") : tr("warning"));
-        const QString path = qs(d.loc.fileName());
-        it->setText(FileColumn, QFileInfo(path).fileName());
-        it->setToolTip(FileColumn, path);
-        it->setData(FileColumn, kPathRole, path);
-        // Numbers as ints so that they read (and would sort) as numbers; 0 means "unknown": left blank.
-        if (d.loc.line > 0) it->setData(LineColumn, Qt::DisplayRole, d.loc.line);
-        if (d.loc.column > 0) it->setData(ColumnColumn, Qt::DisplayRole, d.loc.column);
-        it->setData(LineColumn, Qt::UserRole, d.loc.line);
-        it->setData(ColumnColumn, Qt::UserRole, d.loc.column);
-        it->setTextAlignment(LineColumn, Qt::AlignRight | Qt::AlignVCenter);
-        it->setTextAlignment(ColumnColumn, Qt::AlignRight | Qt::AlignVCenter);
         it->setText(MessageColumn, qs(d.message));
         it->setData(SeverityColumn, DiagnosticIndexRole, static_cast<int>(i));
         it->setToolTip(MessageColumn, qs(d.format()));
@@ -155,19 +161,9 @@ void ErrorsPanel::refreshRunErrors() {
     items.reserve(static_cast<qsizetype>(all.size() - first));
     for (std::size_t i = first; i < all.size(); ++i) {
         const EvalError& e = all[i];
-        auto* it = new QTreeWidgetItem;
+        QTreeWidgetItem* it = locatedItem(e.loc);
         it->setIcon(SeverityColumn, icon);
         it->setText(SeverityColumn, tr("run error"));
-        const QString path = qs(e.loc.fileName());
-        it->setText(FileColumn, QFileInfo(path).fileName());
-        it->setToolTip(FileColumn, path);
-        it->setData(FileColumn, kPathRole, path);
-        if (e.loc.line > 0) it->setData(LineColumn, Qt::DisplayRole, e.loc.line);
-        if (e.loc.column > 0) it->setData(ColumnColumn, Qt::DisplayRole, e.loc.column);
-        it->setData(LineColumn, Qt::UserRole, e.loc.line);
-        it->setData(ColumnColumn, Qt::UserRole, e.loc.column);
-        it->setTextAlignment(LineColumn, Qt::AlignRight | Qt::AlignVCenter);
-        it->setTextAlignment(ColumnColumn, Qt::AlignRight | Qt::AlignVCenter);
         const QString node = e.node >= 0 && e.node < static_cast<int>(tree.nodes.size())
                                  ? qs(tree.nodes[static_cast<std::size_t>(e.node)].name)
                                  : QStringLiteral("?");

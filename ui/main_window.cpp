@@ -213,7 +213,7 @@ void MainWindow::createActions() {
     // Rewrites the whole file in the canonical style (treeplate-cli format writes the same), one undo step.
     make("formatDocument", tr("&Format Document"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_I), [this] {
         QString why;
-        if (!session_->edit(tr("Format Document"), [](Document&, std::string&) { return true; }, &why, {}, true))
+        if (!session_->edit(tr("Format Document"), [](Document&, std::string&) { return true; }, &why))
             statusBar()->showMessage(why == tr("Nothing changed.") ? tr("The document is already formatted.") : why,
                                      6000);
     });
