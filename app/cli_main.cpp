@@ -463,9 +463,8 @@ int cmdRename(const Args& a) {
         std::cerr << a.file << ": error: cannot rename `" << a.names[0] << "`: " << why << "\n";
         return 1;
     }
-    // The same patch as the app's F2: only the places that hold the names, when that is all that changed.
-    const std::optional<std::string> patched = patchScalars(text, before, after);
-    return writeResult(a, patched ? *patched : saveDocument(after), text);
+    // The same patch as the app's F2: only the places that hold the names change.
+    return writeResult(a, editedText(text, before, after), text);
 }
 
 int cmdFormat(const Args& a) {

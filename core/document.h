@@ -50,6 +50,13 @@ struct Document {
     Value samples;                         // list of {variable: value}
     std::vector<Value::Entry> extra;       // other top-level keys, preserved on save
     std::vector<std::string> sectionOrder; // top-level keys in the order they were read
+    // Where each top-level key and its value were written (for patching the text, core/text_patch);
+    // not part of the document's meaning: operator== ignores it, edits leave it as read.
+    struct SectionPlace {
+        std::string key;
+        SourceLoc keyLoc, valueLoc;
+    };
+    std::vector<SectionPlace> sectionPlaces;
 
     bool hasNodes = false; // a `nodes:` section is present (a template library may have none)
 

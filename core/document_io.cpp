@@ -152,6 +152,7 @@ std::optional<Document> parseDocument(const std::string& text, const std::string
     }
     for (auto& e : top->entries()) {
         doc.sectionOrder.push_back(e.key);
+        doc.sectionPlaces.push_back({e.key, e.keyLoc, e.value.loc});
         Value& v = e.value; // moved out below: the parsed tree is not needed afterwards
         if (e.key == "nodes")
             readNodes(v, doc, diags);
@@ -194,7 +195,15 @@ Value documentToValue(const Document& doc) {
     Value top = Value::map();
     auto add = [&](const std::string& key) {
         if (top.find(key)) return;
-        if (std::optional<Value> v = sectionValue(doc, key)) top.set(key, std::move(*v));
+        std::optional<Value> v = sectionValue(doc, key);
+        if (!v) return;
+        SourceLoc keyLoc;
+        for (const Document::SectionPlace& p : doc.sectionPlaces)
+            if (p.key == key) {
+                keyLoc = p.keyLoc;
+                if (key == "nodes" || key == "templates") v->loc = p.valueLoc; // built from the decls
+            }
+        top.set(key, std::move(*v), keyLoc);
     };
     for (const auto& key : doc.sectionOrder) add(key);
     for (const char* key : kCanonicalOrder) add(key);

@@ -1,8 +1,9 @@
-// Structured edits as patches of the text the user wrote (issue 10, first step): when an edit changes only
-// scalars (values and keys, such as a rename with its references, a changed type or expression), each
-// changed scalar is rewritten in place and every other byte of the file stays as it was: comments, blank
-// lines, flow or block style, quoting, indentation, line ends. Any other edit (entries added, removed or
-// moved) is not a patch: the caller writes the document in the canonical style, as before.
+// Structured edits as patches of the text the user wrote (issue 10): only the spans that hold what changed
+// are rewritten; every other byte stays as it was: comments, blank lines, flow or block style, quoting, key
+// order, indentation, line ends. A changed scalar is rewritten in place in its own quoting; a removed
+// entry or item goes with the comment lines directly above it and the one at its end; new entries and
+// items are written in the style of their neighbours (flow among flow, block among block, with the
+// file's indentation and blank-line spacing).
 #pragma once
 
 #include "document.h"
@@ -12,10 +13,16 @@
 
 namespace tp {
 
-// `text` is what `before` was read from. The text of `after` made by rewriting only the scalars that
-// differ, or nullopt when the documents differ otherwise or a scalar cannot be rewritten in place (a block
-// scalar `|`, a plain scalar over several lines, a place that does not hold the text read there).
-std::optional<std::string> patchScalars(const std::string& text, const Document& before,
-                                        const Document& after);
+// `text` is what `before` was read from (its places are the text's). The text of `after` as a patch of
+// `text`, or nullopt when some change cannot be placed in the text (the caller writes the canonical
+// style). The patch is made from the places alone: readsAsDocument checks it.
+std::optional<std::string> patchDocument(const std::string& text, const Document& before,
+                                         const Document& after);
+
+// Whether `text` reads back as `doc` (Document::operator==).
+bool readsAsDocument(const std::string& text, const Document& doc);
+
+// The text of `after`: the patch when it reads back as `after`, else the canonical style (saveDocument).
+std::string editedText(const std::string& text, const Document& before, const Document& after);
 
 } // namespace tp

@@ -157,6 +157,16 @@ class Writer {
   public:
     explicit Writer(const EmitOptions& opt) : indent_(std::max(2, opt.indent)), width_(opt.flowListWidth) {}
 
+    std::string block(const Value& v, int col) {
+        if (v.isMap() && !v.entries().empty())
+            writeEntries(v, col, false, false);
+        else if (v.isList() && !v.items().empty())
+            writeItems(v, col, false);
+        else
+            writeItem(v, col);
+        return std::move(out_);
+    }
+
     std::string document(const Value& root) {
         if (root.isMap() && !root.entries().empty())
             writeEntries(root, 0, /*firstInline=*/false, /*blankBetween=*/true);
@@ -254,6 +264,39 @@ std::string emitYaml(const Value& root, const EmitOptions& opt) {
 
 std::string emitScalar(const std::string& text) {
     return scalarText(text, Context::Block);
+}
+
+std::string emitFlow(const Value& v) {
+    switch (v.kind()) {
+    case Value::Kind::Null:
+        return "~";
+    case Value::Kind::Scalar:
+        return scalarText(v.text(), Context::Flow);
+    case Value::Kind::List: {
+        std::string out = "[";
+        for (std::size_t i = 0; i < v.items().size(); ++i) {
+            if (i > 0) out += ", ";
+            out += emitFlow(v.items()[i]);
+        }
+        return out + "]";
+    }
+    case Value::Kind::Map: {
+        std::string out = "{";
+        for (std::size_t i = 0; i < v.entries().size(); ++i) {
+            const Value::Entry& e = v.entries()[i];
+            if (i > 0) out += ", ";
+            out += scalarText(e.key, Context::Flow);
+            // `{a: }` reads as null too, but `~` says so.
+            out += ": " + emitFlow(e.value);
+        }
+        return out + "}";
+    }
+    }
+    return "~";
+}
+
+std::string emitBlock(const Value& v, int col, const EmitOptions& opt) {
+    return Writer(opt).block(v, col);
 }
 
 } // namespace tp

@@ -23,4 +23,12 @@ std::string emitYaml(const Value& root, const EmitOptions& opt = {});
 // One scalar as it would be written in block context: plain if safe, else double-quoted with escapes.
 std::string emitScalar(const std::string& text);
 
+// The value on one line in flow style (`{type: x, children: [a, b]}`, `~`, a scalar quoted where a flow
+// collection needs it): what a patch writes among flow-style neighbours.
+std::string emitFlow(const Value& v);
+
+// The value as block lines whose first key or dash is at column `col`, each line ending with "\n" (a
+// scalar or an empty collection: its one-line form). What a patch inserts among block-style neighbours.
+std::string emitBlock(const Value& v, int col, const EmitOptions& opt = {});
+
 } // namespace tp

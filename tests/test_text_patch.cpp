@@ -1,12 +1,13 @@
-// Structured edits as patches of the text (core patchScalars): when an edit changes only scalars, just the
-// places that hold them are rewritten and every other byte stays; the patched text reads as the edited
-// document. Anything else is not a patch (nullopt) and the caller writes the canonical style.
+// Structured edits as patches of the text (core patchDocument): only the places that hold what changed are
+// rewritten and every other byte stays; the patched text reads as the edited document. Renames change the
+// places of the names; deletions take their comments along; additions take the style of their neighbours.
 #include "document_edit.h"
 #include "document_io.h"
 #include "text_patch.h"
 
 #include <QtTest>
 
+#include <functional>
 #include <sstream>
 
 using namespace tp;
@@ -73,7 +74,13 @@ class TestTextPatch : public QObject {
     void renameKeepsEveryCommentAndStyle();
     void renameTemplateKeepsTheRest();
     void patchedTextReadsAsTheEditedDocument();
-    void structuralEditsAreNotPatches();
+    void nothingChangedIsTheSameBytes();
+    void deleteTakesItsCommentsAlong();
+    void addChildAmongFlowSiblings();
+    void addChildAmongBlockSiblings();
+    void insertParentAndMove();
+    void fieldsAddedAndRemoved();
+    void crlfLinesStaySo();
     void aBlockScalarIsNotPatched();
 };
 
@@ -86,7 +93,7 @@ void TestTextPatch::renameChangesOnlyTheLinesOfTheName() {
     const Document before = read(text);
     Document after = before;
     QVERIFY(renameNode(after, "c", "ready"));
-    const std::optional<std::string> p = patchScalars(text, before, after);
+    const std::optional<std::string> p = patchDocument(text, before, after);
     QVERIFY(p);
     QCOMPARE(changedLines(text, *p), (std::vector<std::size_t>{8, 9}));
     QVERIFY(p->find("  example: {type: t/latch, child: ready}\n") != std::string::npos);
@@ -99,7 +106,7 @@ void TestTextPatch::renameKeepsEveryCommentAndStyle() {
     const Document before = read(text);
     Document after = before;
     QVERIFY(renameNode(after, "check", "ready_check"));
-    const std::optional<std::string> p = patchScalars(text, before, after);
+    const std::optional<std::string> p = patchDocument(text, before, after);
     QVERIFY(p);
     // The name's key, its reference in root's children and `__STATE__check` (single-quoted, kept so).
     QCOMPARE(changedLines(text, *p), (std::vector<std::size_t>{16, 18, 23}));
@@ -120,7 +127,7 @@ void TestTextPatch::renameTemplateKeepsTheRest() {
     const Document before = read(text);
     Document after = before;
     QVERIFY(renameTemplate(after, "gate", "latch2"));
-    const std::optional<std::string> p = patchScalars(text, before, after);
+    const std::optional<std::string> p = patchDocument(text, before, after);
     QVERIFY(p);
     QCOMPARE(changedLines(text, *p), (std::vector<std::size_t>{3, 20}));
 }
@@ -132,25 +139,130 @@ void TestTextPatch::patchedTextReadsAsTheEditedDocument() {
         Document after = before;
         std::string why;
         if (!renameNode(after, name, std::string(name) + "_x", &why)) continue; // the root may refuse
-        const std::optional<std::string> p = patchScalars(text, before, after);
+        const std::optional<std::string> p = patchDocument(text, before, after);
         QVERIFY2(p, name);
         QVERIFY2(read(*p) == after, name);
         QVERIFY2(lines(*p).size() == lines(text).size(), name);
     }
 }
 
-void TestTextPatch::structuralEditsAreNotPatches() {
+void TestTextPatch::nothingChangedIsTheSameBytes() {
     const std::string text = kCommented;
     const Document before = read(text);
+    QVERIFY(patchDocument(text, before, before) == text);
+}
+
+// The patch of `edit` applied to `text`: it exists and reads as the edited document.
+std::string patched(const std::string& text, const std::function<bool(Document&)>& edit) {
+    const Document before = read(text);
     Document after = before;
-    std::string why;
-    QVERIFY(deleteSubtree(after, "check", &why) || !why.empty());
-    if (!(after == before)) QVERIFY(!patchScalars(text, before, after));
-    Document added = before;
-    added.nodes.push_back(before.nodes.back());
-    added.nodes.back().name = "extra";
-    QVERIFY(!patchScalars(text, before, added));
-    QVERIFY(patchScalars(text, before, before) == text); // nothing changed: the same bytes
+    if (!edit(after)) {
+        qWarning("the edit was refused");
+        return {};
+    }
+    const std::optional<std::string> p = patchDocument(text, before, after);
+    if (!p) {
+        qWarning("no patch");
+        return {};
+    }
+    if (!(read(*p) == after)) {
+        qWarning("%s", ("the patch does not read as the edit:\n" + *p).c_str());
+        return {};
+    }
+    return *p;
+}
+
+void TestTextPatch::deleteTakesItsCommentsAlong() {
+    const std::string p = patched(kCommented, [](Document& d) { return deleteSubtree(d, "check"); });
+    QVERIFY(!p.empty());
+    QVERIFY(p.find("# the check, commented above") == std::string::npos);
+    QVERIFY(p.find("# and at the end") == std::string::npos);
+    QVERIFY(p.find("    children: ['g']\n") != std::string::npos); // the quotes of 'g' stay
+    for (const char* comment : {"# A hand-written file", "# a latch of our own", "# one argument",
+                                "# block style here", "# the root", "# flow samples"})
+        QVERIFY2(p.find(comment) != std::string::npos, comment);
+    // Only the lines of `check` went, and the children line changed.
+    const auto a = lines(kCommented), b = lines(p);
+    QCOMPARE(b.size(), a.size() - 2); // the comment and the declaration
+}
+
+void TestTextPatch::addChildAmongFlowSiblings() {
+    const std::string p = patched(
+        kCommented, [](Document& d) { return addNode(d.nodes, newNode("probe", "condition"), "root", -1); });
+    QVERIFY(!p.empty());
+    QVERIFY(p.find("    children: [check, 'g', probe]\n") != std::string::npos);
+    // The new declaration goes after the last of root's subtree (`after`), in block style like it.
+    QVERIFY(p.find("    R: default\n  probe:\n    type: condition\n    S: default\nsamples:") !=
+            std::string::npos);
+    const auto a = lines(kCommented), b = lines(p);
+    QCOMPARE(b.size(), a.size() + 3);
+}
+
+void TestTextPatch::addChildAmongBlockSiblings() {
+    const std::string text = "nodes:\n"
+                             "    # root\n"
+                             "    root:\n"
+                             "        type: sequence\n"
+                             "        children:\n"
+                             "        - a   # first\n"
+                             "    a:\n"
+                             "        type: action\n"
+                             "        assign: {x: 1}\n";
+    const std::string p =
+        patched(text, [](Document& d) { return addNode(d.nodes, newNode("b", "action"), "root"); });
+    QVERIFY(!p.empty());
+    QCOMPARE(p, std::string("nodes:\n"
+                            "    # root\n"
+                            "    root:\n"
+                            "        type: sequence\n"
+                            "        children:\n"
+                            "        - a   # first\n"
+                            "        - b\n"
+                            "    a:\n"
+                            "        type: action\n"
+                            "        assign: {x: 1}\n"
+                            "    b:\n"
+                            "        type: action\n"
+                            "        assign: {}\n"));
+}
+
+void TestTextPatch::insertParentAndMove() {
+    const std::string p1 = patched(kCommented, [](Document& d) {
+        NodeDecl sel = newNode("either", "selector");
+        sel.body.remove("children");
+        return insertParent(d, "check", sel);
+    });
+    QVERIFY(!p1.empty());
+    QVERIFY(p1.find("children: [either, 'g']") != std::string::npos);
+    QVERIFY(p1.find("# the check, commented above") != std::string::npos);
+    const std::string p2 =
+        patched(kCommented, [](Document& d) { return moveAmongSiblings(d.nodes, "check", 1); });
+    QVERIFY(!p2.empty());
+    QVERIFY(p2.find("children: ['g', check]") != std::string::npos);
+    QCOMPARE(lines(p2).size(), lines(kCommented).size());
+}
+
+void TestTextPatch::fieldsAddedAndRemoved() {
+    // A new key in a flow map goes in flow; a key removed from a block map takes its line.
+    const std::string p = patched(kCommented, [](Document& d) {
+        return setField(d.nodes, "check", "F", Value::scalar("x < 0")) && removeField(d.nodes, "after", "R");
+    });
+    QVERIFY(!p.empty());
+    QVERIFY(p.find("  check: {type: condition, S: x > 1, R: default, F: x < 0}   # and at the end\n") !=
+            std::string::npos);
+    QVERIFY(p.find("    S: '__STATE__check = SUCCESS'\nsamples:") != std::string::npos);
+    QCOMPARE(lines(p).size(), lines(kCommented).size() - 1);
+}
+
+void TestTextPatch::crlfLinesStaySo() {
+    std::string text;
+    for (const std::string& l : lines(kCommented)) text += l + "\r\n";
+    const std::string p =
+        patched(text, [](Document& d) { return addNode(d.nodes, newNode("b", "action"), "root"); });
+    QVERIFY(!p.empty());
+    std::size_t bare = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) bare += p[i] == '\n' && (i == 0 || p[i - 1] != '\r');
+    QCOMPARE(bare, std::size_t(0));
 }
 
 void TestTextPatch::aBlockScalarIsNotPatched() {
@@ -159,7 +271,12 @@ void TestTextPatch::aBlockScalarIsNotPatched() {
     const Document before = read(text);
     Document after = before;
     QVERIFY(renameNode(after, "a", "top"));
-    QVERIFY(!patchScalars(text, before, after)); // the block scalar holds __STATE__a
+    // The block scalar that holds __STATE__a cannot be rewritten in place: its node's fields are
+    // written again; the line of `a` changes, nothing else around it.
+    const std::optional<std::string> p = patchDocument(text, before, after);
+    QVERIFY(p);
+    QVERIFY(read(*p) == after);
+    QVERIFY(p->starts_with("nodes:\n  top: {type: sequence, children: [b]}\n  b:\n"));
 }
 
 QTEST_MAIN(TestTextPatch)
