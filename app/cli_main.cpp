@@ -34,6 +34,7 @@ Commands:
   dot FILE         print Graphviz DOT of the tree
   format FILE      rewrite FILE in the canonical style (--check: only say whether it is)
   rename FILE OLD NEW   rename a node (--template: a template) and every reference to it
+  delete FILE NODE      delete a node and its subtree (--keep-children: only the node)
 
 Run `treeplate-cli COMMAND --help` for a command's options.
 Exit status: 0 success, 1 the file has errors, 2 bad command line.
@@ -93,6 +94,18 @@ Without -o, FILE is replaced atomically.
 Exit status: 0 renamed, 1 the file does not read or the rename is refused (the reason is printed).
 )";
 
+constexpr const char* kDeleteHelp = R"(Usage: treeplate-cli delete FILE NODE [--keep-children] [-o OUT]
+
+Deletes node NODE and its subtree, and every `children` item naming a deleted node, as Delete in the app
+does; with --keep-children only NODE goes and its children take its place in its parent's children. Only
+the deleted nodes' lines (with the comment lines directly above them) and the parent's `children` change:
+comments, style and layout elsewhere stay (an edit the text cannot take is written in the canonical style).
+Without -o, FILE is replaced atomically.
+  --keep-children    delete NODE only; its children take its place
+  -o, --output OUT   write to OUT instead of FILE ("-" for standard output)
+Exit status: 0 deleted, 1 the file does not read or the delete is refused (the reason is printed).
+)";
+
 constexpr const char* kDotHelp =
     R"(Usage: treeplate-cli dot FILE [--expanded] [--states-at TICK] [--positions] [-o OUT]
 
@@ -106,11 +119,11 @@ template's name and arguments) unless --expanded.
 
 struct Args {
     std::string command, file, output, samples, format = "text";
-    std::vector<std::string> names; // rename: OLD NEW
+    std::vector<std::string> names; // rename: OLD NEW; delete: NODE
     std::optional<MemoryKind> memory;
     long ticks = -1, statesAt = -1;
     bool strict = false, states = false, expanded = false, positions = false, help = false, check = false,
-         templ = false;
+         templ = false, keepChildren = false;
 };
 
 int usageError(const std::string& msg, const std::string& command = {}) {
@@ -133,6 +146,7 @@ const char* helpFor(const std::string& cmd) {
     if (cmd == "dot") return kDotHelp;
     if (cmd == "format") return kFormatHelp;
     if (cmd == "rename") return kRenameHelp;
+    if (cmd == "delete") return kDeleteHelp;
     return nullptr;
 }
 
@@ -151,7 +165,8 @@ std::optional<int> parseArgs(int argc, char** argv, Args& a) {
     a.command = v[0];
     const char* help = helpFor(a.command);
     if (!help)
-        return usageError("unknown command `" + a.command + "` (expected validate, expand, run, dot, format or rename)");
+        return usageError("unknown command `" + a.command +
+                          "` (expected validate, expand, run, dot, format, rename or delete)");
     for (std::size_t i = 1; i < v.size(); ++i) {
         const std::string& s = v[i];
         auto value = [&](const char* what) -> std::optional<std::string> {
@@ -176,8 +191,11 @@ std::optional<int> parseArgs(int argc, char** argv, Args& a) {
             a.check = true;
         else if (s == "--template" && a.command == "rename")
             a.templ = true;
-        else if ((s == "-o" || s == "--output") && (a.command == "expand" || a.command == "dot" || a.command == "format" ||
-                                                  a.command == "rename")) {
+        else if (s == "--keep-children" && a.command == "delete")
+            a.keepChildren = true;
+        else if ((s == "-o" || s == "--output") &&
+                 (a.command == "expand" || a.command == "dot" || a.command == "format" ||
+                  a.command == "rename" || a.command == "delete")) {
             auto x = value("file");
             if (!x) return need(s);
             a.output = *x;
@@ -212,8 +230,12 @@ std::optional<int> parseArgs(int argc, char** argv, Args& a) {
             return usageError("unknown option `" + s + "` for " + a.command, a.command);
         } else if (a.file.empty()) {
             a.file = s;
-        } else if (a.command == "rename" && a.names.size() < 2) {
+        } else if ((a.command == "rename" && a.names.size() < 2) ||
+                   (a.command == "delete" && a.names.empty())) {
             a.names.push_back(s);
+        } else if (a.command == "rename" || a.command == "delete") {
+            return usageError("unexpected argument `" + s + "` (" + a.command + " takes one FILE)",
+                              a.command);
         } else {
             return usageError("more than one FILE given (`" + a.file + "` and `" + s + "`)", a.command);
         }
@@ -221,6 +243,7 @@ std::optional<int> parseArgs(int argc, char** argv, Args& a) {
     if (a.help) return std::nullopt;
     if (a.file.empty()) return usageError(a.command + " needs a FILE", a.command);
     if (a.command == "rename" && a.names.size() != 2) return usageError("rename needs FILE OLD NEW", a.command);
+    if (a.command == "delete" && a.names.size() != 1) return usageError("delete needs FILE NODE", a.command);
     if (!std::filesystem::exists(a.file)) {
         std::cerr << a.file << ": error: no such file\n";
         return 1;
@@ -467,6 +490,22 @@ int cmdRename(const Args& a) {
     return writeResult(a, editedText(text, before, after), text);
 }
 
+int cmdDelete(const Args& a) {
+    auto read = readDocument(a);
+    if (!read) return 1;
+    auto& [text, before] = *read;
+    Document after = before;
+    std::string why;
+    const bool ok =
+        a.keepChildren ? deleteKeepChildren(after, a.names[0], &why) : deleteSubtree(after, a.names[0], &why);
+    if (!ok) {
+        std::cerr << a.file << ": error: cannot delete `" << a.names[0] << "`: " << why << "\n";
+        return 1;
+    }
+    // As rename: a patch, so only the removed declarations and the parent's children change.
+    return writeResult(a, editedText(text, before, after), text);
+}
+
 int cmdFormat(const Args& a) {
     auto read = readDocument(a);
     if (!read) return 1;
@@ -522,6 +561,7 @@ int main(int argc, char** argv) {
         if (a.command == "run") return cmdRun(a);
         if (a.command == "format") return cmdFormat(a);
         if (a.command == "rename") return cmdRename(a);
+        if (a.command == "delete") return cmdDelete(a);
         return cmdDot(a);
     } catch (const std::exception& e) {
         std::cerr << a.file << ": internal error: " << e.what() << "\n";

@@ -1,5 +1,6 @@
 // treeplate-cli as a user runs it: help texts, run in its three formats, validate, expand (whose output
-// runs like the original), dot, and the exit codes and messages of bad command lines.
+// runs like the original), dot, format, rename and delete (patches of the text), and the exit codes and
+// messages of bad command lines.
 #include <QtTest>
 #include <yaml-cpp/yaml.h>
 
@@ -130,6 +131,10 @@ class TestCli : public QObject {
     void javaScriptSyntaxErrorIsLocated();
     void formatRewritesAndChecks();
     void renameChangesOnlyTheNamesLines();
+    void deleteRemovesOnlyTheNodesLines();
+    void deleteKeepChildren();
+    void deleteToOutputLeavesFileAlone();
+    void deleteRefused();
 };
 
 void TestCli::initTestCase() {
@@ -149,7 +154,8 @@ void TestCli::help() {
     RUN_OK(r, {arg});
     const QString out = QString::fromUtf8(r.out);
     QVERIFY2(out.startsWith(QStringLiteral("Usage: treeplate-cli COMMAND FILE")), qPrintable(out));
-    for (const char* cmd : {"validate FILE", "expand FILE", "run FILE", "dot FILE"})
+    for (const char* cmd : {"validate FILE", "expand FILE", "run FILE", "dot FILE", "format FILE",
+                            "rename FILE", "delete FILE"})
         QVERIFY2(out.contains(QLatin1String(cmd)), cmd);
     QVERIFY(out.contains(QStringLiteral("--help")));
     QVERIFY(r.err.isEmpty());
@@ -164,6 +170,7 @@ void TestCli::commandHelp_data() {
                                                  "yaml",      "jsonl",   "--states", "--strict"};
     QTest::newRow("dot") << "dot"
                          << QStringList{"--expanded", "--states-at", "--positions", "-o", "--output"};
+    QTest::newRow("delete") << "delete" << QStringList{"--keep-children", "-o", "--output"};
 }
 
 void TestCli::commandHelp() {
@@ -669,6 +676,7 @@ void TestCli::renameChangesOnlyTheNamesLines() {
         if (before[i] != after[i]) changed << QString::fromUtf8(after[i]);
     QCOMPARE(changed, (QStringList{"  example: {type: t/latch, child: ready}",
                                    "  ready: {type: condition, S: x = 1, F: x = 2, R: default}"}));
+    QVERIFY(after[0].startsWith("# The paper's Latch") && after[2].contains("# remembers the first S or F"));
     RUN_OK(run, {"run", file});
     QVERIFY2(run.out.contains("tick 4: example = SUCCESS"), qPrintable(describe(run)));
     const Result refused = cli({"rename", file, "ready", "example"});
@@ -678,6 +686,130 @@ void TestCli::renameChangesOnlyTheNamesLines() {
     QCOMPARE(usage.code, 2);
 }
 
+namespace {
+
+// A hand-written file: comments above and beside nodes, a blank line, flow and block styles, quoting.
+const QList<QByteArray> kDeliveryLines = {
+    "# Deliveries, written by hand: comments, blank lines and both styles.", // 0
+    "vars: {battery: 100, done: 0}   # a flow map",
+    "",
+    "nodes:",
+    "  mission: {type: sequence, children: [charge, deliver, report]}", // 4
+    "  charge:",
+    "    type: condition   # block style",
+    "    S: battery > 20",
+    "    F: default",
+    "    R: default",
+    "  # deliver drives, then drops", // 10
+    "  deliver: {type: sequence, children: [drive, drop]}",
+    "  drive: {type: action, assign: {battery: battery - 10}}",
+    "  drop: {type: action, assign: {done: 1}}   # the parcel",
+    "",
+    "  # report says so", // 15
+    "  report: {type: condition, S: 'done = 1', F: default, R: default}",
+    "samples: [{battery: 50}, {battery: 10}]",
+    "",
+};
+
+QByteArray joinLines(const QList<QByteArray>& lines) {
+    return lines.join('\n');
+}
+
+// kDeliveryLines with line `mission` (4) replaced and lines [from, to) removed.
+QByteArray deliveryEdited(const QByteArray& mission, qsizetype from, qsizetype to) {
+    QList<QByteArray> lines = kDeliveryLines;
+    lines[4] = mission;
+    lines.remove(from, to - from);
+    return joinLines(lines);
+}
+
+} // namespace
+
+// delete: the node, its subtree and the comment lines directly above them go, the parent's children line
+// loses the item; every other byte stays (issue 10).
+void TestCli::deleteRemovesOnlyTheNodesLines() {
+    QTemporaryDir dir;
+    const QString file = dir.filePath(QStringLiteral("delivery.yaml"));
+    QVERIFY(writeFile(file, joinLines(kDeliveryLines)));
+    RUN_OK(r, {"delete", file, "deliver"});
+    QVERIFY(r.out.isEmpty() && r.err.isEmpty());
+    QCOMPARE(readFile(file),
+             deliveryEdited("  mission: {type: sequence, children: [charge, report]}", 10, 14));
+    RUN_OK(valid, {"validate", file});
+    QVERIFY2(valid.out.contains("3 nodes"), qPrintable(describe(valid)));
+    // No temporary left beside the file.
+    QCOMPARE(QDir(dir.path()).entryList(QDir::Files), QStringList{"delivery.yaml"});
+}
+
+// --keep-children: only the node and its comment go; its children take its place, in order.
+void TestCli::deleteKeepChildren() {
+    QTemporaryDir dir;
+    const QString file = dir.filePath(QStringLiteral("delivery.yaml"));
+    QVERIFY(writeFile(file, joinLines(kDeliveryLines)));
+    RUN_OK(r, {"delete", "--keep-children", file, "deliver"});
+    QCOMPARE(readFile(file),
+             deliveryEdited("  mission: {type: sequence, children: [charge, drive, drop, report]}", 10, 12));
+    RUN_OK(run, {"run", file, "--states"});
+    QVERIFY2(run.out.contains("tick 1: mission = SUCCESS  | battery=40 done=1"), qPrintable(describe(run)));
+}
+
+// -o writes the result elsewhere ("-": standard output) and leaves FILE as it was.
+void TestCli::deleteToOutputLeavesFileAlone() {
+    QTemporaryDir dir;
+    const QString file = dir.filePath(QStringLiteral("delivery.yaml"));
+    const QString out = dir.filePath(QStringLiteral("out.yaml"));
+    QVERIFY(writeFile(file, joinLines(kDeliveryLines)));
+    const QByteArray expected =
+        deliveryEdited("  mission: {type: sequence, children: [charge, deliver]}", 15, 17);
+    RUN_OK(r, {"delete", file, "report", "-o", out});
+    QVERIFY(r.out.isEmpty());
+    QCOMPARE(readFile(out), expected);
+    QCOMPARE(readFile(file), joinLines(kDeliveryLines));
+    RUN_OK(toStdout, {"delete", file, "report", "--output", "-"});
+    QCOMPARE(toStdout.out, expected);
+    QCOMPARE(readFile(file), joinLines(kDeliveryLines));
+}
+
+// A refused delete names the file, the node and the reason (exit 1, FILE untouched); a wrong command line
+// exits 2.
+void TestCli::deleteRefused() {
+    QTemporaryDir dir;
+    const QString file = dir.filePath(QStringLiteral("delivery.yaml"));
+    QVERIFY(writeFile(file, joinLines(kDeliveryLines)));
+    const Result ghost = cli({"delete", file, "ghost"});
+    QCOMPARE(ghost.code, 1);
+    QVERIFY(ghost.out.isEmpty());
+    QVERIFY2(ghost.err.startsWith((file + ": error: cannot delete `ghost`: ").toUtf8()),
+             qPrintable(describe(ghost)));
+    QCOMPARE(readFile(file), joinLines(kDeliveryLines));
+
+    // The latch's `c` is the scalar argument `child: c` of `example`.
+    const QString latchCopy = dir.filePath(QStringLiteral("latch.yaml"));
+    QVERIFY(QFile::copy(latch(), latchCopy));
+    const Result arg = cli({"delete", latchCopy, "c"});
+    QCOMPARE(arg.code, 1);
+    QVERIFY2(arg.err.startsWith((latchCopy + ": error: cannot delete `c`: ").toUtf8()),
+             qPrintable(describe(arg)));
+    QVERIFY2(arg.err.contains("example"), qPrintable(describe(arg)));
+    QCOMPARE(readFile(latchCopy), readFile(latch()));
+
+    // (arguments, message)
+    const QList<QPair<QStringList, QString>> usage = {
+        {{"delete"}, "delete needs a FILE"},
+        {{"delete", file}, "delete needs FILE NODE"},
+        {{"delete", file, "deliver", "drive"}, "unexpected argument `drive`"},
+        {{"delete", file, "deliver", "-o"}, "-o needs a value"},
+        {{"delete", file, "deliver", "--template"}, "unknown option `--template` for delete"},
+        {{"rename", file, "deliver", "--keep-children"}, "unknown option `--keep-children` for rename"},
+    };
+    for (const auto& [args, message] : usage) {
+        const Result r = cli(args);
+        QVERIFY2(r.code == 2 && r.out.isEmpty(), qPrintable(describe(r)));
+        QVERIFY2(r.err.contains(message.toUtf8()) && r.err.contains("--help"), qPrintable(describe(r)));
+    }
+    QCOMPARE(readFile(file), joinLines(kDeliveryLines));
+}
+
 void TestCli::badArguments_data() {
     QTest::addColumn<QStringList>("args");
     QTest::addColumn<int>("code");
@@ -685,6 +817,8 @@ void TestCli::badArguments_data() {
     const QString l = latch();
     QTest::newRow("no arguments") << QStringList{} << 2 << "no command given";
     QTest::newRow("unknown command") << QStringList{"frobnicate", l} << 2 << "unknown command `frobnicate`";
+    QTest::newRow("unknown command lists delete")
+        << QStringList{"frobnicate", l} << 2 << "format, rename or delete)";
     QTest::newRow("unknown option") << QStringList{"run", l, "--bogus"} << 2 << "unknown option `--bogus`";
     QTest::newRow("option of another command")
         << QStringList{"validate", "--states", l} << 2 << "unknown option `--states` for validate";
