@@ -12,8 +12,12 @@
 #include "tree_scene.h"
 #include "yaml_editor.h"
 
+#include <QElapsedTimer>
 #include <QUndoStack>
 #include <QtTest>
+
+#include <algorithm>
+#include <vector>
 
 using namespace tp;
 using namespace tp::ui;
@@ -91,20 +95,22 @@ void GuiBenchEdit::editCommand() {
     QFETCH(int, nodes);
     MainWindow w;
     openTree(w, templated, nodes);
-    // The first structured edit of a hand-written file rewrites it in canonical style, once: the text pane
-    // lays out every line then. What is measured is the edits after it, each touching a few lines.
-    QVERIFY(editInTheMiddle(w, templated));
-    paint(w);
-    int i = 0;
-    QBENCHMARK {
-        // The edit, then the drawing: the whole command as a user waits for it.
+    // Each edit is a patch of the text (issue 10): the children line and the new node's lines change. The
+    // places of the new text are read off the UI thread after the repaint, and the next edit is made from
+    // them: a user's next edit comes after that, so the wait is not part of what is measured (medians of
+    // seven edits, reported as the benchmark's result).
+    std::vector<double> ms;
+    for (int k = 0; k < 7; ++k) {
+        while (w.session()->isBuilding()) QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents, 5);
+        QElapsedTimer t;
+        t.start();
         QVERIFY(editInTheMiddle(w, templated));
         paint(w);
-        ++i;
+        ms.push_back(static_cast<double>(t.nsecsElapsed()) / 1e6);
     }
-    // The places of the edited text are read off the UI thread after the repaint.
+    std::sort(ms.begin(), ms.end());
+    QTest::setBenchmarkResult(ms[ms.size() / 2], QTest::WalltimeMilliseconds);
     while (w.session()->isBuilding()) QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents, 5);
-    QVERIFY(i > 0);
 }
 
 void GuiBenchEdit::undo() {
@@ -112,8 +118,7 @@ void GuiBenchEdit::undo() {
     QFETCH(int, nodes);
     MainWindow w;
     openTree(w, templated, nodes);
-    // As in editCommand, a first edit puts the file in canonical style; then the rename is undone and redone.
-    QVERIFY(editInTheMiddle(w, templated));
+    // A rename, undone and redone.
     w.session()->selectByName(templated ? "c50_3" : "g100");
     QVERIFY(w.editActions()->renameSelected("renamed"));
     paint(w);

@@ -30,6 +30,7 @@
 #include <QLineEdit>
 #include <QMenu>
 #include <QMimeData>
+#include <QRegularExpression>
 #include <QStandardPaths>
 #include <QTabWidget>
 #include <QTemporaryDir>
@@ -99,6 +100,7 @@ class TestGuiEditing : public QObject {
     void templateTabSuspendsTheTreeCommands();
     void typingKeepsLineEndsAndNoBreakSpaces();
     void autosaveTakesTypingNotYetHandedOver();
+    void renameAndSaveChangeOnlyTheLinesOfTheName();
     void screenshots();
 
   private:
@@ -136,14 +138,16 @@ void TestGuiEditing::addChildThenUndoRedo() {
     act("addChild")->trigger();
     const QString after = text();
     QVERIFY(after.contains("children: [check, go, action]"));
-    QVERIFY2(after.contains("  action:\n    type: action\n"), qPrintable(after));
+    // A patch of the text: the children line and one new line in the style of its flow neighbours.
+    QVERIFY2(after.contains("\n  action: {type: action, assign: {}}\n"), qPrintable(after));
+    QCOMPARE(after.count('\n'), before.count('\n') + 1);
     QCOMPARE(w_->session()->tree().nodes[w_->session()->selectedNode()].name, std::string("action"));
     QVERIFY(w_->canvas()->treeScene()->itemForNode(w_->session()->tree().find("action")));
     // The edited document was built from memory; the places of the new text follow off the UI thread,
     // and the text pane then marks the new node's lines.
     QTRY_VERIFY(!w_->session()->isBuilding());
-    const int line = int(after.left(after.indexOf("  action:\n")).count('\n')) + 1;
-    QCOMPARE(w_->textEditor()->highlightedLines(), qMakePair(line, line + 2));
+    const int line = int(after.left(after.indexOf("  action: {")).count('\n')) + 1;
+    QCOMPARE(w_->textEditor()->highlightedLines(), qMakePair(line, line));
     QVERIFY(w_->isWindowModified());
     QCOMPARE(act("undo")->text(), QString("&Undo Add action"));
     act("undo")->trigger();
@@ -213,7 +217,10 @@ void TestGuiEditing::everyCommandUndoesToTheExactText() {
     }
     QVERIFY2(ok, qPrintable(command));
     const QString after = text();
-    QVERIFY(after != before);
+    if (command == "deleteNode")
+        QCOMPARE(after, before); // the parent inserted, then deleted: the patches leave the bytes as read
+    else
+        QVERIFY(after != before);
     QVERIFY2(buildFromText(after.toStdString(), "x.yaml")->runnable(), qPrintable(after)); // it still runs
     QUndoStack* undo = w_->session()->undoStack();
     while (undo->canUndo()) act("undo")->trigger();
@@ -227,13 +234,12 @@ void TestGuiEditing::everyCommandUndoesToTheExactText() {
 void TestGuiEditing::insertParentAndDeleteKeepingChildren() {
     select("check");
     act("insertParent")->trigger();
-    QVERIFY2(text().contains("  root:\n    type: sequence\n    children: [sequence, go]\n"),
-             qPrintable(text()));
-    QVERIFY(text().contains("  sequence:\n    type: sequence\n    children: [check]\n"));
+    QVERIFY2(text().contains("  root: {type: sequence, children: [sequence, go]}\n"), qPrintable(text()));
+    QVERIFY(text().contains("  sequence: {type: sequence, children: [check]}\n"));
     const QString inserted = text();
     select("sequence");
     act("deleteNode")->trigger();
-    QVERIFY2(text().contains("  root:\n    type: sequence\n    children: [check, go]\n"), qPrintable(text()));
+    QCOMPARE(text(), QString(kTree)); // the parent's line gone, root's children as they were
     QCOMPARE(w_->session()->tree().find("sequence"), -1);
     act("undo")->trigger();
     QCOMPARE(text(), inserted);
@@ -261,7 +267,9 @@ void TestGuiEditing::renameFollowsEveryReference() {
     w_->editActions()->setNameQuestion([](const QString&) { return QString("ready"); });
     act("rename")->trigger();
     QVERIFY2(text().contains("children: [ready, go]"), qPrintable(text()));
-    QVERIFY(text().contains("  ready:\n    type: condition\n"));
+    QVERIFY(text().contains("  ready: {type: condition, S: x > 0, R: default}\n"));
+    // Only the lines that hold the name changed.
+    QCOMPARE(text(), QString(kTree).replace("check", "ready"));
     QVERIFY(text().contains("y: __STATE__ready + 1")); // the expression follows
     QVERIFY(!text().contains("check"));
     QVERIFY(w_->session()->runnable());
@@ -276,7 +284,7 @@ void TestGuiEditing::renameFollowsEveryReference() {
 void TestGuiEditing::changeTypeAndReorder() {
     select("root");
     QVERIFY(w_->editActions()->changeSelectedType("selector"));
-    QVERIFY(text().contains("  root:\n    type: selector\n    children: [check, go]\n"));
+    QVERIFY(text().contains("  root: {type: selector, children: [check, go]}\n"));
     select("go");
     act("moveUp")->trigger();
     QVERIFY2(text().contains("children: [go, check]"), qPrintable(text()));
@@ -304,14 +312,13 @@ void TestGuiEditing::dropMovesASubtree() {
     select("check");
     QVERIFY(w_->editActions()->insertParent("selector"));
     emit w_->canvas()->nodeDropped("go", w_->session()->tree().find("selector"));
-    QVERIFY2(text().contains("  selector:\n    type: selector\n    children: [check, go]\n"),
-             qPrintable(text()));
-    QVERIFY(text().contains("    children: [selector]\n"));
+    QVERIFY2(text().contains("  selector: {type: selector, children: [check, go]}\n"), qPrintable(text()));
+    QVERIFY(text().contains("  root: {type: sequence, children: [selector]}\n"));
     // Beside a sibling: reordered.
     emit w_->canvas()->nodeDroppedBeside("go", w_->session()->tree().find("check"), false);
-    QVERIFY2(text().contains("    children: [go, check]\n"), qPrintable(text()));
+    QVERIFY2(text().contains("  selector: {type: selector, children: [go, check]}\n"), qPrintable(text()));
     emit w_->canvas()->nodeDroppedBeside("go", w_->session()->tree().find("check"), true);
-    QVERIFY2(text().contains("    children: [check, go]\n"), qPrintable(text()));
+    QVERIFY2(text().contains("  selector: {type: selector, children: [check, go]}\n"), qPrintable(text()));
     // Onto its own subtree: refused, nothing changes.
     const QString before = text();
     emit w_->canvas()->nodeDropped("selector", w_->session()->tree().find("check"));
@@ -403,6 +410,31 @@ void TestGuiEditing::cursorInTextSelectsTheNode() {
     QCOMPARE(ed->highlightedLines(), qMakePair(4, 4));
 }
 
+void TestGuiEditing::renameAndSaveChangeOnlyTheLinesOfTheName() {
+    // Issue 10's steps: open latch.yaml, select `c`, F2, `ready`, Ctrl+S: only the lines that hold `c` change,
+    // both comments stay (and with them the template's description in the Library).
+    const QString path = dir_.filePath("latch.yaml");
+    const QString original = readAll(QStringLiteral(TREEPLATE_RESOURCES) + "/examples/latch.yaml");
+    writeFile(path, original.toUtf8());
+    QVERIFY(w_->openFile(path));
+    select("c");
+    w_->editActions()->setNameQuestion([](const QString&) { return QString("ready"); });
+    w_->canvas()->setFocus();
+    QTest::keyClick(w_->canvas(), Qt::Key_F2);
+    QTest::keyClick(w_->canvas(), Qt::Key_S, Qt::ControlModifier);
+    QVERIFY(!w_->isWindowModified());
+    const QStringList was = original.split('\n'), now = readAll(path).split('\n');
+    QCOMPARE(now.size(), was.size());
+    const QRegularExpression holdsC(QStringLiteral("\\bc\\b"));
+    for (int i = 0; i < was.size(); ++i) {
+        if (was[i] == now[i]) continue;
+        QVERIFY2(was[i].contains(holdsC), qPrintable(was[i] + " -> " + now[i]));
+        QCOMPARE(QString(was[i]).replace(holdsC, "ready"), now[i]);
+    }
+    QVERIFY(now.join('\n').contains("  latch:                       # remembers the first S or F of its child\n"));
+    QVERIFY(now.join('\n').startsWith("# The paper's Latch"));
+}
+
 void TestGuiEditing::unchangedDocumentSavesByteForByte() {
     // A file Treeplate did not write, with comments and its own layout: saved unchanged, byte for byte.
     const QString path = dir_.filePath("mine.yaml");
@@ -423,12 +455,18 @@ void TestGuiEditing::saveRoundTripAndModifiedMarker() {
     act("save")->trigger();
     QVERIFY(!w_->isWindowModified());
     QCOMPARE(readAll(w_->session()->path()), edited);
-    // Read back: the same document, and it saves as the same bytes (deterministic).
+    // Read back: the same bytes, and the document the edit made.
     QVERIFY(w_->openFile(w_->session()->path()));
     QCOMPARE(text(), edited);
     auto b = buildFromText(edited.toStdString(), "x.yaml");
     QVERIFY(b->document);
-    QCOMPARE(QString::fromStdString(saveDocument(*b->document)), edited);
+    QVERIFY(b->document->findNode("condition"));
+    // Format Document writes the canonical style, which reads back as itself byte for byte.
+    act("formatDocument")->trigger();
+    const QString formatted = text();
+    QVERIFY(formatted.contains("  condition:\n    type: condition\n"));
+    QCOMPARE(QString::fromStdString(saveDocument(*buildFromText(formatted.toStdString(), "x.yaml")->document)),
+             formatted);
 }
 
 void TestGuiEditing::refusedSaveLosesNothing() {

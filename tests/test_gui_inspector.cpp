@@ -216,7 +216,7 @@ void TestGuiInspector::typeComboChangesTheType() {
     const QString before = text();
     type->setFocus();
     QTest::keyClick(type, Qt::Key_Down); // keyboard choice: activated
-    QVERIFY2(text().contains("  root:\n    type: selector\n    children: [check, go, g2, c2]\n"),
+    QVERIFY2(text().contains("  root: {type: selector, children: [check, go, g2, c2]}\n"),
              qPrintable(text()));
     QCOMPARE(session_->undoStack()->undoText(), QString("Change type of root to selector"));
     QCOMPARE(field<QComboBox>("inspectorType")->currentText(), QString("selector"));
@@ -256,7 +256,7 @@ void TestGuiInspector::rightExpressionIsOneUndoStep() {
     retype(line("field:S"), "x > 2 & y < 1");
     QCOMPARE(undoCount(), count + 1);
     QCOMPARE(session_->undoStack()->undoText(), QString("Set S of check"));
-    QVERIFY2(text().contains("    S: x > 2 & y < 1\n"), qPrintable(text()));
+    QVERIFY2(text().contains("  check: {type: condition, S: x > 2 & y < 1, R: default}\n"), qPrintable(text()));
     QCOMPARE(line("field:S")->text(), QString("x > 2 & y < 1"));
     QCOMPARE(QApplication::focusWidget()->objectName(), QString("field:S"));
     // Enter again, or leaving the field, applies nothing more.
@@ -267,7 +267,7 @@ void TestGuiInspector::rightExpressionIsOneUndoStep() {
     QCOMPARE(line("field:S")->text(), QString("x > 0"));
     // `default` is a right value.
     retype(line("field:S"), "default");
-    QVERIFY(text().contains("    S: default\n"));
+    QVERIFY2(text().contains("  check: {type: condition, S: default, R: default}\n"), qPrintable(text()));
 }
 
 void TestGuiInspector::missingRulesCanBeAddedAndRemoved() {
@@ -275,7 +275,7 @@ void TestGuiInspector::missingRulesCanBeAddedAndRemoved() {
     CheckedLineEdit* f = line("field:F");
     QVERIFY(f && f->text().isEmpty());
     retype(f, "x < -1");
-    QVERIFY2(text().contains("    S: x > 0\n    R: default\n    F: x < -1\n"), qPrintable(text()));
+    QVERIFY2(text().contains("  check: {type: condition, S: x > 0, R: default, F: x < -1}\n"), qPrintable(text()));
     QCOMPARE(session_->undoStack()->undoText(), QString("Set F of check"));
     retype(line("field:R"), "");
     QVERIFY(!text().contains("R: default"));
@@ -300,9 +300,9 @@ void TestGuiInspector::abtm2ConditionChecksStates() {
     QVERIFY(ts->message().contains("not a state"));
     QCOMPARE(text(), before);
     retype(ts, "F");
-    QVERIFY(text().contains("    true_state: F\n"));
+    QVERIFY2(text().contains("  c2: {type: condition, expr: x > 1, true_state: F}\n"), qPrintable(text()));
     retype(line("field:false_state"), "S");
-    QVERIFY2(text().contains("    expr: x > 1\n    true_state: F\n    false_state: S\n"), qPrintable(text()));
+    QVERIFY2(text().contains("  c2: {type: condition, expr: x > 1, true_state: F, false_state: S}\n"), qPrintable(text()));
     QCOMPARE(trace(text(), {"c2"}, 3), trace(text(), {"c2"}, 3)); // it still builds and runs
     QVERIFY(session_->runnable());
     // Written in the other style it decides the same in every tick, and the form follows.
@@ -311,7 +311,7 @@ void TestGuiInspector::abtm2ConditionChecksStates() {
     QVERIFY(other);
     QCOMPARE(other->text(), QString("Write as S, F, R"));
     QTest::mouseClick(other, Qt::LeftButton);
-    QVERIFY2(text().contains("    F: x > 1\n    S: default\n"), qPrintable(text()));
+    QVERIFY2(text().contains("  c2: {type: condition, F: x > 1, S: default}\n"), qPrintable(text()));
     QCOMPARE(session_->undoStack()->undoText(), QString("Rewrite c2 as S, F, R"));
     QCOMPARE(trace(text(), {"c2"}, 6), trace(abtm2, {"c2"}, 6));
     QVERIFY(line("field:F") && !line("field:expr"));
@@ -343,14 +343,14 @@ void TestGuiInspector::assignmentTableEdits() {
     retype(line("field:assign.expr.1"), "y * 3");
     QCOMPARE(undoCount(), count + 1);
     QCOMPARE(session_->undoStack()->undoText(), QString("Set assign of go"));
-    QVERIFY2(text().contains("    assign:\n      y: __STATE__check + 1\n      z: y * 3\n"),
+    QVERIFY2(text().contains("  go: {type: action, assign: {y: __STATE__check + 1, z: y * 3}}\n"),
              qPrintable(text()));
     // A target must be a variable name.
     retype(line("field:assign.target.0"), "1y");
     QVERIFY(!line("field:assign.target.0")->isValid());
     QCOMPARE(undoCount(), count + 1);
     retype(line("field:assign.target.0"), "w");
-    QVERIFY2(text().contains("    assign:\n      w: __STATE__check + 1\n      z: y * 3\n"),
+    QVERIFY2(text().contains("  go: {type: action, assign: {w: __STATE__check + 1, z: y * 3}}\n"),
              qPrintable(text()));
     session_->undoStack()->undo();
     session_->undoStack()->undo();
@@ -372,15 +372,15 @@ void TestGuiInspector::assignmentTableAddRemoveAndMove() {
     expr->setFocus();
     QTest::keyClicks(expr, "default");
     QTest::keyClick(expr, Qt::Key_Return);
-    QVERIFY2(text().contains("      z: y * 2\n      k: default\n"), qPrintable(text()));
+    QVERIFY2(text().contains("assign: {y: __STATE__check + 1, z: y * 2, k: default}}\n"), qPrintable(text()));
     // Move k up above z, then remove y.
     line("field:assign.target.2")->setFocus();
     QTest::mouseClick(field<QToolButton>("field:assign.up"), Qt::LeftButton);
-    QVERIFY2(text().contains("      y: __STATE__check + 1\n      k: default\n      z: y * 2\n"),
+    QVERIFY2(text().contains("assign: {y: __STATE__check + 1, k: default, z: y * 2}}\n"),
              qPrintable(text()));
     line("field:assign.expr.0")->setFocus();
     QTest::mouseClick(field<QToolButton>("field:assign.remove"), Qt::LeftButton);
-    QVERIFY2(text().contains("    assign:\n      k: default\n      z: y * 2\n"), qPrintable(text()));
+    QVERIFY2(text().contains("assign: {k: default, z: y * 2}}\n"), qPrintable(text()));
     QCOMPARE(undoCount(), 3);
     while (session_->undoStack()->canUndo()) session_->undoStack()->undo();
     QCOMPARE(text(), before);
@@ -392,7 +392,7 @@ void TestGuiInspector::exprStyleActionStaysExprStyle() {
     QCOMPARE(line("field:expr.target.1")->text(), QString("b"));
     QCOMPARE(line("field:expr.expr.1")->text(), QString("a + 1"));
     retype(line("field:expr.expr.0"), "2");
-    QVERIFY2(text().contains("    expr: a = 2; b = a + 1\n"), qPrintable(text()));
+    QVERIFY2(text().contains("  g2: {type: action, expr: \"a = 2; b = a + 1\"}\n"), qPrintable(text()));
     QCOMPARE(session_->undoStack()->undoText(), QString("Set expr of g2"));
 }
 
@@ -426,13 +426,13 @@ void TestGuiInspector::latchFormHasARequiredNodeArgument() {
     QTest::keyClick(child, Qt::Key_Escape);
     combo->setCurrentIndex(combo->findText("d"));
     emit combo->activated(combo->currentIndex()); // what a click on the popup's item does
-    QVERIFY2(text().contains("  example:\n    type: t/latch\n    child: d\n"), qPrintable(text()));
+    QVERIFY2(text().contains("  example: {type: t/latch, child: d}\n"), qPrintable(text()));
     QCOMPARE(session_->undoStack()->undoText(), QString("Set child of example"));
     session_->undoStack()->undo();
     QCOMPARE(text(), session_->text());
     // Typing a name and Enter applies it too.
     retype(line("arg:child"), "d");
-    QVERIFY(text().contains("    child: d\n"));
+    QVERIFY2(text().contains("  example: {type: t/latch, child: d}\n"), qPrintable(text()));
 }
 
 void TestGuiInspector::memberShowsItsTemplatedNode() {
@@ -517,7 +517,7 @@ void TestGuiInspector::optionalAndUnknownArguments() {
         defaultShown |= l->text() == "default: [a, b]";
     QVERIFY(defaultShown);
     retype(line("arg:period"), "5");
-    QVERIFY2(text().contains("    child: c\n    period: 5\n"), qPrintable(text()));
+    QVERIFY2(text().contains("  b: {type: t/blink, child: c, period: 5}\n"), qPrintable(text()));
     retype(line("arg:period"), "");
     QVERIFY(!text().contains("period: 5"));
     QCOMPARE(session_->undoStack()->undoText(), QString("Remove period of b"));
@@ -528,7 +528,7 @@ void TestGuiInspector::optionalAndUnknownArguments() {
     QTest::keyClicks(e, "fast");
     QTest::keyClick(e, Qt::Key_Return);
     QApplication::processEvents(); // an item view commits its editor's text from the event loop
-    QVERIFY2(text().contains("    tags: [fast]\n"), qPrintable(text()));
+    QVERIFY2(text().contains("  b: {type: t/blink, child: c, tags: [fast]}\n"), qPrintable(text()));
     // A field the template does not know (an error of the file: the node does not expand, so it cannot be
     // selected on the canvas; the form still lists it, marked, to be cleared).
     NodeDecl odd{"b", {}, Value::map()};
@@ -570,7 +570,7 @@ void TestGuiInspector::typingSurvivesAnOutsideEdit() {
     QCOMPARE(QApplication::focusWidget(), static_cast<QWidget*>(again));
     QCOMPARE(again->cursorPosition(), cursor);
     QTest::keyClick(again, Qt::Key_Return);
-    QVERIFY(text().contains("    S: x > 0 + 1\n"));
+    QVERIFY2(text().contains("S: x > 0 + 1, R: default}\n"), qPrintable(text()));
 }
 
 void TestGuiInspector::makeTemplateThroughTheDialog() {
@@ -616,7 +616,7 @@ void TestGuiInspector::makeTemplateThroughTheDialog() {
     QCOMPARE(dialog.result(), int(QDialog::Accepted));
     QCOMPARE(undoCount(), count + 1);
     QCOMPARE(session_->undoStack()->undoText(), QString("Make template guarded"));
-    QVERIFY2(text().contains("  guard:\n    type: t/guarded\n"), qPrintable(text()));
+    QVERIFY2(text().contains("  guard: {type: t/guarded, child: c, fail_if: limit > 3}\n"), qPrintable(text()));
     QVERIFY(text().contains("S: __STATE___guard_check = SUCCESS")); // the outside reference follows
     QCOMPARE(trace(text(), kept, 5), was);
     QCOMPARE(session_->tree().nodes[session_->selectedNode()].name, std::string("guard"));
@@ -654,7 +654,7 @@ void TestGuiInspector::makeTemplateRefusals() {
     spec.nodeArgs = {{"c", "child"}};
     QString error;
     QVERIFY2(MakeTemplateDialog::apply(session_.get(), spec, &error), qPrintable(error));
-    QVERIFY(text().contains("type: t/g\n"));
+    QVERIFY2(text().contains("  guard: {type: t/g, child: c"), qPrintable(text()));
     QVERIFY(!MakeTemplateDialog::apply(session_.get(), spec, &error)); // guard is templated now
     QVERIFY(error.contains("templated node"));
 }

@@ -159,10 +159,12 @@ void TestGuiTemplateTab::insertParentChangesTheTemplateAndItsInstances() {
     QVERIFY(edit()->action("insertParent")->isEnabled());
     edit()->action("insertParent")->trigger();
     const QString after = text();
-    QVERIFY2(after.contains("templates:\n  latch:\n    args:\n      required: [child]\n    nodes:\n"
-                            "      $name:\n        type: skipper\n        children: [~sequence, $child]\n"
-                            "      ~sequence:\n        type: sequence\n        children: [~mask]\n"
-                            "      ~mask:\n        type: condition\n"),
+    // A patch of the template's text: its comment and flow style stay.
+    QVERIFY2(after.contains("  latch:                       # remembers the first S or F of its child\n"
+                            "    args: {required: [child]}\n    nodes:\n"
+                            "      $name: {type: skipper, children: [~sequence, $child]}\n"
+                            "      ~sequence: {type: sequence, children: [~mask]}\n"
+                            "      ~mask: {type: condition, "),
              qPrintable(after));
     QCOMPARE(main_->undoStack()->count(), 1);
     QCOMPARE(main_->undoStack()->undoText(), QString("Insert ~sequence above ~mask in template latch"));
@@ -188,11 +190,9 @@ void TestGuiTemplateTab::addChildRenameAndDelete() {
     const QString before = text();
     select("$name");
     QVERIFY(edit()->addChild("action"));
-    QVERIFY2(
-        text().contains("      $name:\n        type: skipper\n        children: [~mask, $child, ~action]\n"),
-        qPrintable(text()));
-    QVERIFY2(text().contains("      ~action:\n        type: action\n        assign: {}\n"),
+    QVERIFY2(text().contains("      $name: {type: skipper, children: [~mask, $child, ~action]}\n"),
              qPrintable(text()));
+    QVERIFY2(text().contains("R: default}\n      ~action: {type: action, assign: {}}\n"), qPrintable(text()));
     QVERIFY(main_->tree().find("_example_action") >= 0);
     QVERIFY(item("~action"));
     main_->undoStack()->undo();
@@ -203,7 +203,7 @@ void TestGuiTemplateTab::addChildRenameAndDelete() {
     edit()->setNameQuestion(
         [](const QString& current) { return current == "~mask" ? QString("~gate") : QString(); });
     edit()->action("rename")->trigger();
-    QVERIFY2(text().contains("        children: [~gate, $child]\n      ~gate:\n        type: condition\n"),
+    QVERIFY2(text().contains("      $name: {type: skipper, children: [~gate, $child]}\n      ~gate: {type: condition, "),
              qPrintable(text()));
     QVERIFY(!text().contains("mask"));
     QVERIFY(main_->tree().find("_example_gate") >= 0);
@@ -215,7 +215,7 @@ void TestGuiTemplateTab::addChildRenameAndDelete() {
     select("~mask");
     edit()->action("deleteSubtree")->trigger();
     QVERIFY2(
-        text().contains("      $name:\n        type: skipper\n        children: [$child]\n    children:"),
+        text().contains("      $name: {type: skipper, children: [$child]}\n    children:"),
         qPrintable(text()));
     QCOMPARE(main_->tree().find("_example_mask"), -1);
     QCOMPARE(main_->undoStack()->undoText(), QString("Delete ~mask in template latch"));
@@ -234,7 +234,7 @@ void TestGuiTemplateTab::renameTemplateInstancesAndTabFollow() {
     QSignalSpy removed(tab_.get(), &TemplateTab::templateRemoved);
     edit()->setNameQuestion([](const QString&) { return QString("memo"); });
     tab_->renameTemplate();
-    QVERIFY2(text().contains("templates:\n  memo:\n"), qPrintable(text()));
+    QVERIFY2(text().contains("templates:\n  memo:                       # remembers the first S or F of its child\n"), qPrintable(text()));
     QVERIFY(text().contains("type: t/memo"));
     QVERIFY(!text().contains("latch:"));
     QCOMPARE(main_->undoStack()->undoText(), QString("Rename template latch to memo"));
@@ -248,7 +248,7 @@ void TestGuiTemplateTab::renameTemplateInstancesAndTabFollow() {
     select("~mask");
     QVERIFY(edit()->addChild("action") == false); // a condition has no children
     QVERIFY(edit()->insertParent("selector"));
-    QVERIFY(text().contains("      ~selector:\n"));
+    QVERIFY2(text().contains("      ~selector: {type: selector, children: [~mask]}\n"), qPrintable(text()));
     QCOMPARE(main_->undoStack()->undoText(), QString("Insert ~selector above ~mask in template memo"));
     main_->undoStack()->undo();
     // Undoing the rename: the tab follows it back.
@@ -459,7 +459,7 @@ void TestGuiTemplateTab::inspectorEditsTheTemplatesNodes() {
     QCOMPARE(f->text(), QString("__STATE__$child = FAILURE"));
     // Argument texts read as in an instance: `$child` is a name there, and a wrong expression is refused.
     retype(f, "__STATE__$child = FAILURE & $child_ok");
-    QVERIFY2(text().contains("        F: __STATE__$child = FAILURE & $child_ok\n"), qPrintable(text()));
+    QVERIFY2(text().contains("F: __STATE__$child = FAILURE & $child_ok, R: default}\n"), qPrintable(text()));
     QCOMPARE(main_->undoStack()->undoText(), QString("Set F of ~mask in template latch"));
     QVERIFY(main_->tree().find("_example_mask") >= 0);
     const std::string mask =
@@ -475,7 +475,7 @@ void TestGuiTemplateTab::inspectorEditsTheTemplatesNodes() {
     auto* name = field<CheckedLineEdit>("inspectorName");
     QVERIFY(name);
     retype(name, "~gate");
-    QVERIFY2(text().contains("children: [~gate, $child]") && text().contains("      ~gate:\n"),
+    QVERIFY2(text().contains("children: [~gate, $child]") && text().contains("      ~gate: {type: condition, "),
              qPrintable(text()));
     QCOMPARE(tab_->inspector()->target().declaration, std::string("~gate"));
     QVERIFY(main_->tree().find("_example_gate") >= 0);
@@ -536,7 +536,7 @@ void TestGuiTemplateTab::windowShowsTheInspectorOfTheTabInFront() {
     r->selectAll();
     QTest::keyClicks(r, "x > 5");
     emit tabs->tabCloseRequested(1);
-    QVERIFY2(w.session()->text().contains("        R: x > 5\n"), qPrintable(w.session()->text()));
+    QVERIFY2(w.session()->text().contains("F: __STATE__$child = FAILURE, R: x > 5}\n"), qPrintable(w.session()->text()));
     QCOMPARE(stack->count(), 1);
     QCOMPARE(stack->currentWidget(), static_cast<QWidget*>(w.inspectorPanel()));
 }

@@ -3,8 +3,10 @@
 #include "atomic_file.h"
 #include "document_io.h"
 #include "text_command.h"
+#include "text_patch.h"
 #include "yaml_reader.h"
 
+#include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QUndoStack>
@@ -141,7 +143,8 @@ void DocumentSession::setText(const QString& text) {
     undo_->push(new TextCommand(this, tr("Edit YAML text"), text_, text, TextCommand::Typing));
 }
 
-bool DocumentSession::edit(const QString& name, const EditFn& fn, QString* error, const std::string& select) {
+bool DocumentSession::edit(const QString& name, const EditFn& fn, QString* error, const std::string& select,
+                           Rewrite rewrite) {
     auto fail = [&](const QString& why) {
         if (error) *error = why;
         return false;
@@ -149,17 +152,21 @@ bool DocumentSession::edit(const QString& name, const EditFn& fn, QString* error
     settle(); // typing still being read: the edit starts from its document
     if (failed_)
         return fail(tr("The YAML text has errors: fix them first (nothing you typed is overwritten)."));
+    waitForPlaces();
     const Document* current = document();
     if (!current) return fail(tr("No document is open."));
     Document copy = *current;
     std::string why;
     if (!fn(copy, why)) return fail(QString::fromStdString(why));
-    // The edited document in the canonical style. (core patchScalars, which the CLI's rename uses, is not
-    // applied here yet: issue 10.)
-    const QString after = QString::fromStdString(saveDocument(copy));
+    // Only the changed spans of the text are rewritten, from the places the text's document carries.
+    std::optional<std::string> patch;
+    if (rewrite == Rewrite::Patch && !locationsStale_)
+        patch = patchDocument(text_.toStdString(), *current, copy);
+    const QString after = QString::fromStdString(patch ? *patch : saveDocument(copy));
     if (after == text_) return fail(tr("Nothing changed."));
     prepared_ = buildFromDocument(std::move(copy));
     preparedText_ = after;
+    preparedPatched_ = patch.has_value();
     selectAfterEdit_ = select;
     undo_->push(new TextCommand(this, name, text_, after, TextCommand::Structured));
     selectAfterEdit_.clear();
@@ -175,9 +182,11 @@ void DocumentSession::applyText(const QString& text, bool background) {
     ++generation_;
     std::unique_ptr<Build> b;
     bool stale = false;
+    bool patched = false;
     if (prepared_ && preparedText_ == text) {
         b = std::move(prepared_); // the edited document itself: nothing to parse
         stale = true;
+        patched = preparedPatched_;
     } else if (spare_ && spareText_ == text) {
         b = std::move(spare_); // undo/redo right after a change: the build it replaced
         stale = spareStale_;
@@ -189,11 +198,11 @@ void DocumentSession::applyText(const QString& text, bool background) {
         b = buildFromText(text.toStdString(), path_.toStdString());
     }
     prepared_.reset();
-    take(std::move(b), text, stale);
+    take(std::move(b), text, stale, patched);
     emit textChanged();
 }
 
-void DocumentSession::take(std::unique_ptr<Build> b, const QString& text, bool stale) {
+void DocumentSession::take(std::unique_ptr<Build> b, const QString& text, bool stale, bool patched) {
     buildPending_ = false;
     if (!b->document) {
         // It does not read as YAML: keep showing the last good tree.
@@ -209,6 +218,7 @@ void DocumentSession::take(std::unique_ptr<Build> b, const QString& text, bool s
     spareStale_ = oldStale;
     builtText_ = text;
     locationsStale_ = stale;
+    patched_ = stale && patched;
     // A document built from memory carries the old text's places: read the new text off the UI thread and
     // take its places (for the error marks and the text pane) when it is done.
     if (stale) startBuild(text, generation_, true);
@@ -258,6 +268,14 @@ void DocumentSession::finishBuild(quint64 generation, bool placesOnly, const std
         return;
     }
     if (!build_ || !b->document || !locationsStale_) return;
+    if (patched_ && !(*b->document == *build_->document)) {
+        // The patch does not read as the edit (a case core/text_patch gets wrong): the text is what Save
+        // writes, so the views show what it says.
+        qWarning("treeplate: the edited text does not read as the edit; showing what the text says");
+        take(std::make_unique<Build>(std::move(*b)), text_, false);
+        return;
+    }
+    patched_ = false;
     Tree& t = build_->tree;
     const Tree& fresh = b->tree;
     if (t.nodes.size() != fresh.nodes.size() || t.instances.size() != fresh.instances.size()) return;
@@ -274,6 +292,13 @@ void DocumentSession::finishBuild(quint64 generation, bool placesOnly, const std
     discard(std::make_unique<Build>(std::move(*b)));
     emit diagnosticsChanged();
     emit placesChanged();
+}
+
+void DocumentSession::waitForPlaces() {
+    if (!locationsStale_ || buildPending_) return;
+    joinWorkers(true);
+    // The worker's result is queued to this object: take it now.
+    QCoreApplication::sendPostedEvents(this, QEvent::MetaCall);
 }
 
 void DocumentSession::settle() {

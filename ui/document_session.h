@@ -64,9 +64,12 @@ class DocumentSession : public QObject {
     // does not read (fix it first: nothing typed is overwritten) or when nothing changed.
     // `select`: the node selected in the edited tree (by name) when the views first hear of it, so that
     // they refresh once; otherwise the selection stays on the node it was on.
+    // The new text is a patch of the old one (core/text_patch): only the lines that hold what changed are
+    // rewritten, comments and style stay. Canonical: the whole text in the canonical style (Format).
     using EditFn = std::function<bool(Document& doc, std::string& error)>;
-    bool edit(const QString& name, const EditFn& fn, QString* error = nullptr,
-              const std::string& select = {});
+    enum class Rewrite { Patch, Canonical };
+    bool edit(const QString& name, const EditFn& fn, QString* error = nullptr, const std::string& select = {},
+              Rewrite rewrite = Rewrite::Patch);
     // Before anything replaces the text (an edit, undo, redo, save): views holding typing not yet handed
     // over (the text pane) hand it over now, on aboutToChangeText.
     void prepareChange() { emit aboutToChangeText(); }
@@ -196,10 +199,13 @@ class DocumentSession : public QObject {
     std::unique_ptr<Build> adopt(std::unique_ptr<Build> b, const QString& path,
                                  const std::function<void()>& restore = {});
     // The build of `text` becomes the document (or, when it does not read, the text's diagnostics).
-    void take(std::unique_ptr<Build> b, const QString& text, bool stale);
+    // `patched`: the text is a patch of the edit that made `b` (stale): the places build checks it.
+    void take(std::unique_ptr<Build> b, const QString& text, bool stale, bool patched = false);
     void startBuild(const QString& text, quint64 generation, bool placesOnly);
     void finishBuild(quint64 generation, bool placesOnly, const std::shared_ptr<Build>& b);
     void joinWorkers(bool all);
+    // The places of the text are being read after an edit: waits for them (a patch is made from them).
+    void waitForPlaces();
     void discard(std::unique_ptr<Build> b); // deleted off the UI thread
     bool startDocument(const QString& text, const QString& path, bool untitled);
     std::unique_ptr<Build> adoptEdited(std::unique_ptr<Build> b);
@@ -223,8 +229,10 @@ class DocumentSession : public QObject {
     // build the last change replaced (what undo, or redo after it, goes back to).
     std::unique_ptr<Build> prepared_, spare_;
     QString preparedText_, spareText_, builtText_;
+    bool preparedPatched_ = false;
     bool spareStale_ = false;
     bool locationsStale_ = false; // build_ came from an edited document: its places are the old text's
+    bool patched_ = false;        // ... and its text is a patch: the places build checks it reads as it
     bool buildPending_ = false;   // the text is being read off the UI thread
     quint64 generation_ = 0;      // of the text: a background build of an older one is dropped
     struct Worker {

@@ -213,7 +213,8 @@ void MainWindow::createActions() {
     // Rewrites the whole file in the canonical style (treeplate-cli format writes the same), one undo step.
     make("formatDocument", tr("&Format Document"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_I), [this] {
         QString why;
-        if (!session_->edit(tr("Format Document"), [](Document&, std::string&) { return true; }, &why))
+        if (!session_->edit(tr("Format Document"), [](Document&, std::string&) { return true; }, &why, {},
+                            DocumentSession::Rewrite::Canonical))
             statusBar()->showMessage(why == tr("Nothing changed.") ? tr("The document is already formatted.") : why,
                                      6000);
     });
