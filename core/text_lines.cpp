@@ -163,10 +163,106 @@ std::size_t TextLines::regionEnd(std::size_t from, int col, bool dashContinues) 
     return last;
 }
 
-std::size_t TextLines::attachedStart(std::size_t line, int col) const {
+std::size_t TextLines::attachedStart(std::size_t line, int col, bool fileHeader) const {
     std::size_t first = line;
     while (first > 0 && isComment(first - 1) && indent(first - 1) >= col) --first;
+    if (fileHeader && first == 0 && col == 0) return line;
+    // Deeper comments after the body of what is above are its own (regionEnd), not this line's.
+    std::size_t above = first;
+    while (above > 0 && isBlank(above - 1)) --above;
+    if (above > 0 && isContent(above - 1) && indent(above - 1) > col)
+        while (first < line && indent(first) > col) ++first;
     return first;
+}
+
+bool TextLines::startsLine(std::size_t o) const {
+    for (std::size_t i = starts_[lineOf(o)]; i < o; ++i)
+        if (text_[i] != ' ' && text_[i] != '\t') return false;
+    return true;
+}
+
+std::optional<TextLines::BlockHeader> TextLines::blockHeader(std::size_t o) const {
+    if (o >= text_.size() || (text_[o] != '|' && text_[o] != '>')) return std::nullopt;
+    BlockHeader h;
+    h.style = text_[o];
+    std::size_t i = o + 1;
+    if (i < text_.size() && (text_[i] == '-' || text_[i] == '+')) h.chomp = text_[i++];
+    if (h.chomp == '+' || (i < text_.size() && text_[i] >= '1' && text_[i] <= '9')) return std::nullopt;
+    const std::size_t rest = skipSpaces(i);
+    if (rest < lineEnd(lineOf(o)) && (text_[rest] != '#' || rest == i)) return std::nullopt;
+    h.end = i;
+    return h;
+}
+
+std::pair<std::size_t, std::size_t> TextLines::blockLines(std::size_t headerLine, int parentCol) const {
+    std::size_t first = headerLine + 1;
+    while (first < starts_.size() && isBlank(first)) ++first;
+    if (first >= starts_.size() || indent(first) <= parentCol) return {headerLine + 1, headerLine};
+    const int in = indent(first);
+    std::size_t last = first;
+    for (std::size_t l = first + 1; l < starts_.size(); ++l) {
+        if (isBlank(l)) continue;
+        if (indent(l) < in) break;
+        last = l;
+    }
+    return {first, last};
+}
+
+std::optional<std::pair<std::size_t, std::size_t>> TextLines::blockScalarSpan(std::size_t o,
+                                                                              int parentCol) const {
+    const std::optional<BlockHeader> h = blockHeader(o);
+    if (!h) return std::nullopt;
+    const std::size_t line = lineOf(o);
+    const auto [first, last] = blockLines(line, parentCol);
+    return std::make_pair(h->end, lineEnd(first > last ? line : last));
+}
+
+std::size_t TextLines::plainLineEnd(std::size_t o) const {
+    std::size_t e = lineEnd(lineOf(o));
+    for (std::size_t i = o; i < e; ++i)
+        if (text_[i] == '#' && i > o && (text_[i - 1] == ' ' || text_[i - 1] == '\t')) e = i;
+    while (e > o && (text_[e - 1] == ' ' || text_[e - 1] == '\t')) --e;
+    return e;
+}
+
+std::optional<ScalarLines> TextLines::scalarLines(std::size_t o, int parentCol,
+                                                  const std::string& was) const {
+    if (o >= text_.size()) return std::nullopt;
+    ScalarLines s;
+    std::string read;
+    if (const std::optional<BlockHeader> h = blockHeader(o)) {
+        s.style = h->style;
+        s.chomp = h->chomp;
+        const auto [first, last] = blockLines(lineOf(o), parentCol);
+        if (first > last) return std::nullopt;
+        const int in = indent(first);
+        s.indent.assign(static_cast<std::size_t>(in), ' ');
+        for (std::size_t l = first; l <= last; ++l) {
+            const std::size_t b = std::min(starts_[l] + static_cast<std::size_t>(in), lineEnd(l));
+            if (s.style == '>' && (isBlank(l) || indent(l) != in)) return std::nullopt; // folding rules
+            s.lines.emplace_back(b, lineEnd(l));
+            if (l > first) read += s.style == '|' ? '\n' : ' ';
+            read.append(text_, b, lineEnd(l) - b);
+        }
+        if (s.chomp != '-') read += '\n';
+    } else {
+        if (text_[o] == '"' || text_[o] == '\'' || text_[o] == '[' || text_[o] == '{') return std::nullopt;
+        // Plain: line after line until the text is read.
+        std::size_t at = o;
+        for (std::size_t l = lineOf(o);;) {
+            const std::size_t e = plainLineEnd(at);
+            if (e == at) return std::nullopt;
+            if (!s.lines.empty()) read += ' ';
+            read.append(text_, at, e - at);
+            s.lines.emplace_back(at, e);
+            if (read.size() >= was.size() || ++l >= starts_.size() || !isContent(l)) break;
+            at = skipSpaces(starts_[l]);
+            if (s.lines.size() == 1) s.indent = text_.substr(starts_[l], at - starts_[l]);
+        }
+        if (s.lines.size() < 2) return std::nullopt;
+    }
+    if (read != was) return std::nullopt;
+    return s;
 }
 
 } // namespace tp

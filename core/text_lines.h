@@ -15,6 +15,15 @@ namespace tp {
 
 enum class Quote { Plain, Single, Double };
 
+// A scalar written over several lines: plain (its lines joined by spaces), literal `|` (its lines as they
+// are) or folded `>` (joined by spaces), each line's text in `lines`.
+struct ScalarLines {
+    char style = 0;                                         // 0 plain, '|' or '>'
+    char chomp = 0;                                         // a block scalar's '-' (strip) or 0 (clip)
+    std::vector<std::pair<std::size_t, std::size_t>> lines; // each line's text: [begin, end) of the text
+    std::string indent;                                     // the indentation of the lines after the first
+};
+
 class TextLines {
   public:
     explicit TextLines(const std::string& text);
@@ -45,6 +54,16 @@ class TextLines {
     // Where the scalar read as `was` and written at `o` ends, and how it is quoted; nullopt when the text
     // there is not simply that scalar (escapes, folding over lines, a block scalar).
     std::optional<std::pair<std::size_t, Quote>> scalarSpan(std::size_t o, const std::string& was) const;
+    // The lines of the scalar read as `was` that starts at `o` (a block scalar's header), when it spans
+    // lines and reads back simply from them: a plain scalar, a literal one, a folded one without blank or
+    // more indented lines; nullopt otherwise (escapes, `|+`, an indentation indicator). `parentCol`: the
+    // column of its key or dash (a block scalar's lines are deeper).
+    std::optional<ScalarLines> scalarLines(std::size_t o, int parentCol, const std::string& was) const;
+    // The block scalar whose header is at `o`: past its indicators (a comment may follow them), and past
+    // its last line.
+    std::optional<std::pair<std::size_t, std::size_t>> blockScalarSpan(std::size_t o, int parentCol) const;
+    // Only spaces before `o` on its line.
+    bool startsLine(std::size_t o) const;
     // Past the `]` or `}` closing the flow collection that opens at `o`.
     std::optional<std::size_t> flowEnd(std::size_t o) const;
     // Past `~`, `null`, `Null` or `NULL` at `o`.
@@ -56,10 +75,23 @@ class TextLines {
     // whose list items may sit at its own column (`key:\n- a`).
     std::size_t regionEnd(std::size_t from, int col, bool dashContinues) const;
     // The first of the comment lines directly above `line` at column `col` or deeper (or `line`): the
-    // comment that belongs to what is written there.
-    std::size_t attachedStart(std::size_t line, int col) const;
+    // comment that belongs to what is written there; deeper ones right after the body of what is above
+    // are that one's (regionEnd). The comment lines that open the file are the file's (`fileHeader`), not
+    // its first key's.
+    std::size_t attachedStart(std::size_t line, int col, bool fileHeader = true) const;
 
   private:
+    // A block scalar's header at `o`: its style, chomping and where its first line is looked for.
+    struct BlockHeader {
+        char style = 0, chomp = 0;
+        std::size_t end = 0; // past the indicators
+    };
+    std::optional<BlockHeader> blockHeader(std::size_t o) const;
+    // The first and last of the block scalar's lines (first > last: none) below the header's line.
+    std::pair<std::size_t, std::size_t> blockLines(std::size_t headerLine, int parentCol) const;
+    // The text of a line after `o`, without the spaces and the comment at its end.
+    std::size_t plainLineEnd(std::size_t o) const;
+
     const std::string& text_;
     std::vector<std::size_t> starts_;
     std::string eol_ = "\n";

@@ -11,6 +11,9 @@ foreach(src ${TEST_SOURCES})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 600)
 endforeach()
 target_compile_definitions(test_abtm2_load PRIVATE TREEPLATE_SHARED_EXAMPLES="${CMAKE_SOURCE_DIR}/../shared/examples")
+target_compile_definitions(test_patch_corpus PRIVATE
+  TREEPLATE_SHARED_EXAMPLES="${CMAKE_SOURCE_DIR}/../shared/examples"
+  TREEPLATE_PATCH_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data/patch")
 
 # GUI benchmarks (QBENCHMARK on the real widgets, offscreen): built, never run by ctest.
 file(GLOB GUI_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/guibench_*.cpp)

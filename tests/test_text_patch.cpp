@@ -4,6 +4,7 @@
 #include "document_edit.h"
 #include "document_io.h"
 #include "text_patch.h"
+#include "yaml_reader.h"
 
 #include <QtTest>
 
@@ -81,7 +82,16 @@ class TestTextPatch : public QObject {
     void insertParentAndMove();
     void fieldsAddedAndRemoved();
     void crlfLinesStaySo();
-    void aBlockScalarIsNotPatched();
+    void aBlockScalarKeepsItsStyle();
+    void scalarsOverLinesAreRewrittenInPlace();
+    void aBlockScalarReplacedKeepsTheLinesAround();
+    void flowValuesAmongFlowNeighbours();
+    void movedItemsTakeTheirComments();
+    void movedEntriesTakeTheirComments();
+    void flowMapOverLinesGetsLines();
+    void newSectionAfterTheFileHeader();
+    void emptiedBlockListKeepsTheKeyComment();
+    void pastedNodesKeepTheirLines();
 };
 
 void TestTextPatch::renameChangesOnlyTheLinesOfTheName() {
@@ -265,18 +275,151 @@ void TestTextPatch::crlfLinesStaySo() {
     QCOMPARE(bare, std::size_t(0));
 }
 
-void TestTextPatch::aBlockScalarIsNotPatched() {
+void TestTextPatch::aBlockScalarKeepsItsStyle() {
     const std::string text = "nodes:\n  a: {type: sequence, children: [b]}\n  b:\n    type: action\n"
                              "    expr: |\n      __STATE__a = 1\n";
     const Document before = read(text);
     Document after = before;
     QVERIFY(renameNode(after, "a", "top"));
-    // The block scalar that holds __STATE__a cannot be rewritten in place: its node's fields are
-    // written again; the line of `a` changes, nothing else around it.
+    // The block scalar that holds __STATE__a is rewritten in place, a literal one still, the line of the
+    // name only.
     const std::optional<std::string> p = patchDocument(text, before, after);
     QVERIFY(p);
     QVERIFY(read(*p) == after);
-    QVERIFY(p->starts_with("nodes:\n  top: {type: sequence, children: [b]}\n  b:\n"));
+    QCOMPARE(*p, std::string("nodes:\n  top: {type: sequence, children: [b]}\n  b:\n    type: action\n"
+                             "    expr: |\n      __STATE__top = 1\n"));
+}
+
+void TestTextPatch::scalarsOverLinesAreRewrittenInPlace() {
+    // Literal, folded and plain scalars over lines: only the line that holds the name changes.
+    const std::string text = "nodes:\n  top: {type: sequence, children: [a, b, c]}\n"
+                             "  a:\n    type: action   # literal\n    expr: |-\n      x = 1;\n"
+                             "      if (__STATE__top == 1) x = 2;\n"
+                             "  b:\n    type: condition\n    expr: >\n      x > 0 &&\n"
+                             "      __STATE__top == 0\n    true_state: S\n"
+                             "  c:\n    type: condition\n    expr:\n      x > 1 &&\n      __STATE__top == 0\n"
+                             "    true_state: S\n";
+    const Document before = read(text);
+    Document after = before;
+    QVERIFY(renameNode(after, "top", "root"));
+    const std::optional<std::string> p = patchDocument(text, before, after);
+    QVERIFY(p);
+    QVERIFY(read(*p) == after);
+    QCOMPARE(changedLines(text, *p), (std::vector<std::size_t>{1, 6, 11, 17}));
+}
+
+void TestTextPatch::aBlockScalarReplacedKeepsTheLinesAround() {
+    const std::string text = "nodes:\n  c:\n    type: condition   # kept\n    expr: >\n      x > 0\n"
+                             "      && y > 0\n    true_state: S\n";
+    const std::string p =
+        patched(text, [](Document& d) { return setField(d.nodes, "c", "expr", Value::scalar("x > 2")); });
+    QCOMPARE(p,
+             std::string("nodes:\n  c:\n    type: condition   # kept\n    expr: x > 2\n    true_state: S\n"));
+    // A comment after the header stays where it was.
+    const std::string commented = "nodes:\n  c:\n    type: condition\n    expr: >   # folded\n      x > 0\n"
+                                  "      && y > 0\n    true_state: S\n";
+    const std::string q = patched(
+        commented, [](Document& d) { return setField(d.nodes, "c", "expr", Value::scalar("x > 2")); });
+    QCOMPARE(
+        q, std::string("nodes:\n  c:\n    type: condition\n    expr: x > 2   # folded\n    true_state: S\n"));
+}
+
+void TestTextPatch::flowValuesAmongFlowNeighbours() {
+    // One space after the key, as the neighbours have it.
+    const std::string p = patched(kCommented, [](Document& d) {
+        NodeDecl sel = newNode("either", "selector");
+        sel.body.remove("children");
+        return insertParent(d, "g", sel);
+    });
+    QVERIFY(p.find("\n  either: {type: selector, children: [g]}\n") != std::string::npos);
+}
+
+void TestTextPatch::movedItemsTakeTheirComments() {
+    const std::string text =
+        "nodes:\n  r:\n    type: sequence\n    children:\n    # first\n    - a   # A\n"
+        "    - 'b'   # B\n  a: {type: condition, S: default}\n  b: {type: condition, S: default}\n";
+    const std::string p = patched(text, [](Document& d) { return moveAmongSiblings(d.nodes, "a", 1); });
+    QCOMPARE(p, std::string("nodes:\n  r:\n    type: sequence\n    children:\n    - 'b'   # B\n    # first\n"
+                            "    - a   # A\n  a: {type: condition, S: default}\n"
+                            "  b: {type: condition, S: default}\n"));
+    // In flow, the moved item keeps its quotes.
+    const std::string q =
+        patched(kCommented, [](Document& d) { return moveAmongSiblings(d.nodes, "g", -1); });
+    QVERIFY(q.find("children: ['g', check]") != std::string::npos);
+}
+
+void TestTextPatch::movedEntriesTakeTheirComments() {
+    const std::string text =
+        "nodes:\n  c:\n    # the condition\n    S: x > 1   # when\n    type: condition\n";
+    const std::string p = patched(text, [](Document& d) {
+        Value& body = d.nodes[0].body;
+        std::swap(body.entries()[0], body.entries()[1]);
+        return true;
+    });
+    QCOMPARE(p,
+             std::string("nodes:\n  c:\n    type: condition\n    # the condition\n    S: x > 1   # when\n"));
+}
+
+void TestTextPatch::flowMapOverLinesGetsLines() {
+    const std::string text =
+        "nodes: {\n  r: {type: sequence, children: [a, b]},   # the root\n"
+        "  a: {type: condition, S: default},\n  b: {type: condition, S: default}   # last\n}\n";
+    const std::string added =
+        patched(text, [](Document& d) { return addNode(d.nodes, newNode("c", "action"), ""); });
+    QCOMPARE(added, std::string("nodes: {\n  r: {type: sequence, children: [a, b]},   # the root\n"
+                                "  a: {type: condition, S: default},\n"
+                                "  b: {type: condition, S: default},   # last\n"
+                                "  c: {type: action, assign: {}}\n}\n"));
+    const std::string removed = patched(text, [](Document& d) { return deleteSubtree(d, "b"); });
+    QCOMPARE(removed, std::string("nodes: {\n  r: {type: sequence, children: [a]},   # the root\n"
+                                  "  a: {type: condition, S: default}\n}\n"));
+}
+
+void TestTextPatch::newSectionAfterTheFileHeader() {
+    const std::string text = "# The file's header.\nnodes:\n  a: {type: condition, S: default}\n";
+    const std::string p = patched(text, [](Document& d) {
+        Value v = Value::map();
+        v.set("x", Value::scalar("0"));
+        d.vars = v;
+        d.sectionOrder.insert(d.sectionOrder.begin(), "vars");
+        return true;
+    });
+    QVERIFY2(p.starts_with("# The file's header.\nvars:"), p.c_str());
+}
+
+void TestTextPatch::emptiedBlockListKeepsTheKeyComment() {
+    const std::string text = "nodes:\n  r:\n    type: sequence\n    children:   # one\n      - a\n"
+                             "  a: {type: condition, S: default}\n";
+    const std::string p = patched(text, [](Document& d) { return moveNode(d, "a", "", -1); });
+    QCOMPARE(p, std::string("nodes:\n  r:\n    type: sequence\n    children: []   # one\n"
+                            "  a: {type: condition, S: default}\n"));
+}
+
+void TestTextPatch::pastedNodesKeepTheirLines() {
+    // What a paste makes: the pasted declarations keep their places in the pasted text, renamed where taken.
+    const std::string text = "nodes:\n  root: {type: sequence, children: [go]}   # the mission\n"
+                             "  go: {type: action, assign: {y: 1}}\n";
+    const std::string pasted = "# checks x\ncheck: {type: sequence, children: [go]}   # positive\n"
+                               "go:\n  type: action   # the copy\n  assign: {y: 2}\n";
+    Diagnostics d;
+    const std::optional<Value> top = readYaml(pasted, "<clipboard>", d);
+    QVERIFY(top);
+    const Document before = read(text);
+    Document after = before;
+    for (const Value::Entry& e : top->entries()) after.nodes.push_back({e.key, e.keyLoc, e.value});
+    after.nodes[2].body.find("children")->items()[0].setText("go_2");
+    after.nodes[3].name = "go_2";
+    after.nodes[0].body.find("children")->push(Value::scalar("check"));
+    const std::optional<std::string> p = patchDocument(text, before, after, &pasted);
+    QVERIFY(p);
+    QVERIFY(read(*p) == after);
+    QCOMPARE(*p, std::string("nodes:\n  root: {type: sequence, children: [go, check]}   # the mission\n"
+                             "  go: {type: action, assign: {y: 1}}\n") +
+                     "  # checks x\n  check: {type: sequence, children: [go_2]}   # positive\n"
+                     "  go_2:\n    type: action   # the copy\n    assign: {y: 2}\n");
+    // Without the pasted text they are written anew.
+    const std::optional<std::string> q = patchDocument(text, before, after);
+    QVERIFY(q && q->find("# the copy") == std::string::npos && read(*q) == after);
 }
 
 QTEST_MAIN(TestTextPatch)
