@@ -1218,7 +1218,7 @@ bool pasteSubtree(NodeList& list, const Document& forNames, const std::string& y
         if (!e.value.isMap() || !type || !type->isScalar() || type->text().empty())
             return fail(error, "the pasted node " + q(e.key) + " is not a map of fields with a `type`");
         if (!isValidNodeName(e.key, true)) return fail(error, "the pasted " + nameRule(e.key));
-        pasted.push_back({e.key, {}, e.value});
+        pasted.push_back({e.key, e.keyLoc, e.value}); // its place in the pasted text: its comments follow it
     }
     Index pidx = indexOf(pasted);
     const bool inTemplate = findIn(list, "$name") != nullptr;

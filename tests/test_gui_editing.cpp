@@ -101,6 +101,7 @@ class TestGuiEditing : public QObject {
     void typingKeepsLineEndsAndNoBreakSpaces();
     void autosaveTakesTypingNotYetHandedOver();
     void renameAndSaveChangeOnlyTheLinesOfTheName();
+    void cutAndPasteCarryTheComments();
     void screenshots();
 
   private:
@@ -217,8 +218,8 @@ void TestGuiEditing::everyCommandUndoesToTheExactText() {
     }
     QVERIFY2(ok, qPrintable(command));
     const QString after = text();
-    if (command == "deleteNode")
-        QCOMPARE(after, before); // the parent inserted, then deleted: the patches leave the bytes as read
+    if (command == "deleteNode" || command == "cutPaste")
+        QCOMPARE(after, before); // undone by the second command: the patches leave the bytes as read
     else
         QVERIFY(after != before);
     QVERIFY2(buildFromText(after.toStdString(), "x.yaml")->runnable(), qPrintable(after)); // it still runs
@@ -297,7 +298,8 @@ void TestGuiEditing::cutAndPasteAsYaml() {
     select("go");
     act("cut")->trigger();
     const QString clip = QApplication::clipboard()->text();
-    QVERIFY2(clip.startsWith("go:\n  type: action\n"), qPrintable(clip)); // pastes into a text editor as is
+    // The declaration as the file writes it: it pastes into a text editor as is.
+    QCOMPARE(clip, QString("go: {type: action, assign: {y: __STATE__check + 1}}\n"));
     QVERIFY(!text().contains("  go:\n"));
     select("root");
     act("paste")->trigger();
@@ -411,8 +413,8 @@ void TestGuiEditing::cursorInTextSelectsTheNode() {
 }
 
 void TestGuiEditing::renameAndSaveChangeOnlyTheLinesOfTheName() {
-    // Issue 10's steps: open latch.yaml, select `c`, F2, `ready`, Ctrl+S: only the lines that hold `c` change,
-    // both comments stay (and with them the template's description in the Library).
+    // Issue 10's steps: open latch.yaml, select `c`, F2, `ready`, Ctrl+S: only the lines that hold `c`
+    // change, both comments stay (and with them the template's description in the Library).
     const QString path = dir_.filePath("latch.yaml");
     const QString original = readAll(QStringLiteral(TREEPLATE_RESOURCES) + "/examples/latch.yaml");
     writeFile(path, original.toUtf8());
@@ -431,8 +433,40 @@ void TestGuiEditing::renameAndSaveChangeOnlyTheLinesOfTheName() {
         QVERIFY2(was[i].contains(holdsC), qPrintable(was[i] + " -> " + now[i]));
         QCOMPARE(QString(was[i]).replace(holdsC, "ready"), now[i]);
     }
-    QVERIFY(now.join('\n').contains("  latch:                       # remembers the first S or F of its child\n"));
+    QVERIFY(now.join('\n').contains(
+        "  latch:                       # remembers the first S or F of its child\n"));
     QVERIFY(now.join('\n').startsWith("# The paper's Latch"));
+}
+
+void TestGuiEditing::cutAndPasteCarryTheComments() {
+    const QString path = dir_.filePath("commented.yaml");
+    writeFile(path, "nodes:\n"
+                    "  root: {type: sequence, children: [check, go]}   # the mission\n"
+                    "  # checks x\n"
+                    "  check: {type: condition, S: x > 0, R: default}   # positive\n"
+                    "  go: {type: action, assign: {y: 1}}\n");
+    QVERIFY(w_->openFile(path));
+    select("check");
+    w_->canvas()->setFocus();
+    QTest::keyClick(w_->canvas(), Qt::Key_X, Qt::ControlModifier);
+    QCOMPARE(text(), QString("nodes:\n"
+                             "  root: {type: sequence, children: [go]}   # the mission\n"
+                             "  go: {type: action, assign: {y: 1}}\n"));
+    QCOMPARE(QApplication::clipboard()->text(),
+             QString("# checks x\ncheck: {type: condition, S: x > 0, R: default}   # positive\n"));
+    select("root");
+    QTest::keyClick(w_->canvas(), Qt::Key_V, Qt::ControlModifier);
+    QCOMPARE(text(), QString("nodes:\n"
+                             "  root: {type: sequence, children: [go, check]}   # the mission\n"
+                             "  go: {type: action, assign: {y: 1}}\n"
+                             "  # checks x\n"
+                             "  check: {type: condition, S: x > 0, R: default}   # positive\n"));
+    // Pasted again: the copy is renamed, and keeps the comments.
+    select("root");
+    QTest::keyClick(w_->canvas(), Qt::Key_V, Qt::ControlModifier);
+    QVERIFY2(
+        text().endsWith("  # checks x\n  check_2: {type: condition, S: x > 0, R: default}   # positive\n"),
+        qPrintable(text()));
 }
 
 void TestGuiEditing::unchangedDocumentSavesByteForByte() {
@@ -465,8 +499,9 @@ void TestGuiEditing::saveRoundTripAndModifiedMarker() {
     act("formatDocument")->trigger();
     const QString formatted = text();
     QVERIFY(formatted.contains("  condition:\n    type: condition\n"));
-    QCOMPARE(QString::fromStdString(saveDocument(*buildFromText(formatted.toStdString(), "x.yaml")->document)),
-             formatted);
+    QCOMPARE(
+        QString::fromStdString(saveDocument(*buildFromText(formatted.toStdString(), "x.yaml")->document)),
+        formatted);
 }
 
 void TestGuiEditing::refusedSaveLosesNothing() {

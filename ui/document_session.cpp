@@ -144,7 +144,7 @@ void DocumentSession::setText(const QString& text) {
 }
 
 bool DocumentSession::edit(const QString& name, const EditFn& fn, QString* error, const std::string& select,
-                           Rewrite rewrite) {
+                           Rewrite rewrite, const std::string* pasted) {
     auto fail = [&](const QString& why) {
         if (error) *error = why;
         return false;
@@ -161,7 +161,7 @@ bool DocumentSession::edit(const QString& name, const EditFn& fn, QString* error
     // Only the changed spans of the text are rewritten, from the places the text's document carries.
     std::optional<std::string> patch;
     if (rewrite == Rewrite::Patch && !locationsStale_)
-        patch = patchDocument(text_.toStdString(), *current, copy);
+        patch = patchDocument(text_.toStdString(), *current, copy, pasted);
     const QString after = QString::fromStdString(patch ? *patch : saveDocument(copy));
     if (after == text_) return fail(tr("Nothing changed."));
     prepared_ = buildFromDocument(std::move(copy));

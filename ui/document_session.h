@@ -68,8 +68,10 @@ class DocumentSession : public QObject {
     // rewritten, comments and style stay. Canonical: the whole text in the canonical style (Format).
     using EditFn = std::function<bool(Document& doc, std::string& error)>;
     enum class Rewrite { Patch, Canonical };
+    // `pasted`: the text the edit's new nodes were read from (a paste): their lines are written as it has
+    // them.
     bool edit(const QString& name, const EditFn& fn, QString* error = nullptr, const std::string& select = {},
-              Rewrite rewrite = Rewrite::Patch);
+              Rewrite rewrite = Rewrite::Patch, const std::string* pasted = nullptr);
     // Before anything replaces the text (an edit, undo, redo, save): views holding typing not yet handed
     // over (the text pane) hand it over now, on aboutToChangeText.
     void prepareChange() { emit aboutToChangeText(); }

@@ -1,5 +1,7 @@
 #include "edit_actions.h"
 
+#include "declaration_text.h"
+
 #include "build.h"
 #include "document_edit.h"
 #include "document_session.h"
@@ -265,7 +267,7 @@ bool EditActions::run(const QString& name, const std::string& target, const Op& 
             setTemplateNodes(doc.templates[i], std::move(nodes));
             return true;
         },
-        &why, display_ == session_ ? select : std::string());
+        &why, display_ == session_ ? select : std::string(), DocumentSession::Rewrite::Patch, pasted_);
     if (!ok) {
         emit message(tr("%1: %2").arg(command, why));
         return false;
@@ -332,7 +334,11 @@ bool EditActions::copySelected() {
     const std::string target = editTarget();
     const Document* doc = session_->document();
     if (target.empty() || !doc) return false;
-    const QString yaml = qs(subtreeToYaml(scopeNodes(), target));
+    // The declarations as the file writes them, comments included, when their places are known.
+    const NodeList& nodes = scopeNodes();
+    const std::optional<std::string> written =
+        declarationsText(session_->text().toStdString(), nodes, subtree(nodes, target));
+    const QString yaml = qs(written ? *written : subtreeToYaml(nodes, target));
     auto* mime = new QMimeData;
     mime->setText(yaml); // pastes into any text editor too
     mime->setData(kNodesMime, yaml.toUtf8());
@@ -370,6 +376,7 @@ bool EditActions::paste() {
     }
     std::string root;
     const int errorsBefore = session_->diagnostics().errorCount();
+    pasted_ = &yaml; // the pasted lines are written as the clipboard has them, comments included
     const bool ok = run(tr("Paste"), parent, [&](Target& d, const std::string& p, std::string& error) {
         if (!pasteSubtree(d.nodes, d.doc, yaml, p, -1, &root, &error)) return false;
         if (d.templ >= 0) return true; // a template is checked when an instance uses it
@@ -383,6 +390,7 @@ bool EditActions::paste() {
             if (e.severity == Severity::Error) error = "the pasted nodes would break the tree: " + e.message;
         return false;
     });
+    pasted_ = nullptr;
     if (ok) display_->selectByName(root);
     return ok;
 }

@@ -119,6 +119,7 @@ class EditActions : public QObject {
     NameQuestion askName_;
     bool suspended_ = false;
     mutable std::vector<NodeDecl> templateNodes_; // scopeNodes() of a template
+    const std::string* pasted_ = nullptr;         // while paste() runs: the text its nodes come from
 };
 
 } // namespace tp::ui
