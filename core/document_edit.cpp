@@ -1037,11 +1037,13 @@ bool switchConditionStyle(NodeList& list, std::string_view name, std::string* er
 
 // ---- Renaming -------------------------------------------------------------------------------------
 
-bool renameNode(Document& doc, std::string_view oldName, std::string_view newName, std::string* error) {
+namespace {
+bool renameNodeIn(Document& doc, const Tree* expanded, std::string_view oldName, std::string_view newName,
+                  std::string* error) {
     if (!doc.findNode(oldName)) return fail(error, "there is no node named " + q(oldName));
     if (oldName == newName) return true;
     if (!isIdentifier(newName)) return fail(error, nameRule(newName));
-    NameSet taken = takenNames(doc);
+    NameSet taken = expanded ? takenNames(doc, *expanded) : takenNames(doc);
     taken.erase(std::string(oldName));
     if (taken.count(std::string(newName))) return fail(error, "the name " + q(newName) + " is already used");
     const RenameMap map{{std::string(oldName), std::string(newName)}};
@@ -1051,12 +1053,26 @@ bool renameNode(Document& doc, std::string_view oldName, std::string_view newNam
         renameRefsInNode(n, map);
     }
     renameDocumentRefs(work, map);
-    // Names the expansion makes from the old name (`_old_mask`), referred to from the document.
-    const RenameMap made = memberRenames(doc, work, map);
-    for (auto& n : work.nodes) renameRefsInNode(n, made);
-    renameDocumentRefs(work, made);
+    // Names the expansion makes from the old name (`_old_mask`), referred to from the document. Only an
+    // instance's name is part of its members' names: a primary node's rename needs no expansion (two
+    // expansions of a 20,000-node tree took a third of a second).
+    if (doc.findNode(oldName)->isTemplated()) {
+        const RenameMap made = memberRenames(doc, work, map);
+        for (auto& n : work.nodes) renameRefsInNode(n, made);
+        renameDocumentRefs(work, made);
+    }
     doc = std::move(work);
     return true;
+}
+} // namespace
+
+bool renameNode(Document& doc, std::string_view oldName, std::string_view newName, std::string* error) {
+    return renameNodeIn(doc, nullptr, oldName, newName, error);
+}
+
+bool renameNode(Document& doc, const Tree& expanded, std::string_view oldName, std::string_view newName,
+                std::string* error) {
+    return renameNodeIn(doc, &expanded, oldName, newName, error);
 }
 
 bool renameInTemplate(TemplateDecl& t, std::string_view oldName, std::string_view newName,

@@ -155,6 +155,10 @@ bool switchConditionStyle(NodeList& list, std::string_view name, std::string* er
 // that uniqueName(doc, ...) would accept.
 bool renameNode(Document& doc, std::string_view oldName, std::string_view newName,
                 std::string* error = nullptr);
+// The same with the document's expansion at hand (the editor's tree): the names it makes are not expanded
+// again.
+bool renameNode(Document& doc, const Tree& expanded, std::string_view oldName, std::string_view newName,
+                std::string* error = nullptr);
 // The same inside a template: names are `~x` or plain identifiers (`$name` is never renamed, and nothing
 // is renamed to a `$` name), references are children lists (the collection's, the template's view
 // `children` and `unpack` sections'), arguments of its templated nodes, and `__STATE__~x` identifiers.

@@ -29,6 +29,15 @@ if [[ -f tests/bench_js.cpp ]]; then
     fi
 fi
 
+# bench_patch (the text patch of a structured edit): likewise optional.
+if [[ -f tests/bench_patch.cpp ]]; then
+    if cmake --build "$build" --target bench_patch >&2; then
+        benches+=(bench_patch)
+    else
+        echo "warning: bench_patch did not build; skipped" >&2
+    fi
+fi
+
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 

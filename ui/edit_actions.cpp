@@ -414,7 +414,7 @@ bool EditActions::renameSelected(const QString& newName) {
     return run(
         tr("Rename %1 to %2").arg(qs(target), qs(to)), target,
         [&](Target& d, const std::string& n, std::string& error) {
-            if (d.templ < 0) return renameNode(d.doc, n, to, &error);
+            if (d.templ < 0) return renameNode(d.doc, session_->tree(), n, to, &error);
             // The document's references to what the instances make of the name follow too.
             if (!renameInTemplate(d.doc, templ, n, to, &error)) return false;
             d.nodes = templateNodes(d.doc.templates[d.templ]);

@@ -281,7 +281,8 @@ void InspectorPanel::buildNode(QVBoxLayout* page, const NodeDecl& decl) {
         const std::string to = text.toStdString();
         const std::string t = inTemplate() ? templateName_().toStdString() : std::string();
         const auto rename = [&](Document& d, std::string& e) {
-            return t.empty() ? renameNode(d, node, to, &e) : renameInTemplate(d, t, node, to, &e);
+            return t.empty() ? renameNode(d, session_->tree(), node, to, &e)
+                             : renameInTemplate(d, t, node, to, &e);
         };
         if (!apply(tr("Rename %1 to %2").arg(qs(node), text), rename, &why, to, true)) name->refuse(why);
     });
