@@ -12,8 +12,8 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <iostream>
+#include <iterator>
 #include <optional>
 #include <string>
 #include <tuple>
@@ -203,7 +203,8 @@ std::optional<int> parseArgs(int argc, char** argv, Args& a) {
             auto x = value("memory");
             if (!x) return need(s);
             a.memory = parseMemoryKind(*x);
-            if (!a.memory) return usageError("--memory must be javascript or numeric, not `" + *x + "`", a.command);
+            if (!a.memory)
+                return usageError("--memory must be javascript or numeric, not `" + *x + "`", a.command);
         } else if (s == "--samples" && a.command == "run") {
             auto x = value("file");
             if (!x) return need(s);
@@ -242,7 +243,8 @@ std::optional<int> parseArgs(int argc, char** argv, Args& a) {
     }
     if (a.help) return std::nullopt;
     if (a.file.empty()) return usageError(a.command + " needs a FILE", a.command);
-    if (a.command == "rename" && a.names.size() != 2) return usageError("rename needs FILE OLD NEW", a.command);
+    if (a.command == "rename" && a.names.size() != 2)
+        return usageError("rename needs FILE OLD NEW", a.command);
     if (a.command == "delete" && a.names.size() != 1) return usageError("delete needs FILE NODE", a.command);
     if (!std::filesystem::exists(a.file)) {
         std::cerr << a.file << ": error: no such file\n";
@@ -331,17 +333,23 @@ int cmdExpand(const Args& a) {
     return emit(a, saveDocument(expandedDocument(*b)));
 }
 
-std::string jsonString(const std::string& s) { return jsonQuote(s); }
+std::string jsonString(const std::string& s) {
+    return jsonQuote(s);
+}
 
 std::string jsonNumberText(const std::string& s) {
     return (s == "nan" || s == "inf" || s == "-inf") ? jsonString(s) : s;
 }
 
 // A JavaScript value text as JSON: the values JSON cannot write become strings naming them.
-std::string jsonValue(const std::string& text) { return isSpecialValueText(text) ? jsonString(text) : text; }
+std::string jsonValue(const std::string& text) {
+    return isSpecialValueText(text) ? jsonString(text) : text;
+}
 
 // JSON is YAML's flow style, except for the names JSON cannot write; those are quoted.
-std::string yamlFlow(const std::string& text) { return isSpecialValueText(text) ? "'" + text + "'" : text; }
+std::string yamlFlow(const std::string& text) {
+    return isSpecialValueText(text) ? "'" + text + "'" : text;
+}
 
 std::string locText(const SourceLoc& l, const std::string& file) {
     if (!l.known()) return file;
@@ -374,7 +382,8 @@ int cmdRun(const Args& a) {
         // (name, value text, whether the text is JSON already)
         std::vector<std::tuple<std::string, std::string, bool>> changed;
         for (const auto& [slot, v] : ex.trace().changesAt(ex.tickCount()))
-            if (static_cast<std::size_t>(slot) >= nodeSlots) changed.emplace_back(p.slotNames[slot], formatNumber(v), false);
+            if (static_cast<std::size_t>(slot) >= nodeSlots)
+                changed.emplace_back(p.slotNames[slot], formatNumber(v), false);
         for (const auto& [slot, text] : ex.textTrace().changesAt(ex.tickCount()))
             changed.emplace_back(p.slotNames[slot], text, true);
         for (; reported < ex.errorTotal(); ++reported) {
@@ -382,8 +391,8 @@ int cmdRun(const Args& a) {
             const std::size_t back = ex.errorTotal() - reported;
             if (back > ex.errors().size()) continue;
             const EvalError& e = ex.errors()[ex.errors().size() - back];
-            std::cerr << locText(e.loc, a.file) << ": error: tick " << e.tick << ": node `" << t.nodes[e.node].name
-                      << "`: " << e.message << "\n";
+            std::cerr << locText(e.loc, a.file) << ": error: tick " << e.tick << ": node `"
+                      << t.nodes[e.node].name << "`: " << e.message << "\n";
         }
         const std::size_t tickNo = ex.tickCount();
         if (a.format == "text") {
@@ -408,7 +417,8 @@ int cmdRun(const Args& a) {
                 out += " {}\n";
             else {
                 out += "\n";
-                for (const auto& [n, v, json] : changed) out += "    " + n + ": " + (json ? yamlFlow(v) : v) + "\n";
+                for (const auto& [n, v, json] : changed)
+                    out += "    " + n + ": " + (json ? yamlFlow(v) : v) + "\n";
             }
             if (a.states) {
                 out += "  states:\n";
@@ -421,7 +431,8 @@ int cmdRun(const Args& a) {
                    ",\"root\":" + jsonString(std::string(stateName(root))) + ",\"changed\":{";
             for (std::size_t i = 0; i < changed.size(); ++i)
                 out += (i ? "," : "") + jsonString(std::get<0>(changed[i])) + ":" +
-                       (std::get<2>(changed[i]) ? jsonValue(std::get<1>(changed[i])) : jsonNumberText(std::get<1>(changed[i])));
+                       (std::get<2>(changed[i]) ? jsonValue(std::get<1>(changed[i]))
+                                                : jsonNumberText(std::get<1>(changed[i])));
             out += "}";
             if (a.states) {
                 out += ",\"states\":{";
@@ -474,6 +485,18 @@ int writeResult(const Args& a, const std::string& text, const std::string& uncha
     return 0;
 }
 
+// The edit as a patch of the text (what the app writes), or, when the patch cannot be placed or does not
+// read as the edit (anchors and aliases, for one), the canonical style, with a note saying so.
+std::string patchedOrCanonical(const Args& a, const std::string& text, const Document& before,
+                               const Document& after) {
+    if (std::optional<std::string> p = patchDocument(text, before, after); p && readsAsDocument(*p, after))
+        return *p;
+    std::cerr << a.file
+              << ": note: the edit could not be written as a patch of the text; the file is written "
+              << "in the canonical style (comments are not kept)\n";
+    return saveDocument(after);
+}
+
 int cmdRename(const Args& a) {
     auto read = readDocument(a);
     if (!read) return 1;
@@ -487,7 +510,7 @@ int cmdRename(const Args& a) {
         return 1;
     }
     // The same patch as the app's F2: only the places that hold the names change.
-    return writeResult(a, editedText(text, before, after), text);
+    return writeResult(a, patchedOrCanonical(a, text, before, after), text);
 }
 
 int cmdDelete(const Args& a) {
@@ -503,7 +526,7 @@ int cmdDelete(const Args& a) {
         return 1;
     }
     // As rename: a patch, so only the removed declarations and the parent's children change.
-    return writeResult(a, editedText(text, before, after), text);
+    return writeResult(a, patchedOrCanonical(a, text, before, after), text);
 }
 
 int cmdFormat(const Args& a) {
@@ -513,7 +536,8 @@ int cmdFormat(const Args& a) {
     const std::string formatted = saveDocument(doc);
     if (a.check) {
         if (formatted == text) return 0;
-        std::cout << a.file << ": not in the canonical style (`treeplate-cli format " << a.file << "` rewrites it)\n";
+        std::cout << a.file << ": not in the canonical style (`treeplate-cli format " << a.file
+                  << "` rewrites it)\n";
         return 1;
     }
     return writeResult(a, formatted, text);

@@ -4,6 +4,8 @@
 #include "yaml_reader.h"
 
 #include <algorithm>
+#include <string_view>
+#include <unordered_map>
 
 namespace tp {
 
@@ -30,11 +32,13 @@ std::optional<std::pair<std::size_t, std::size_t>> declarationLines(const TextLi
 std::optional<std::string> declarationsText(const std::string& text, const std::vector<NodeDecl>& nodes,
                                             const std::vector<std::string>& names) {
     const TextLines t(text);
+    std::unordered_map<std::string_view, const NodeDecl*> byName; // a subtree of 20,000 nodes: no scans
+    for (const NodeDecl& n : nodes) byName.emplace(n.name, &n);
     std::string out;
     for (const std::string& name : names) {
-        const auto d =
-            std::find_if(nodes.begin(), nodes.end(), [&](const NodeDecl& n) { return n.name == name; });
-        if (d == nodes.end()) return std::nullopt;
+        const auto found = byName.find(name);
+        if (found == byName.end()) return std::nullopt;
+        const NodeDecl* d = found->second;
         int col = 0;
         const std::optional<std::pair<std::size_t, std::size_t>> lines = declarationLines(t, *d, col);
         if (!lines) return std::nullopt;
@@ -53,9 +57,7 @@ std::optional<std::string> declarationsText(const std::string& text, const std::
         return std::nullopt;
     for (std::size_t i = 0; i < names.size(); ++i) {
         const Value::Entry& e = read->entries()[i];
-        const auto d =
-            std::find_if(nodes.begin(), nodes.end(), [&](const NodeDecl& n) { return n.name == names[i]; });
-        if (e.key != names[i] || !(e.value == d->body)) return std::nullopt;
+        if (e.key != names[i] || !(e.value == byName.at(names[i])->body)) return std::nullopt;
     }
     return out;
 }

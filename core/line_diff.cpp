@@ -14,15 +14,16 @@ std::optional<std::vector<LineHunk>> diffLines(int n, int m, const std::function
     const int an = n - head - tail, bm = m - head - tail;
     auto eq = [&](int x, int y) { return same(head + x, head + y); };
 
-    // v[k + off]: the furthest old line reached on diagonal k (x - y = k) with d edits. trace[d] keeps v as
-    // it was before step d, to walk the path back.
+    // v[k + off]: the furthest old line reached on diagonal k (x - y = k) with d edits. trace[d] keeps the
+    // diagonals -(d + 1) .. d + 1 of v as it was before step d (all that step d reads), to walk the path
+    // back: O(D^2) memory, not O(D * (n + m)).
     const int limit = std::min(an + bm, maxEdits);
     const int off = limit + 1;
     std::vector<int> v(2 * limit + 3, 0);
     std::vector<std::vector<int>> trace;
     int found = -1;
     for (int d = 0; d <= limit && found < 0; ++d) {
-        trace.push_back(v);
+        trace.emplace_back(v.begin() + (off - d - 1), v.begin() + (off + d + 2));
         for (int k = -d; k <= d; k += 2) {
             int x = (k == -d || (k != d && v[off + k - 1] < v[off + k + 1])) ? v[off + k + 1]
                                                                              : v[off + k - 1] + 1;
@@ -45,10 +46,11 @@ std::optional<std::vector<LineHunk>> diffLines(int n, int m, const std::function
     std::vector<Step> steps;
     int x = an, y = bm;
     for (int d = found; d > 0; --d) {
-        const std::vector<int>& pv = trace[d];
+        const std::vector<int>& w = trace[static_cast<std::size_t>(d)];
+        auto pv = [&](int diagonal) { return w[static_cast<std::size_t>(diagonal + d + 1)]; };
         const int k = x - y;
-        const int prevK = (k == -d || (k != d && pv[off + k - 1] < pv[off + k + 1])) ? k + 1 : k - 1;
-        const int prevX = pv[off + prevK], prevY = prevX - prevK;
+        const int prevK = (k == -d || (k != d && pv(k - 1) < pv(k + 1))) ? k + 1 : k - 1;
+        const int prevX = pv(prevK), prevY = prevX - prevK;
         while (x > prevX && y > prevY) --x, --y;
         steps.push_back({prevX, prevY, x != prevX});
         x = prevX;

@@ -154,6 +154,7 @@ class Patcher {
     TextLines t_;
     const std::string* file_;
     const std::string* pasted_;
+    mutable std::optional<Value> pastedTop_; // the pasted text as read, once for all its entries
     std::vector<Replacement> out_;
     mutable int step_ = 0;
 };
@@ -564,9 +565,11 @@ const Value::Entry* entryAt(const Value& top, const SourceLoc& at) {
 
 std::string Patcher::pastedText(const Element& y, int col) const {
     if (!pasted_ || !y.entry || !y.entry->keyLoc.known() || y.entry->keyLoc.file == file_) return {};
-    Diagnostics diags;
-    const std::optional<Value> top = readYaml(*pasted_, y.entry->keyLoc.fileName(), diags);
-    const Value::Entry* x = top ? entryAt(*top, y.entry->keyLoc) : nullptr;
+    if (!pastedTop_) {
+        Diagnostics diags;
+        pastedTop_ = readYaml(*pasted_, y.entry->keyLoc.fileName(), diags).value_or(Value());
+    }
+    const Value::Entry* x = entryAt(*pastedTop_, y.entry->keyLoc);
     if (!x) return {};
     // The pasted lines patched to what was pasted (new names), then moved to the column.
     Patcher sub(*pasted_, y.entry->keyLoc.file);
@@ -861,11 +864,10 @@ std::optional<std::string> Patcher::result() {
     std::stable_sort(out_.begin(), out_.end(), [](const Replacement& x, const Replacement& y) {
         return x.begin != y.begin ? x.begin < y.begin : x.end < y.end;
     });
+    // Insertions at one place keep the order they were made in, which is the document's (a child's item
+    // and then its declaration, when the parent is the last thing in the file).
     for (std::size_t i = 1; i < out_.size(); ++i)
-        if (out_[i].begin < out_[i - 1].end ||
-            (out_[i].begin == out_[i - 1].begin && out_[i].end == out_[i].begin &&
-             out_[i - 1].end == out_[i - 1].begin))
-            return std::nullopt; // two changes in one place
+        if (out_[i].begin < out_[i - 1].end) return std::nullopt; // two changes in one place
     const std::string& text = t_.text();
     std::string s;
     s.reserve(text.size() + 256);

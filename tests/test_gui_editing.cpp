@@ -102,6 +102,7 @@ class TestGuiEditing : public QObject {
     void autosaveTakesTypingNotYetHandedOver();
     void renameAndSaveChangeOnlyTheLinesOfTheName();
     void cutAndPasteCarryTheComments();
+    void aPatchThatDoesNotReadIsWrittenCanonically();
     void screenshots();
 
   private:
@@ -467,6 +468,30 @@ void TestGuiEditing::cutAndPasteCarryTheComments() {
     QVERIFY2(
         text().endsWith("  # checks x\n  check_2: {type: condition, S: x > 0, R: default}   # positive\n"),
         qPrintable(text()));
+}
+
+void TestGuiEditing::aPatchThatDoesNotReadIsWrittenCanonically() {
+    // `b` is an alias of `a`'s fields: deleting `a`'s lines leaves `*A` without its anchor. The places build
+    // finds the patched text does not read, and the edit is written in the canonical style instead.
+    const QString path = dir_.filePath("alias.yaml");
+    writeFile(path, "nodes:\n  root: {type: sequence, children: [a, b]}\n"
+                    "  a: &A {type: condition, S: x = 1, R: default}\n  b: *A\n");
+    QVERIFY(w_->openFile(path));
+    const QString before = text();
+    QString why;
+    QVERIFY2(w_->session()->edit(
+                 "Delete a", [](Document& d, std::string& e) { return deleteSubtree(d, "a", &e); }, &why),
+             qPrintable(why));
+    QTRY_VERIFY(!w_->session()->isBuilding());
+    QVERIFY(!w_->session()->textHasErrors());
+    auto b = buildFromText(text().toStdString(), "x.yaml");
+    QVERIFY2(b->document && b->runnable(), qPrintable(text()));
+    QVERIFY(!b->document->findNode("a") && b->document->findNode("b"));
+    QCOMPARE(text(), QString::fromStdString(saveDocument(*b->document)));
+    act("undo")->trigger();
+    QCOMPARE(text(), before);
+    act("redo")->trigger();
+    QVERIFY(!text().contains("*A"));
 }
 
 void TestGuiEditing::unchangedDocumentSavesByteForByte() {

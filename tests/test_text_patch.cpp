@@ -82,6 +82,7 @@ class TestTextPatch : public QObject {
     void insertParentAndMove();
     void fieldsAddedAndRemoved();
     void crlfLinesStaySo();
+    void addUnderTheLastNodeWithABlockList();
     void aBlockScalarKeepsItsStyle();
     void scalarsOverLinesAreRewrittenInPlace();
     void aBlockScalarReplacedKeepsTheLinesAround();
@@ -262,6 +263,15 @@ void TestTextPatch::fieldsAddedAndRemoved() {
             std::string::npos);
     QVERIFY(p.find("    S: '__STATE__check = SUCCESS'\nsamples:") != std::string::npos);
     QCOMPARE(lines(p).size(), lines(kCommented).size() - 1);
+}
+
+void TestTextPatch::addUnderTheLastNodeWithABlockList() {
+    // Both insertions fall at the end of the file: the item, then the declaration.
+    const std::string text = "# my tree\nnodes:\n  a: {type: action, assign: {x: 1}}  # leaf\n  root:\n"
+                             "    type: sequence\n    children:\n    - a\n";
+    const std::string p =
+        patched(text, [](Document& d) { return addNode(d.nodes, newNode("b", "action"), "root"); });
+    QCOMPARE(p, text + "    - b\n  b:\n    type: action\n    assign: {}\n");
 }
 
 void TestTextPatch::crlfLinesStaySo() {

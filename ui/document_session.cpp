@@ -267,18 +267,31 @@ void DocumentSession::finishBuild(quint64 generation, bool placesOnly, const std
         take(std::make_unique<Build>(std::move(*b)), text_, false);
         return;
     }
-    if (!build_ || !b->document || !locationsStale_) return;
-    if (patched_ && !(*b->document == *build_->document)) {
-        // The patch does not read as the edit (a case core/text_patch gets wrong): the text is what Save
-        // writes, so the views show what it says.
-        qWarning("treeplate: the edited text does not read as the edit; showing what the text says");
-        take(std::make_unique<Build>(std::move(*b)), text_, false);
-        return;
+    if (!build_ || !locationsStale_) return;
+    if (patched_ && (!b->document || !(*b->document == *build_->document))) {
+        // The patch does not read as the edit (a case core/text_patch gets wrong, such as an alias `*a` of
+        // a value the edit changed): the edit is written in the canonical style instead, in its undo step.
+        auto* top = undo_->index() > 0 ? dynamic_cast<const TextCommand*>(undo_->command(undo_->index() - 1))
+                                       : nullptr;
+        if (top && top->after() == text_) {
+            qWarning("treeplate: the patched text does not read as the edit; it is written in the canonical "
+                     "style");
+            const QString canonical = QString::fromStdString(saveDocument(*build_->document));
+            const_cast<TextCommand*>(top)->setAfter(canonical);
+            patched_ = false;
+            applyText(canonical);
+            return;
+        }
     }
     patched_ = false;
     Tree& t = build_->tree;
     const Tree& fresh = b->tree;
-    if (t.nodes.size() != fresh.nodes.size() || t.instances.size() != fresh.instances.size()) return;
+    if (!b->document || t.nodes.size() != fresh.nodes.size() ||
+        t.instances.size() != fresh.instances.size()) {
+        // Not the tree that was built from memory: the text's own build is the document.
+        take(std::make_unique<Build>(std::move(*b)), text_, false);
+        return;
+    }
     // The same text built again: the same tree, now with the places where the text writes it.
     for (std::size_t i = 0; i < t.nodes.size(); ++i) {
         t.nodes[i].loc = fresh.nodes[i].loc;

@@ -22,6 +22,10 @@ class TextCommand : public QUndoCommand {
     // pauses), so Undo takes back a burst of typing, not one pause of it.
     int id() const override { return kind_ == Typing ? 1 : -1; }
     bool mergeWith(const QUndoCommand* other) override;
+    const QString& after() const { return after_; }
+    // The text the command's change makes is another: a structured edit's patch that did not read as the
+    // edit is replaced by the edit in the canonical style, in the same undo step.
+    void setAfter(QString after) { after_ = std::move(after); }
 
   private:
     DocumentSession* session_;
