@@ -462,6 +462,11 @@ void TestGuiEditing::cutAndPasteCarryTheComments() {
                              "  go: {type: action, assign: {y: 1}}\n"
                              "  # checks x\n"
                              "  check: {type: condition, S: x > 0, R: default}   # positive\n"));
+    // Copied right after the paste (its places are still being read): the same lines.
+    select("check");
+    QTest::keyClick(w_->canvas(), Qt::Key_C, Qt::ControlModifier);
+    QCOMPARE(QApplication::clipboard()->text(),
+             QString("# checks x\ncheck: {type: condition, S: x > 0, R: default}   # positive\n"));
     // Pasted again: the copy is renamed, and keeps the comments.
     select("root");
     QTest::keyClick(w_->canvas(), Qt::Key_V, Qt::ControlModifier);

@@ -84,6 +84,9 @@ class DocumentSession : public QObject {
     bool isBuilding() const;
     // Hands typing over and reads it now if it is still being read: tree() is the text's afterwards.
     void settle();
+    // The places of the text are being read after an edit: waits for them (a patch, or a copy of the
+    // file's lines, is made from them).
+    void waitForPlaces();
     // After an edit the tree is rebuilt and node indices change: select by name.
     void selectByName(const std::string& name);
     // The lines (1-based, inclusive) where the file declares `node` (a member of a templated node: the
@@ -206,8 +209,6 @@ class DocumentSession : public QObject {
     void startBuild(const QString& text, quint64 generation, bool placesOnly);
     void finishBuild(quint64 generation, bool placesOnly, const std::shared_ptr<Build>& b);
     void joinWorkers(bool all);
-    // The places of the text are being read after an edit: waits for them (a patch is made from them).
-    void waitForPlaces();
     void discard(std::unique_ptr<Build> b); // deleted off the UI thread
     bool startDocument(const QString& text, const QString& path, bool untitled);
     std::unique_ptr<Build> adoptEdited(std::unique_ptr<Build> b);

@@ -331,10 +331,12 @@ bool EditActions::removeSubtree(Target& t, const std::string& node, std::string&
 }
 
 bool EditActions::copySelected() {
+    // The declarations as the file writes them, comments included: from the places of the text as it is.
+    session_->settle();
+    session_->waitForPlaces();
     const std::string target = editTarget();
     const Document* doc = session_->document();
     if (target.empty() || !doc) return false;
-    // The declarations as the file writes them, comments included, when their places are known.
     const NodeList& nodes = scopeNodes();
     const std::optional<std::string> written =
         declarationsText(session_->text().toStdString(), nodes, subtree(nodes, target));
