@@ -190,6 +190,7 @@ void DocumentSession::applyText(const QString& text, bool background) {
     } else if (spare_ && spareText_ == text) {
         b = std::move(spare_); // undo/redo right after a change: the build it replaced
         stale = spareStale_;
+        patched = sparePatched_; // a patch whose check had not come yet: checked again
     } else if (background) {
         startBuild(text, generation_, false);
         emit textChanged();
@@ -212,10 +213,11 @@ void DocumentSession::take(std::unique_ptr<Build> b, const QString& text, bool s
     }
     failed_.reset();
     const QString oldText = builtText_;
-    const bool oldStale = locationsStale_;
+    const bool oldStale = locationsStale_, oldPatched = patched_;
     discard(std::exchange(spare_, adoptEdited(std::move(b))));
     spareText_ = oldText;
     spareStale_ = oldStale;
+    sparePatched_ = oldPatched;
     builtText_ = text;
     locationsStale_ = stale;
     patched_ = stale && patched;

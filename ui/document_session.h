@@ -234,6 +234,7 @@ class DocumentSession : public QObject {
     QString preparedText_, spareText_, builtText_;
     bool preparedPatched_ = false;
     bool spareStale_ = false;
+    bool sparePatched_ = false;
     bool locationsStale_ = false; // build_ came from an edited document: its places are the old text's
     bool patched_ = false;        // ... and its text is a patch: the places build checks it reads as it
     bool buildPending_ = false;   // the text is being read off the UI thread
