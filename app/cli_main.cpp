@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <iterator>
 #include <optional>
@@ -485,48 +486,38 @@ int writeResult(const Args& a, const std::string& text, const std::string& uncha
     return 0;
 }
 
-// The edit as a patch of the text (what the app writes), or, when the patch cannot be placed or does not
-// read as the edit (anchors and aliases, for one), the canonical style, with a note saying so.
-std::string patchedOrCanonical(const Args& a, const std::string& text, const Document& before,
-                               const Document& after) {
-    if (std::optional<std::string> p = patchDocument(text, before, after); p && readsAsDocument(*p, after))
-        return *p;
-    std::cerr << a.file
-              << ": note: the edit could not be written as a patch of the text; the file is written "
-              << "in the canonical style (comments are not kept)\n";
-    return saveDocument(after);
+// Applies `edit` (rename, delete) to FILE's document and writes the result as a patch of the text, as the
+// app does: only the lines that hold what changed. When the patch cannot be placed or does not read as the
+// edit (anchors and aliases, for one) the canonical style is written, and a note says so.
+int cmdEdit(const Args& a, const char* verb, const std::function<bool(Document&, std::string&)>& edit) {
+    auto read = readDocument(a);
+    if (!read) return 1;
+    auto& [text, before] = *read;
+    Document after = before;
+    std::string why;
+    if (!edit(after, why)) {
+        std::cerr << a.file << ": error: cannot " << verb << " `" << a.names[0] << "`: " << why << "\n";
+        return 1;
+    }
+    bool patched = false;
+    const std::string written = editedText(text, before, after, &patched);
+    if (!patched)
+        std::cerr << a.file << ": note: the edit could not be written as a patch of the text; the file is "
+                  << "written in the canonical style (comments are not kept)\n";
+    return writeResult(a, written, text);
 }
 
 int cmdRename(const Args& a) {
-    auto read = readDocument(a);
-    if (!read) return 1;
-    auto& [text, before] = *read;
-    Document after = before;
-    std::string why;
-    const bool ok = a.templ ? renameTemplate(after, a.names[0], a.names[1], &why)
-                            : renameNode(after, a.names[0], a.names[1], &why);
-    if (!ok) {
-        std::cerr << a.file << ": error: cannot rename `" << a.names[0] << "`: " << why << "\n";
-        return 1;
-    }
-    // The same patch as the app's F2: only the places that hold the names change.
-    return writeResult(a, patchedOrCanonical(a, text, before, after), text);
+    return cmdEdit(a, "rename", [&](Document& d, std::string& why) {
+        return a.templ ? renameTemplate(d, a.names[0], a.names[1], &why)
+                       : renameNode(d, a.names[0], a.names[1], &why);
+    });
 }
 
 int cmdDelete(const Args& a) {
-    auto read = readDocument(a);
-    if (!read) return 1;
-    auto& [text, before] = *read;
-    Document after = before;
-    std::string why;
-    const bool ok =
-        a.keepChildren ? deleteKeepChildren(after, a.names[0], &why) : deleteSubtree(after, a.names[0], &why);
-    if (!ok) {
-        std::cerr << a.file << ": error: cannot delete `" << a.names[0] << "`: " << why << "\n";
-        return 1;
-    }
-    // As rename: a patch, so only the removed declarations and the parent's children change.
-    return writeResult(a, patchedOrCanonical(a, text, before, after), text);
+    return cmdEdit(a, "delete", [&](Document& d, std::string& why) {
+        return a.keepChildren ? deleteKeepChildren(d, a.names[0], &why) : deleteSubtree(d, a.names[0], &why);
+    });
 }
 
 int cmdFormat(const Args& a) {

@@ -899,11 +899,12 @@ bool readsAsDocument(const std::string& text, const Document& doc) {
     return read && *read == doc;
 }
 
-std::string editedText(const std::string& text, const Document& before, const Document& after) {
-    if (std::optional<std::string> patched = patchDocument(text, before, after);
-        patched && readsAsDocument(*patched, after))
-        return *patched;
-    return saveDocument(after);
+std::string editedText(const std::string& text, const Document& before, const Document& after,
+                       bool* patched) {
+    std::optional<std::string> p = patchDocument(text, before, after);
+    const bool ok = p && readsAsDocument(*p, after);
+    if (patched) *patched = ok;
+    return ok ? std::move(*p) : saveDocument(after);
 }
 
 } // namespace tp

@@ -27,6 +27,8 @@ std::optional<std::string> patchDocument(const std::string& text, const Document
 bool readsAsDocument(const std::string& text, const Document& doc);
 
 // The text of `after`: the patch when it reads back as `after`, else the canonical style (saveDocument).
-std::string editedText(const std::string& text, const Document& before, const Document& after);
+// `*patched` (when not null) says which.
+std::string editedText(const std::string& text, const Document& before, const Document& after,
+                       bool* patched = nullptr);
 
 } // namespace tp

@@ -135,6 +135,7 @@ class TestCli : public QObject {
     void deleteKeepChildren();
     void deleteToOutputLeavesFileAlone();
     void deleteRefused();
+    void deleteThatIsNoPatchSaysSo();
 };
 
 void TestCli::initTestCase() {
@@ -408,7 +409,8 @@ void TestCli::validateBrokenFile() {
         for (qsizetype i = 0; i + 2 < lines.size(); ++i)
             QVERIFY2(shape.match(lines[i]).hasMatch(), qPrintable(lines[i]));
         if (lines.size() >= 3)
-            QVERIFY2(lines[lines.size() - 2].startsWith(file + QStringLiteral(": runs on ")), qPrintable(describe(r)));
+            QVERIFY2(lines[lines.size() - 2].startsWith(file + QStringLiteral(": runs on ")),
+                     qPrintable(describe(r)));
         const qsizetype located = lines.size() >= 3 ? lines.size() - 2 : lines.size() - 1;
         QVERIFY2(lines.last().startsWith(file + QStringLiteral(": %1 error").arg(located)),
                  qPrintable(describe(r)));
@@ -451,7 +453,8 @@ void TestCli::expandRoundTrip_data() {
     QTest::newRow("sequence_star") << resource(QStringLiteral("examples/sequence_star.yaml")) << 4;
     QTest::newRow("test_template_parser")
         << resource(QStringLiteral("../../shared/examples/abtm/test_template_parser.yaml")) << 3;
-    QTest::newRow("flight_test") << resource(QStringLiteral("../../shared/examples/abtm/flight_test.yaml")) << 0;
+    QTest::newRow("flight_test") << resource(QStringLiteral("../../shared/examples/abtm/flight_test.yaml"))
+                                 << 0;
 }
 
 void TestCli::expandRoundTrip() {
@@ -574,26 +577,38 @@ void TestCli::validateSaysWhichMemory() {
     QVERIFY2(numeric.out.contains(": runs on numeric memory: "), qPrintable(describe(numeric)));
     const QString js = resource(QStringLiteral("examples/delivery_js.yaml"));
     RUN_OK(r, {"validate", js});
-    QVERIFY2(r.out.contains((js + ": runs on JavaScript memory: the document's `memory: javascript` (").toUtf8()),
-             qPrintable(describe(r)));
+    QVERIFY2(
+        r.out.contains((js + ": runs on JavaScript memory: the document's `memory: javascript` (").toUtf8()),
+        qPrintable(describe(r)));
     RUN_OK(forced, {"validate", latch(), "--memory", "javascript"});
-    QVERIFY2(forced.out.contains("runs on JavaScript memory: chosen on the command line"), qPrintable(describe(forced)));
+    QVERIFY2(forced.out.contains("runs on JavaScript memory: chosen on the command line"),
+             qPrintable(describe(forced)));
     const Result bad = cli({"validate", latch(), "--memory", "python"});
     QCOMPARE(bad.code, 2);
-    QVERIFY2(bad.err.contains("--memory must be javascript or numeric, not `python`"), qPrintable(describe(bad)));
+    QVERIFY2(bad.err.contains("--memory must be javascript or numeric, not `python`"),
+             qPrintable(describe(bad)));
 }
 
 // On the JavaScript memory run prints values as JSON, in every format.
 void TestCli::runJavaScriptValues() {
     const QString js = resource(QStringLiteral("examples/delivery_js.yaml"));
     RUN_OK(text, {"run", js, "--ticks", "1"});
-    QVERIFY2(text.out.startsWith("tick 1: mission = RUNNING  | pose={\"position\":{\"x\":1,"), qPrintable(describe(text)));
+    QVERIFY2(text.out.startsWith("tick 1: mission = RUNNING  | pose={\"position\":{\"x\":1,"),
+             qPrintable(describe(text)));
     QVERIFY2(text.out.contains(" mode=\"moving\" battery=95"), qPrintable(describe(text)));
     RUN_OK(jsonl, {"run", js, "--ticks", "7", "--format", "jsonl"});
     const QList<QByteArray> lines = jsonl.out.trimmed().split('\n');
     QCOMPARE(lines.size(), 7);
     const QJsonObject first = QJsonDocument::fromJson(lines[0]).object();
-    QCOMPARE(first.value("changed").toObject().value("pose").toObject().value("position").toObject().value("x").toDouble(), 1.0);
+    QCOMPARE(first.value("changed")
+                 .toObject()
+                 .value("pose")
+                 .toObject()
+                 .value("position")
+                 .toObject()
+                 .value("x")
+                 .toDouble(),
+             1.0);
     QCOMPARE(first.value("changed").toObject().value("mode").toString(), QStringLiteral("moving"));
     const QJsonObject last = QJsonDocument::fromJson(lines[6]).object();
     QCOMPARE(last.value("root").toString(), QStringLiteral("SUCCESS"));
@@ -605,13 +620,15 @@ void TestCli::runJavaScriptValues() {
 void TestCli::runReportsEvaluationErrors() {
     QTemporaryDir dir;
     const QString file = dir.filePath(QStringLiteral("throws.yaml"));
-    QVERIFY(writeFile(file, "memory: javascript\nvars: {n: 0}\nnodes:\n  root: {type: selector, children: [bad, count]}\n"
-                            "  bad: {type: condition, expr: \"ghost.x > 1\", true_state: S, false_state: F}\n"
-                            "  count: {type: action, expr: \"n++\"}\n"));
+    QVERIFY(writeFile(
+        file, "memory: javascript\nvars: {n: 0}\nnodes:\n  root: {type: selector, children: [bad, count]}\n"
+              "  bad: {type: condition, expr: \"ghost.x > 1\", true_state: S, false_state: F}\n"
+              "  count: {type: action, expr: \"n++\"}\n"));
     RUN_OK(r, {"run", file, "--ticks", "2", "--states"});
     QVERIFY2(r.out.contains("tick 2: root = SUCCESS  | n=2"), qPrintable(describe(r)));
     QVERIFY2(r.out.contains("bad=F"), qPrintable(describe(r)));
-    QVERIFY2(r.err.contains((file + ":5:33: error: tick 1: node `bad`: ReferenceError").toUtf8()), qPrintable(describe(r)));
+    QVERIFY2(r.err.contains((file + ":5:33: error: tick 1: node `bad`: ReferenceError").toUtf8()),
+             qPrintable(describe(r)));
     QVERIFY2(r.err.contains("tick 2: node `bad`"), qPrintable(describe(r)));
 }
 
@@ -621,10 +638,12 @@ void TestCli::javaScriptSyntaxErrorIsLocated() {
     QVERIFY(writeFile(file, "memory: javascript\nnodes:\n  a: {type: action, expr: \"y = {a: 1; z = 2\"}\n"));
     const Result r = cli({"validate", file});
     QCOMPARE(r.code, 1);
-    QVERIFY2(r.out.startsWith((file + ":3:").toUtf8()) && r.out.contains(": error: SyntaxError"), qPrintable(describe(r)));
+    QVERIFY2(r.out.startsWith((file + ":3:").toUtf8()) && r.out.contains(": error: SyntaxError"),
+             qPrintable(describe(r)));
 }
 
-// format: --check fails on a hand-written file and passes after format rewrote it in place; -o writes elsewhere.
+// format: --check fails on a hand-written file and passes after format rewrote it in place; -o writes
+// elsewhere.
 void TestCli::formatRewritesAndChecks() {
     QTemporaryDir dir;
     const QString file = dir.filePath(QStringLiteral("latch.yaml"));
@@ -641,7 +660,7 @@ void TestCli::formatRewritesAndChecks() {
     QCOMPARE(formatted, b.readAll());
     QFile original(latch());
     QVERIFY(original.open(QIODevice::ReadOnly));
-    QVERIFY(formatted != original.readAll()); // rewritten...
+    QVERIFY(formatted != original.readAll());                                    // rewritten...
     QVERIFY(formatted.contains("templates:") && formatted.contains("example:")); // ...the same sections
     RUN_OK(again, {"format", file, "--check"});
     // The formatted file runs as the original did.
@@ -768,6 +787,19 @@ void TestCli::deleteToOutputLeavesFileAlone() {
     RUN_OK(toStdout, {"delete", file, "report", "--output", "-"});
     QCOMPARE(toStdout.out, expected);
     QCOMPARE(readFile(file), joinLines(kDeliveryLines));
+}
+
+// `b` is an alias of `a`'s fields: the patch would leave `*A` without its anchor, so the canonical style is
+// written, and a note on standard error says so.
+void TestCli::deleteThatIsNoPatchSaysSo() {
+    QTemporaryDir dir;
+    const QString file = dir.filePath(QStringLiteral("alias.yaml"));
+    QVERIFY(writeFile(file, "nodes:\n  root: {type: sequence, children: [a, b]}\n"
+                            "  a: &A {type: condition, S: x = 1, R: default}\n  b: *A\n"));
+    RUN_OK(r, {"delete", file, "a"});
+    QVERIFY2(r.err.contains(": note: the edit could not be written as a patch"), qPrintable(describe(r)));
+    QCOMPARE(readFile(file), QByteArray("nodes:\n  root:\n    type: sequence\n    children: [b]\n  b:\n"
+                                        "    type: condition\n    S: x = 1\n    R: default\n"));
 }
 
 // A refused delete names the file, the node and the reason (exit 1, FILE untouched); a wrong command line

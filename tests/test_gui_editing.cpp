@@ -483,20 +483,21 @@ void TestGuiEditing::aPatchThatDoesNotReadIsWrittenCanonically() {
                     "  a: &A {type: condition, S: x = 1, R: default}\n  b: *A\n");
     QVERIFY(w_->openFile(path));
     const QString before = text();
-    QString why;
-    QVERIFY2(w_->session()->edit(
-                 "Delete a", [](Document& d, std::string& e) { return deleteSubtree(d, "a", &e); }, &why),
-             qPrintable(why));
+    select("a");
+    w_->canvas()->setFocus();
+    QTest::keyClick(w_->canvas(), Qt::Key_Delete);
+    QVERIFY(text() != before);
     QTRY_VERIFY(!w_->session()->isBuilding());
     QVERIFY(!w_->session()->textHasErrors());
     auto b = buildFromText(text().toStdString(), "x.yaml");
     QVERIFY2(b->document && b->runnable(), qPrintable(text()));
     QVERIFY(!b->document->findNode("a") && b->document->findNode("b"));
     QCOMPARE(text(), QString::fromStdString(saveDocument(*b->document)));
-    act("undo")->trigger();
+    const QString canonical = text();
+    QTest::keyClick(w_->canvas(), Qt::Key_Z, Qt::ControlModifier); // one undo step: the bytes as read
     QCOMPARE(text(), before);
-    act("redo")->trigger();
-    QVERIFY(!text().contains("*A"));
+    QTest::keyClick(w_->canvas(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+    QCOMPARE(text(), canonical);
 }
 
 void TestGuiEditing::unchangedDocumentSavesByteForByte() {
