@@ -4,10 +4,13 @@
 #include "document_io.h"
 #include "dot_writer.h"
 #include "executor.h"
+#include "input_limits.h"
 #include "js_heap.h"
+#include "samples_reader.h"
 #include "text_patch.h"
 #include "view_tree.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -15,7 +18,9 @@
 #include <functional>
 #include <iostream>
 #include <iterator>
+#include <new>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -38,16 +43,27 @@ Commands:
   delete FILE NODE      delete a node and its subtree (--keep-children: only the node)
 
 Run `treeplate-cli COMMAND --help` for a command's options.
-Exit status: 0 success, 1 the file has errors, 2 bad command line.
+
+Limits (every command; a file that passes one is refused with a message naming it; sizes take K, M, G):
+  --max-file-size SIZE      largest file, import or samples file read (default 256M)
+  --max-nodes N             most nodes of the expanded tree (default 1000000)
+  --max-alias-nodes N       most values YAML aliases may copy into one file (default 1000000)
+  --max-expansion-text SIZE most text template substitution may produce (default 128M)
+
+Exit status (every command): 0 success, 1 the file has errors (or cannot be read), 2 bad command line,
+3 out of memory (the input is too big for this machine), 4 an unexpected failure (a bug: please report it).
 )";
 
-constexpr const char* kValidateHelp = R"(Usage: treeplate-cli validate FILE [--strict] [--memory M]
+constexpr const char* kValidateHelp =
+    R"(Usage: treeplate-cli validate FILE [--samples S.yaml] [--strict] [--memory M]
 
 Loads FILE, its imports and templates, expands and compiles it, and prints every error and warning
 as `file:line:col: severity: message`, then which memory it runs on and why, then a summary line.
-  --strict      a variable that is read but declared nowhere is an error (default: a warning)
-  --memory M    javascript or numeric, instead of the document's choice
-Exit status: 0 no errors, 1 errors, 2 bad command line.
+An input file (only `samples:`, or a plain list of samples) is checked as `run --samples` reads it.
+  --samples S.yaml   check the input samples S.yaml too, as `run FILE --samples S.yaml` reads them
+  --strict           a variable that is read but declared nowhere is an error (default: a warning)
+  --memory M         javascript or numeric, instead of the document's choice
+Exit status: 0 no errors, 1 errors, 2 bad command line, 3 out of memory.
 )";
 
 constexpr const char* kExpandHelp = R"(Usage: treeplate-cli expand FILE [-o OUT] [--strict]
@@ -67,7 +83,7 @@ number, the root's state and the variables that changed (on the JavaScript memor
 JSON). A condition or action that throws is reported on standard error with its node and tick; the
 node returns its false state and the run goes on.
   --samples S.yaml   input samples (a `samples:` list or a plain list) instead of the file's own
-  --ticks N          number of ticks (default: one per sample, or 1 without samples)
+  --ticks N          number of ticks (default: one per sample, or 1 without samples; at most 10^18)
   --format F         text (default), yaml, or jsonl (one JSON object per line)
   --states           also print every node's state after each tick
   --strict           undeclared variables are errors
@@ -113,7 +129,7 @@ constexpr const char* kDotHelp =
 Prints Graphviz DOT of the tree as Treeplate shows it: templated nodes hidden (one node with the
 template's name and arguments) unless --expanded.
   --expanded         draw every templated node's members instead
-  --states-at TICK   colour nodes and edges by their state after tick TICK (runs the tree)
+  --states-at TICK   colour nodes and edges by their state after tick TICK (runs the tree; at most 10^18)
   --positions        include node positions from Treeplate's layout (pos="x,y!")
   -o, --output OUT   write to OUT instead of standard output
 )";
@@ -133,12 +149,26 @@ int usageError(const std::string& msg, const std::string& command = {}) {
     return 2;
 }
 
-std::optional<long> parseCount(const std::string& s) {
-    if (s.empty() || s.size() > 12) return std::nullopt;
+// The largest --ticks and --states-at: a tick a nanosecond for 31 years, and it fits a long.
+constexpr long kMaxCount = 1'000'000'000'000'000'000;
+constexpr const char* kMaxCountText = "10^18 (1000000000000000000)";
+
+enum class Count { Ok, NotANumber, TooLarge };
+
+Count parseCount(const std::string& s, long& out) {
+    if (s.empty()) return Count::NotANumber;
     for (char c : s)
-        if (c < '0' || c > '9') return std::nullopt;
-    return std::stol(s);
+        if (c < '0' || c > '9') return Count::NotANumber;
+    const std::size_t digits = s.size() - std::min(s.find_first_not_of('0'), s.size() - 1);
+    if (digits > 19) return Count::TooLarge;
+    const unsigned long long n = std::stoull(s);
+    if (n > static_cast<unsigned long long>(kMaxCount)) return Count::TooLarge;
+    out = static_cast<long>(n);
+    return Count::Ok;
 }
+
+// What the CLI was doing, for the message when it runs out of memory or fails.
+std::string g_doing = "starting";
 
 const char* helpFor(const std::string& cmd) {
     if (cmd == "validate") return kValidateHelp;
@@ -152,6 +182,34 @@ const char* helpFor(const std::string& cmd) {
 }
 
 // Parses argv; returns an exit code when the command line is wrong, nullopt when it is fine.
+// The --max-* options, which set the process-wide input limits. nullopt: `s` is not one; -1: it was read.
+template <typename Next>
+std::optional<int> parseLimit(const std::string& s, Next&& value, const std::string& command) {
+    std::uint64_t InputLimits::*bytes = nullptr;
+    std::size_t InputLimits::*count = nullptr;
+    if (s == "--max-file-size")
+        bytes = &InputLimits::maxFileBytes;
+    else if (s == "--max-expansion-text")
+        bytes = &InputLimits::maxExpansionBytes;
+    else if (s == "--max-nodes")
+        count = &InputLimits::maxNodes;
+    else if (s == "--max-alias-nodes")
+        count = &InputLimits::maxAliasNodes;
+    else
+        return std::nullopt;
+    const std::optional<std::string> x = value("limit");
+    if (!x) return usageError("option " + s + " needs a value", command);
+    std::uint64_t v = 0;
+    if (!parseSize(*x, v) || (count && v > SIZE_MAX))
+        return usageError(s + " needs a number > 0 (or a size such as 512M or 2G), not `" + *x + "`",
+                          command);
+    if (bytes)
+        inputLimits().*bytes = v;
+    else
+        inputLimits().*count = static_cast<std::size_t>(v);
+    return -1;
+}
+
 std::optional<int> parseArgs(int argc, char** argv, Args& a) {
     std::vector<std::string> v(argv + 1, argv + argc);
     if (v.empty()) return usageError("no command given");
@@ -178,6 +236,10 @@ std::optional<int> parseArgs(int argc, char** argv, Args& a) {
         auto need = [&](const std::string& opt) {
             return usageError("option " + opt + " needs a value", a.command);
         };
+        if (std::optional<int> rc = parseLimit(s, value, a.command); rc && *rc >= 0)
+            return *rc;
+        else if (rc)
+            continue;
         if (s == "--help" || s == "-h")
             a.help = true;
         else if (s == "--strict")
@@ -206,7 +268,7 @@ std::optional<int> parseArgs(int argc, char** argv, Args& a) {
             a.memory = parseMemoryKind(*x);
             if (!a.memory)
                 return usageError("--memory must be javascript or numeric, not `" + *x + "`", a.command);
-        } else if (s == "--samples" && a.command == "run") {
+        } else if (s == "--samples" && (a.command == "run" || a.command == "validate")) {
             auto x = value("file");
             if (!x) return need(s);
             a.samples = *x;
@@ -219,15 +281,22 @@ std::optional<int> parseArgs(int argc, char** argv, Args& a) {
         } else if (s == "--ticks" && a.command == "run") {
             auto x = value("count");
             if (!x) return need(s);
-            auto n = parseCount(*x);
-            if (!n) return usageError("--ticks needs a whole number >= 0, not `" + *x + "`", a.command);
-            a.ticks = *n;
+            const Count c = parseCount(*x, a.ticks);
+            if (c == Count::NotANumber)
+                return usageError("--ticks needs a whole number >= 0, not `" + *x + "`", a.command);
+            if (c == Count::TooLarge)
+                return usageError(
+                    "--ticks can be at most " + std::string(kMaxCountText) + ", not `" + *x + "`", a.command);
         } else if (s == "--states-at" && a.command == "dot") {
             auto x = value("tick");
             if (!x) return need(s);
-            auto n = parseCount(*x);
-            if (!n) return usageError("--states-at needs a tick number >= 0, not `" + *x + "`", a.command);
-            a.statesAt = *n;
+            const Count c = parseCount(*x, a.statesAt);
+            if (c == Count::NotANumber)
+                return usageError("--states-at needs a tick number >= 0, not `" + *x + "`", a.command);
+            if (c == Count::TooLarge)
+                return usageError("--states-at can be at most " + std::string(kMaxCountText) + ", not `" +
+                                      *x + "`",
+                                  a.command);
         } else if (!s.empty() && s[0] == '-' && s != "-") {
             return usageError("unknown option `" + s + "` for " + a.command, a.command);
         } else if (a.file.empty()) {
@@ -278,6 +347,7 @@ bool writeFileAtomically(const std::string& path, const std::string& text) {
 }
 
 int emit(const Args& a, const std::string& text) {
+    g_doing = "writing " + (a.output.empty() ? std::string("the output") : a.output);
     if (a.output.empty()) {
         std::cout << text;
         return 0;
@@ -290,6 +360,7 @@ int emit(const Args& a, const std::string& text) {
 }
 
 std::unique_ptr<Build> load(const Args& a) {
+    g_doing = "reading " + a.file + (a.samples.empty() ? "" : " and the samples file " + a.samples);
     BuildOptions opt;
     opt.strict = a.strict;
     opt.samplesFile = a.samples;
@@ -306,12 +377,25 @@ bool isInputFile(const Build& b) {
 int cmdValidate(const Args& a) {
     auto b = load(a);
     if (isInputFile(*b)) {
+        if (!a.samples.empty()) {
+            std::cerr << a.file << ": error: this is an input-samples file, not a tree: --samples goes with "
+                      << "a tree\n";
+            return 1;
+        }
+        // Checked as `run TREE --samples FILE` reads it: every variable a new slot of its memory.
+        Program p;
+        p.memory = b->memory.kind;
         Diagnostics d;
-        std::optional<Value> s = loadSamplesFile(a.file, d);
+        const SampleRows samples =
+            compileSamplesFile(a.file, p, d, [&p](const std::string& key, const SourceLoc&) {
+                auto [it, fresh] = p.slotByName.emplace(key, static_cast<std::int32_t>(p.slotNames.size()));
+                if (fresh) p.slotNames.push_back(key);
+                return it->second;
+            });
         printDiagnostics(d, std::cout);
-        std::cout << a.file << ": " << d.errorCount() << " errors; an input file with "
-                  << (s && s->isList() ? s->items().size() : 0)
-                  << " samples (use it with `run TREE --samples " << a.file << "`)\n";
+        std::cout << a.file << ": " << d.errorCount() << (d.errorCount() == 1 ? " error" : " errors")
+                  << "; an input file with " << samples.size() << " samples (use it with `run TREE --samples "
+                  << a.file << "`)\n";
         return d.hasErrors() ? 1 : 0;
     }
     printDiagnostics(b->diags, std::cout);
@@ -373,7 +457,9 @@ int cmdRun(const Args& a) {
     }
     const Program& p = b->program;
     const Tree& t = b->tree;
+    g_doing = "running " + a.file;
     Executor ex(p);
+    ex.setRecording(false); // only the last tick's changes are printed: nothing of a run is kept
     long ticks = a.ticks >= 0 ? a.ticks : (p.samples.empty() ? 1 : static_cast<long>(p.samples.size()));
     const std::size_t nodeSlots = t.nodes.size(); // slots [0, n) are __STATE__ of the nodes
     std::string out;
@@ -382,10 +468,10 @@ int cmdRun(const Args& a) {
         State root = ex.tick();
         // (name, value text, whether the text is JSON already)
         std::vector<std::tuple<std::string, std::string, bool>> changed;
-        for (const auto& [slot, v] : ex.trace().changesAt(ex.tickCount()))
+        for (const auto& [slot, v] : ex.lastChanges())
             if (static_cast<std::size_t>(slot) >= nodeSlots)
                 changed.emplace_back(p.slotNames[slot], formatNumber(v), false);
-        for (const auto& [slot, text] : ex.textTrace().changesAt(ex.tickCount()))
+        for (const auto& [slot, text] : ex.lastTextChanges())
             changed.emplace_back(p.slotNames[slot], text, true);
         for (; reported < ex.errorTotal(); ++reported) {
             // errors() keeps the latest ones; the ones not printed yet are at its end.
@@ -455,6 +541,7 @@ int cmdRun(const Args& a) {
 
 // Reads FILE as text and as a document; nullopt (with the reason printed) when it does not read.
 std::optional<std::pair<std::string, Document>> readDocument(const Args& a) {
+    g_doing = "reading " + a.file;
     std::ifstream in(a.file, std::ios::binary);
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (!in.good() && !in.eof()) {
@@ -551,11 +638,14 @@ int cmdDot(const Args& a) {
             std::cerr << a.file << ": cannot run to tick " << a.statesAt << ": the file has errors\n";
             return 1;
         }
+        g_doing = "running " + a.file;
         Executor ex(b->program);
+        ex.setRecording(false); // only the states after the last tick are drawn
         for (long k = 0; k < a.statesAt; ++k) ex.tick();
         memory = ex.memory();
         dopt.memory = &memory;
     }
+    g_doing = "drawing " + a.file;
     ViewTree view = buildViewTree(b->tree, vo, dopt.memory);
     return emit(a, writeDot(b->tree, view, dopt));
 }
@@ -578,8 +668,17 @@ int main(int argc, char** argv) {
         if (a.command == "rename") return cmdRename(a);
         if (a.command == "delete") return cmdDelete(a);
         return cmdDot(a);
-    } catch (const std::exception& e) {
-        std::cerr << a.file << ": internal error: " << e.what() << "\n";
+    } catch (const std::bad_alloc&) {
+        std::cerr << a.file << ": error: out of memory while " << g_doing
+                  << ": the input is too big for this machine\n";
         return 3;
+    } catch (const std::length_error&) { // a container asked for more than it can hold
+        std::cerr << a.file << ": error: out of memory while " << g_doing
+                  << ": the input is too big for this machine\n";
+        return 3;
+    } catch (const std::exception& e) {
+        std::cerr << a.file << ": error: treeplate-cli failed while " << g_doing << ": " << e.what()
+                  << " (a bug: please report it)\n";
+        return 4;
     }
 }

@@ -18,13 +18,13 @@ void finish(Build& b, const BuildOptions& opt) {
         b.diags.error({internPath(b.document->path), 1, 1}, "no `nodes` section: nothing to run");
     b.library = buildLibrary(*b.document, b.diags);
     b.tree = expandDocument(*b.document, b.library, b.diags, opt.expand);
-    if (!opt.samplesFile.empty()) {
-        if (std::optional<Value> s = loadSamplesFile(opt.samplesFile, b.diags)) b.tree.samples = *s;
-    }
+    // The samples file is compiled as it is read; the tree's own samples do not run.
+    if (!opt.samplesFile.empty()) b.tree.samples = Value();
     b.memory = chooseMemory(*b.document, b.library.memoryImport, b.tree, opt.memory);
     CompileOptions copt;
     copt.strict = opt.strict;
     copt.memory = b.memory.kind;
+    copt.samplesFile = opt.samplesFile;
     if (copt.memory == MemoryKind::JavaScript)
         for (const ScriptRef& s : b.library.scripts)
             if (!s.path.empty()) copt.scripts.push_back({s.path, s.source});
@@ -40,6 +40,7 @@ void finish(Build& b, const BuildOptions& opt) {
 } // namespace
 
 std::unique_ptr<Build> buildFromFile(const std::string& path, const BuildOptions& opt) {
+    ProgressScope scope(opt.progress);
     auto b = std::make_unique<Build>();
     b->document = loadDocumentFile(path, b->diags);
     finish(*b, opt);
@@ -48,6 +49,8 @@ std::unique_ptr<Build> buildFromFile(const std::string& path, const BuildOptions
 
 std::unique_ptr<Build> buildFromText(const std::string& text, const std::string& path,
                                      const BuildOptions& opt) {
+    ProgressScope scope(opt.progress);
+    if (opt.progress) opt.progress->totalBytes = text.size();
     auto b = std::make_unique<Build>();
     b->document = parseDocument(text, path, b->diags);
     finish(*b, opt);

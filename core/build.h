@@ -2,6 +2,7 @@
 // compile. Every stage reports into one Diagnostics; a stage that fails leaves the later ones empty.
 #pragma once
 
+#include "build_progress.h"
 #include "diagnostics.h"
 #include "document.h"
 #include "expander.h"
@@ -18,8 +19,11 @@ namespace tp {
 struct BuildOptions {
     bool strict = false; // undeclared variables are errors
     ExpandOptions expand;
-    std::string samplesFile; // an input file whose samples replace the document's `samples`
+    // An input file whose samples replace the document's `samples`: compiled straight from the file, one
+    // sample at a time (Build::tree.samples is then null).
+    std::string samplesFile;
     std::optional<MemoryKind> memory; // overrides the document's choice (the CLI's --memory)
+    BuildProgress* progress = nullptr; // reading progress and Cancel, for a build off the UI thread
 };
 
 struct Build {

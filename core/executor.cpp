@@ -29,6 +29,8 @@ void Executor::reset() {
     ticked_.assign((program_.nodes.size() + 63) / 64 + 1, 0);
     dirty_.clear();
     queued_.clear();
+    changes_.clear();
+    textChanges_.clear();
     tickCount_ = 0;
     trace_.begin(memory_, program_.nodes.size());
 }
@@ -73,6 +75,8 @@ void Executor::rewindTo(std::size_t tick) {
     }
     tickCount_ = tick;
     queued_.clear();
+    changes_ = trace_.changesAt(tick);
+    textChanges_ = js_ ? textTrace_.changesAt(tick) : std::vector<TextTrace::Change>();
     std::fill(ticked_.begin(), ticked_.end(), 0);
     if (tick > 0)
         for (std::size_t n = 0; n < program_.nodes.size(); ++n)
@@ -167,13 +171,13 @@ bool Executor::callJs(std::uint32_t node, std::int32_t fn, bool* truthy) {
 
 // Variables whose value text changed in this tick (JSON.stringify compared, as ABTM-2 does).
 void Executor::recordJsChanges() {
-    std::vector<TextTrace::Change> changes;
+    textChanges_.clear();
     for (std::size_t s = static_cast<std::size_t>(program_.js.firstVariable); s < texts_.size(); ++s)
         if (js_->refresh(static_cast<std::int32_t>(s))) {
             texts_[s] = js_->texts()[s];
-            changes.emplace_back(static_cast<std::int32_t>(s), texts_[s]);
+            textChanges_.emplace_back(static_cast<std::int32_t>(s), texts_[s]);
         }
-    if (recording_) textTrace_.record(std::move(changes));
+    if (recording_) textTrace_.record(textChanges_);
 }
 
 State Executor::tick() {
@@ -187,7 +191,10 @@ State Executor::tick() {
         js_->beginTick();
         JsError e;
         if (tickCount_ < program_.js.samples.size())
-            for (const auto& [slot, text] : program_.js.samples[tickCount_]) js_->setText(slot, text, e);
+            for (const auto& [slot, text] : program_.js.samples[tickCount_]) {
+                sampleText_.assign(text);
+                js_->setText(slot, sampleText_, e);
+            }
         for (const auto& [slot, text] : queuedTexts_) js_->setText(slot, text, e);
         queuedTexts_.clear();
         for (std::int32_t slot : dirty_) // samples and writes of node states
@@ -199,14 +206,12 @@ State Executor::tick() {
         js_->endTick();
     }
     ++tickCount_;
-    if (recording_) {
-        changes_.clear();
-        for (std::int32_t slot : dirty_) {
-            double now = memory_[slot], was = before_[slot];
-            if (std::memcmp(&now, &was, sizeof now) != 0) changes_.emplace_back(slot, now);
-        }
-        trace_.record(changes_, ticked_, memory_);
+    changes_.clear();
+    for (std::int32_t slot : dirty_) {
+        double now = memory_[slot], was = before_[slot];
+        if (std::memcmp(&now, &was, sizeof now) != 0) changes_.emplace_back(slot, now);
     }
+    if (recording_) trace_.record(changes_, ticked_, memory_);
     return s;
 }
 

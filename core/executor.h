@@ -36,7 +36,9 @@ class Executor {
     void queueText(std::int32_t slot, std::string valueText);
     // Goes back to the state after `tick`, forgetting the ticks after it (the next tick() is tick + 1).
     void rewindTo(std::size_t tick);
-    // Whether ticking records into the trace (on by default).
+    // Whether ticking records into the trace and the text trace (on by default: the app steps back through
+    // them). Off, a run of any length holds no more than its first tick did (the CLI prints each tick's
+    // changes from lastChanges() and keeps nothing).
     void setRecording(bool on) { recording_ = on; }
 
     std::size_t tickCount() const { return tickCount_; }
@@ -48,6 +50,10 @@ class Executor {
     // record (empty on the numeric memory).
     const std::vector<std::string>& texts() const { return texts_; }
     const TextTrace& textTrace() const { return textTrace_; }
+    // What the last tick changed, recorded or not (as trace().changesAt(tickCount()) and
+    // textTrace().changesAt(tickCount()) when recording).
+    const std::vector<Trace::Change>& lastChanges() const { return changes_; }
+    const std::vector<TextTrace::Change>& lastTextChanges() const { return textChanges_; }
     // A slot's value now as text: a number, or a JavaScript value text.
     std::string valueText(std::int32_t slot) const;
     // Conditions and actions that threw, in tick order (the last ones: at most kMaxErrors are kept).
@@ -84,7 +90,9 @@ class Executor {
     std::vector<std::uint64_t> stamp_; // tick of a slot's first write
     std::vector<std::int32_t> dirty_;  // slots written in this tick
     std::vector<std::uint64_t> ticked_;
-    std::vector<Trace::Change> changes_;
+    std::vector<Trace::Change> changes_; // the last tick's
+    std::vector<TextTrace::Change> textChanges_;
+    std::string sampleText_; // scratch: a sample's value text, for the heap
     std::vector<std::pair<std::int32_t, double>> queued_;
     std::size_t tickCount_ = 0;
     bool recording_ = true;

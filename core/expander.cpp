@@ -1,5 +1,7 @@
 #include "expander.h"
 
+#include "build_progress.h"
+#include "input_limits.h"
 #include "substitution.h"
 
 #include <algorithm>
@@ -100,8 +102,33 @@ class Expander {
     std::unordered_set<std::string> duplicated_;          // names made twice (the first one is kept)
     std::set<int> inCycle_;                               // nodes of a reported cycle (not root candidates)
     std::set<std::string> usedTemplates_;
+    // Set by the first error that says the expansion runs away (too many nodes, too much text, too deep):
+    // nothing more is expanded, so there is one message rather than one per branch of a growing tree.
     bool tooLarge_ = false;
+    std::uint64_t producedBytes_ = 0; // text of the node collections substituted so far
+    int outermost(int instance) const;
+    void stop(const SourceLoc& loc, const std::string& message);
 };
+
+// The instance the user wrote that `instance` is part of (-1 for the file's own nodes).
+int Expander::outermost(int instance) const {
+    while (instance >= 0 && tree_.instances[instance].parentInstance >= 0)
+        instance = tree_.instances[instance].parentInstance;
+    return instance;
+}
+
+void Expander::stop(const SourceLoc& loc, const std::string& message) {
+    diags_.error(loc, message);
+    tooLarge_ = true;
+}
+
+// Bytes of the keys and texts of generated entries: what a substitution produced.
+std::uint64_t textBytes(const Value& v) {
+    std::uint64_t n = v.text().size();
+    for (const Value& item : v.items()) n += textBytes(item);
+    for (const Value::Entry& e : v.entries()) n += e.key.size() + textBytes(e.value);
+    return n;
+}
 
 std::string Expander::describe(int instance) const {
     if (instance < 0) return "the file";
@@ -142,15 +169,17 @@ void Expander::addNode(const std::string& name, const SourceLoc& loc, const Valu
         duplicated_.insert(name);
         return;
     }
+    if ((tree_.nodes.size() & 4095) == 4095)
+        if (const BuildProgress* p = currentProgress(); p && p->cancelled()) {
+            stop(loc, kBuildCancelled);
+            return;
+        }
     if (tree_.nodes.size() >= opt_.maxNodes) {
         // Report it where the user wrote it: the outermost instance being expanded.
-        int outer = instance;
-        while (outer >= 0 && tree_.instances[outer].parentInstance >= 0)
-            outer = tree_.instances[outer].parentInstance;
-        diags_.error(outer >= 0 ? tree_.instances[outer].loc : loc,
-                     "the expanded tree exceeds the limit of " + std::to_string(opt_.maxNodes) +
-                         " nodes (while expanding " + describe(outer) + ")");
-        tooLarge_ = true;
+        const int outer = outermost(instance);
+        stop(outer >= 0 ? tree_.instances[outer].loc : loc,
+             "the expanded tree exceeds the limit of " + std::to_string(opt_.maxNodes) +
+                 " nodes (while expanding " + describe(outer) + "; raise it with --max-nodes)");
         return;
     }
     TreeNode n;
@@ -329,6 +358,7 @@ void Expander::collectVars(const Value& vars, const Substitution& sub, std::vect
 
 void Expander::instantiate(const std::string& name, const SourceLoc& loc, const Value& body,
                            int parentInstance, int depth) {
+    if (tooLarge_) return;
     const Value* typeV = body.find("type");
     std::string tname = typeV->text().substr(typeV->text().find('/') + 1);
     const TemplateDecl* t = lib_.templates.find(tname);
@@ -353,8 +383,8 @@ void Expander::instantiate(const std::string& name, const SourceLoc& loc, const 
         }
     }
     if (depth >= opt_.maxDepth) {
-        diags_.error(loc, "templates nested deeper than " + std::to_string(opt_.maxDepth) +
-                              " levels: recursion without end? (at " + describe(parentInstance) + ")");
+        stop(loc, "templates nested deeper than " + std::to_string(opt_.maxDepth) +
+                      " levels: recursion without end? (at " + describe(parentInstance) + ")");
         failed_.insert(name);
         return;
     }
@@ -379,6 +409,19 @@ void Expander::instantiate(const std::string& name, const SourceLoc& loc, const 
 
     InstanceExpansion gen;
     const bool generated = generate(*t, name, body, spec, sub, gen);
+    // A template that grows its arguments (`n: $n$n`) doubles its text at every level: counted, so that
+    // it stops long before memory runs out.
+    for (const auto& e : gen.nodes) producedBytes_ += e.key.size() + textBytes(e.value);
+    if (producedBytes_ > opt_.maxExpansionBytes) {
+        const int outer = outermost(self);
+        stop(tree_.instances[outer].loc, "template expansion produces more than " +
+                                             describeBytes(opt_.maxExpansionBytes) +
+                                             " of text (while expanding " + describe(outer) +
+                                             (outer == self ? std::string() : ", at " + describe(self)) +
+                                             "; raise it with --max-expansion-text)");
+        failed_.insert(name);
+        return;
+    }
     tree_.instances[self].viewArgs = viewArguments(tree_.instances[self].args, spec, gen.nodes, name);
     for (auto& v : gen.vars) tree_.variables.push_back({v.key, v.value.text(), v.keyLoc, ""});
     if (!generated) {

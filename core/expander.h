@@ -4,6 +4,7 @@
 
 #include "diagnostics.h"
 #include "document.h"
+#include "input_limits.h"
 #include "template_library.h"
 #include "tree.h"
 
@@ -14,8 +15,9 @@
 namespace tp {
 
 struct ExpandOptions {
-    std::size_t maxNodes = 1'000'000; // an expansion beyond this is an error
-    int maxDepth = 64;                // templates nested deeper than this are "recursion without end"
+    std::size_t maxNodes = inputLimits().maxNodes;                     // an expansion beyond this is an error
+    std::uint64_t maxExpansionBytes = inputLimits().maxExpansionBytes; // text substitution may produce
+    int maxDepth = 64; // templates nested deeper than this are "recursion without end"
 };
 
 Tree expandDocument(const Document& doc, const Library& lib, Diagnostics& diags,

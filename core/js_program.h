@@ -2,6 +2,7 @@
 // and where each was written, so that an error inside one is reported at its line in the file.
 #pragma once
 
+#include "sample_rows.h"
 #include "source_loc.h"
 #include "value.h"
 
@@ -34,8 +35,8 @@ struct JsProgram {
     std::vector<std::string> initial;  // per slot: the initial value's JavaScript source ("" = 0)
     std::vector<SourceLoc> initialLoc; // where it is written
     std::vector<char> declared;        // per slot: declared (vars, variables, set, ros:), with a value or not
-    // One list per tick: (slot, value text) of the input sample.
-    std::vector<std::vector<std::pair<std::int32_t, std::string>>> samples;
+    // One row per tick: (slot, value text) of the input sample.
+    SampleTextRows samples;
 
     // The file location of line `line` (1-based) of function `fn`'s source.
     SourceLoc locate(std::size_t fn, int line) const {

@@ -221,7 +221,9 @@ std::vector<Agedge_t*> addEdges(Agraph_t* g, const LayoutInput& in, const std::v
 // dot ranks every tree on its own and does not order separate trees. Putting the roots on one rank, chained
 // left to right by invisible flat edges, keeps the roots on the top rank and in input order. (With weight 0,
 // dot ignores a flat edge's direction, so the chain keeps the default weight and pulls the roots together a
-// little.)
+// little.) The chain's edges have no ports: dot routes a flat edge with ports between neighbours through an
+// auxiliary graph whose layout record Graphviz 2.42 never frees (cloneGraph in dotsplines.c, 104 bytes per
+// edge and layout), and ports do not move nodes nor the tree's edges (the same layouts, byte for byte).
 void orderRoots(Agraph_t* g, const Forest& f, const std::vector<Agnode_t*>& nodes) {
     if (f.roots.size() < 2) return;
     Agraph_t* top = agsubg(g, gvStr("roots"), 1);
@@ -234,8 +236,8 @@ void orderRoots(Agraph_t* g, const Forest& f, const std::vector<Agnode_t*>& node
         if (k == 0) continue;
         Agedge_t* e = agedge(g, nodes[f.roots[k - 1]], nodes[f.roots[k]], nullptr, 1);
         agxset(e, style, gvStr("invis"));
-        agxset(e, tailport, gvStr("e"));
-        agxset(e, headport, gvStr("w"));
+        agxset(e, tailport, gvStr(""));
+        agxset(e, headport, gvStr(""));
     }
 }
 

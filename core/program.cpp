@@ -3,6 +3,7 @@
 #include "js_memory.h"
 #include "js_prelude.h"
 #include "js_scan.h"
+#include "samples_reader.h"
 
 #include <charconv>
 #include <cmath>
@@ -103,6 +104,7 @@ class Compiler {
                             const std::string& lead = {});
     void buildJsAction(const TreeNode& n, ExecNode& e);
     void declareJsVariables();
+    void compileTheSamples();
     bool js() const { return opt_.memory == MemoryKind::JavaScript; }
     // Where the character at `offset` of the scalar's text was written: through escapes, block and
     // multi-line scalars and template substitutions (a character of an argument: its `$arg`).
@@ -432,10 +434,7 @@ void Compiler::declareJsVariables() {
     }
     // Variables only a sample sets or an action assigns are not created before that, as in ABTM-2: until
     // then reading one is a ReferenceError.
-    if (tree_.samples.isList())
-        for (const auto& smp : tree_.samples.items())
-            if (smp.isMap())
-                for (const auto& en : smp.entries()) slotFor(en.key, "input");
+    compileTheSamples();
     for (const auto& n : tree_.nodes) {
         if (n.type != NodeType::Action) continue;
         if (const Value* x = n.fields.find("expr"); x && x->isScalar())
@@ -444,6 +443,19 @@ void Compiler::declareJsVariables() {
             for (const auto& en : a->entries())
                 if (en.key.find_first_of(".[") == std::string::npos) slotFor(en.key);
     }
+}
+
+// The tree's samples, or those of the samples file, each given a slot for every variable it sets (before
+// any expression compiles, so that a variable only samples set is declared by them).
+void Compiler::compileTheSamples() {
+    auto slot = [&](const std::string& key, const SourceLoc&) { return slotFor(key, js() ? "input" : ""); };
+    if (!opt_.samplesFile.empty()) {
+        p_.samples = compileSamplesFile(opt_.samplesFile, p_, diags_, slot);
+        return;
+    }
+    SampleCompiler c(p_, diags_, slot);
+    c.addList(tree_.samples);
+    p_.samples = c.finish();
 }
 
 Program Compiler::run() {
@@ -469,10 +481,7 @@ Program Compiler::run() {
                 diags_.warning(v.loc, "initial value `" + v.initial + "` of `" + v.name +
                                           "` is not a number; 0 is used");
         }
-        if (tree_.samples.isList())
-            for (const auto& s : tree_.samples.items())
-                if (s.isMap())
-                    for (const auto& e : s.entries()) slotFor(e.key);
+        compileTheSamples();
         for (std::size_t i = 0; i < nodes.size(); ++i)
             if (nodes[i].type == NodeType::Action) {
                 collectAssignments(nodes[i], assigns[i]);
@@ -501,7 +510,6 @@ Program Compiler::run() {
         p_.js.initial.resize(p_.slotNames.size());
         p_.js.initialLoc.resize(p_.slotNames.size());
     }
-    p_.samples = compileSamples(tree_.samples, p_, diags_);
     if (js()) {
         p_.js.initial.resize(p_.slotNames.size());
         p_.js.initialLoc.resize(p_.slotNames.size());
@@ -578,52 +586,25 @@ std::string yamlToValueText(const Value& v) {
     return "null";
 }
 
-std::vector<std::vector<std::pair<std::int32_t, double>>> compileSamples(const Value& samples, Program& p,
-                                                                         Diagnostics& diags) {
-    std::vector<std::vector<std::pair<std::int32_t, double>>> out;
+SampleRows compileSamples(const Value& samples, Program& p, Diagnostics& diags) {
     const bool js = p.memory == MemoryKind::JavaScript;
-    p.js.samples.clear();
-    if (samples.isNull()) return out;
-    if (!samples.isList()) {
-        diags.error(samples.loc, "`samples` must be a list of {variable: value} maps, one per tick");
-        return out;
-    }
-    for (const auto& s : samples.items()) {
-        auto& row = out.emplace_back();
-        auto& textRow = p.js.samples.emplace_back();
-        if (s.isNull()) continue;
-        if (!s.isMap()) {
-            diags.error(s.loc, "a sample must be a map {variable: value}");
-            continue;
+    SampleCompiler c(p, diags, [&](const std::string& key, const SourceLoc& keyLoc) {
+        std::int32_t slot = p.slot(key);
+        if (slot >= 0) return slot;
+        slot = static_cast<std::int32_t>(p.slotNames.size());
+        p.slotByName.emplace(key, slot);
+        p.slotNames.push_back(key);
+        p.initial.push_back(0.0);
+        p.slotScope.push_back("input");
+        if (js) {
+            p.js.initial.resize(p.slotNames.size());
+            p.js.initialLoc.resize(p.slotNames.size());
         }
-        for (const auto& e : s.entries()) {
-            std::int32_t slot = p.slot(e.key);
-            if (slot < 0) {
-                slot = static_cast<std::int32_t>(p.slotNames.size());
-                p.slotByName.emplace(e.key, slot);
-                p.slotNames.push_back(e.key);
-                p.initial.push_back(0.0);
-                p.slotScope.push_back("input");
-                if (js) {
-                    p.js.initial.resize(p.slotNames.size());
-                    p.js.initialLoc.resize(p.slotNames.size());
-                }
-                diags.warning(e.keyLoc, "sample variable `" + e.key + "` is used by no node");
-            }
-            if (js && slot >= p.js.firstVariable) {
-                // A sample sets the whole variable: any YAML value, as JSON.
-                textRow.emplace_back(slot, yamlToValueText(e.value));
-                continue;
-            }
-            std::optional<double> v = e.value.isScalar() ? parseNumber(e.value.text()) : std::nullopt;
-            if (!v) {
-                diags.error(e.value.loc, "sample value of `" + e.key + "` must be a number");
-                continue;
-            }
-            row.emplace_back(slot, *v);
-        }
-    }
-    return out;
+        diags.warning(keyLoc, "sample variable `" + key + "` is used by no node");
+        return slot;
+    });
+    c.addList(samples);
+    return c.finish();
 }
 
 Program compileProgram(const Tree& tree, Diagnostics& diags, const CompileOptions& opt) {

@@ -7,6 +7,7 @@
 #include "js_program.h"
 #include "memory_choice.h"
 #include "node_type.h"
+#include "sample_rows.h"
 #include "state.h"
 #include "tree.h"
 
@@ -53,8 +54,8 @@ struct Program {
     int root = -1;
     JsProgram js; // the JavaScript memory's sources, initial values and samples
 
-    // Samples: one list of (slot, value) per tick.
-    std::vector<std::vector<std::pair<std::int32_t, double>>> samples;
+    // Samples: one row of (slot, value) per tick (the JavaScript memory's variables: js.samples).
+    SampleRows samples;
 
     std::int32_t slot(const std::string& name) const {
         auto it = slotByName.find(name);
@@ -67,17 +68,19 @@ struct CompileOptions {
     bool strict = false; // a variable read but declared nowhere is an error (else a warning)
     MemoryKind memory = MemoryKind::Numeric;
     std::vector<JsScript> scripts; // JavaScript memory: run in order before the variables are set
+    // An input file whose samples replace the tree's: compiled as it is read, one sample at a time
+    // (samples_reader.h), never held as a located tree.
+    std::string samplesFile;
 };
 
 // Compiles conditions, actions, initial values and samples. On any error the program is not runnable.
 Program compileProgram(const Tree& tree, Diagnostics& diags, const CompileOptions& opt = {});
 
-// Reads a sample list ({variable: value} maps) into (slot, value) pairs; unknown variables get slots
-// only when `program` can still grow (before compile finishes), otherwise they are reported. On the
-// JavaScript memory a variable's value may be any YAML value (a map is an object, a list an array) and
-// goes to program.js.samples as a value text; node states stay numbers.
-std::vector<std::vector<std::pair<std::int32_t, double>>>
-compileSamples(const Value& samples, Program& program, Diagnostics& diags);
+// Reads a sample list ({variable: value} maps) of a program already compiled (the app's edited samples)
+// into (slot, value) rows; a variable no node uses gets a new slot and a warning. On the JavaScript memory
+// a variable's value may be any YAML value (a map is an object, a list an array) and goes to
+// program.js.samples as a value text; node states stay numbers (sample_compiler.h).
+SampleRows compileSamples(const Value& samples, Program& program, Diagnostics& diags);
 
 // `s` as a JSON string ("..." with \" \\ and control characters escaped).
 std::string jsonQuote(const std::string& s);

@@ -68,30 +68,12 @@ class Value {
     struct Entry;
 
     Value() = default;
-    static Value null(SourceLoc loc = {}) {
-        Value v;
-        v.loc = loc;
-        return v;
-    }
-    static Value scalar(std::string text, SourceLoc loc = {}) {
-        Value v;
-        v.kind_ = Kind::Scalar;
-        v.text_ = std::move(text);
-        v.loc = loc;
-        return v;
-    }
-    static Value list(SourceLoc loc = {}) {
-        Value v;
-        v.kind_ = Kind::List;
-        v.loc = loc;
-        return v;
-    }
-    static Value map(SourceLoc loc = {}) {
-        Value v;
-        v.kind_ = Kind::Map;
-        v.loc = loc;
-        return v;
-    }
+    // These and push are defined below Entry: making, moving or destroying a Value instantiates the
+    // members of std::vector<Entry>, which need Entry complete (clang instantiates them at once).
+    static Value null(SourceLoc loc = {});
+    static Value scalar(std::string text, SourceLoc loc = {});
+    static Value list(SourceLoc loc = {});
+    static Value map(SourceLoc loc = {});
 
     Kind kind() const { return kind_; }
     bool isNull() const { return kind_ == Kind::Null; }
@@ -119,7 +101,7 @@ class Value {
     // List items.
     const std::vector<Value>& items() const { return items_; }
     std::vector<Value>& items() { return items_; }
-    void push(Value v) { items_.push_back(std::move(v)); }
+    void push(Value v);
 
     // Map entries in document order.
     const std::vector<Entry>& entries() const { return entries_; }
@@ -151,5 +133,31 @@ struct Value::Entry {
     Value value;
     bool operator==(const Entry& o) const { return key == o.key && value == o.value; }
 };
+
+inline Value Value::null(SourceLoc loc) {
+    Value v;
+    v.loc = loc;
+    return v;
+}
+inline Value Value::scalar(std::string text, SourceLoc loc) {
+    Value v;
+    v.kind_ = Kind::Scalar;
+    v.text_ = std::move(text);
+    v.loc = loc;
+    return v;
+}
+inline Value Value::list(SourceLoc loc) {
+    Value v;
+    v.kind_ = Kind::List;
+    v.loc = loc;
+    return v;
+}
+inline Value Value::map(SourceLoc loc) {
+    Value v;
+    v.kind_ = Kind::Map;
+    v.loc = loc;
+    return v;
+}
+inline void Value::push(Value v) { items_.push_back(std::move(v)); }
 
 } // namespace tp

@@ -137,6 +137,15 @@ int columns(std::string_view s) {
         s.begin(), s.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
 }
 
+// yaml-cpp refuses an implicit (plain `key: value`) key whose text, from its first character to the
+// `:`, is longer than 1,024 bytes, as YAML 1.2 allows; such a key is written explicitly: `? key` then `:
+// value`.
+constexpr size_t kMaxImplicitKeyBytes = 1000;
+
+bool needsExplicitKey(std::string_view written) {
+    return written.size() > kMaxImplicitKeyBytes;
+}
+
 bool isScalarList(const Value& list) {
     return std::all_of(list.items().begin(), list.items().end(),
                        [](const Value& v) { return v.isNull() || v.isScalar(); });
@@ -206,6 +215,13 @@ class Writer {
             if (i > 0 && blankBetween) out_ += '\n';
             if (i > 0 || !firstInline) pad(col);
             const std::string key = scalarText(e.key, Context::Block);
+            if (needsExplicitKey(key)) {
+                out_ += "? " + key + '\n';
+                pad(col);
+                out_ += ':';
+                writeEntryValue(e.value, col, col + 1);
+                continue;
+            }
             out_ += key;
             out_ += ':';
             writeEntryValue(e.value, col, col + columns(key) + 1);
@@ -285,9 +301,9 @@ std::string emitFlow(const Value& v) {
         for (std::size_t i = 0; i < v.entries().size(); ++i) {
             const Value::Entry& e = v.entries()[i];
             if (i > 0) out += ", ";
-            out += scalarText(e.key, Context::Flow);
+            const std::string key = scalarText(e.key, Context::Flow);
             // `{a: }` reads as null too, but `~` says so.
-            out += ": " + emitFlow(e.value);
+            out += (needsExplicitKey(key) ? "? " + key + " : " : key + ": ") + emitFlow(e.value);
         }
         return out + "}";
     }

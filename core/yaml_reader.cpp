@@ -1,5 +1,8 @@
 #include "yaml_reader.h"
 
+#include "build_progress.h"
+#include "input_limits.h"
+
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/exceptions.h>
 #include <yaml-cpp/mark.h>
@@ -411,11 +414,27 @@ class Builder : public YAML::EventHandler {
                 badKey(a.loc);
             return;
         }
-        deliver(Value(anchors_[anchor].value), 0);
+        // Every alias is a copy of its anchor's value: nested aliases (`&b [*a, *a, ...]`) grow the copies
+        // exponentially (billion laughs), so what aliases copy in is counted against a limit.
+        const std::size_t size = anchors_[anchor].size;
+        const std::size_t limit = inputLimits().maxAliasNodes;
+        if (aliasBudgetHit_ || size > limit - aliasNodes_) {
+            if (!aliasBudgetHit_)
+                diags_.error(locOf(mark, file_),
+                             "aliases in this file copy in more than " + std::to_string(limit) +
+                                 " values (an alias bomb?); the rest are read as null (raise the limit "
+                                 "with --max-alias-nodes)");
+            aliasBudgetHit_ = true;
+            deliver(Value::null(locOf(mark, file_)), 0);
+            return;
+        }
+        aliasNodes_ += size;
+        deliver(Value(anchors_[anchor].value), 0, size);
     }
 
     void OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
                   const std::string& text) override {
+        if ((++events_ & 4095) == 0) reportProgress(mark);
         const SourceLoc loc = locOf(mark, file_);
         if (keyPosition() && anchor == 0) {
             key(text, loc);
@@ -440,6 +459,22 @@ class Builder : public YAML::EventHandler {
     void OnMapEnd() override { close(); }
 
   private:
+    // Every few thousand scalars: how far the reader is, and a stop when the build was cancelled.
+    void reportProgress(const YAML::Mark& mark) {
+        BuildProgress* p = currentProgress();
+        if (!p) return;
+        if (mark.pos >= 0)
+            p->bytesRead.store(static_cast<std::uint64_t>(mark.pos), std::memory_order_relaxed);
+        if (p->cancelled()) throw Cancelled{locOf(mark, file_)};
+    }
+
+  public:
+    struct Cancelled {
+        SourceLoc loc;
+    };
+
+  private:
+    std::uint64_t events_ = 0;
     struct Frame {
         Value value;
         YAML::anchor_t anchor = 0;
@@ -447,9 +482,11 @@ class Builder : public YAML::EventHandler {
         bool haveKey = false;   // map: a key was read, its value comes next
         bool dropValue = false; // map: the pending key was a duplicate or not a text
         KeyIndex keys;
+        std::size_t size = 1; // values in it, itself included (what an alias to it copies)
     };
     struct Anchor {
         Value value;
+        std::size_t size = 0;
         bool done = false;
     };
 
@@ -475,21 +512,22 @@ class Builder : public YAML::EventHandler {
         Frame f = std::move(stack_.back());
         stack_.pop_back();
         if (keyPosition()) {
-            remember(f.anchor, f.value);
+            remember(f.anchor, f.value, f.size);
             badKey(f.value.loc);
             return;
         }
-        deliver(std::move(f.value), f.anchor);
+        deliver(std::move(f.value), f.anchor, f.size);
     }
 
     Anchor& anchorSlot(YAML::anchor_t anchor) {
         if (anchor >= anchors_.size()) anchors_.resize(anchor + 1);
         return anchors_[anchor];
     }
-    void remember(YAML::anchor_t anchor, const Value& v) {
+    void remember(YAML::anchor_t anchor, const Value& v, std::size_t size) {
         if (anchor == 0) return;
         Anchor& a = anchorSlot(anchor);
         a.value = v;
+        a.size = size;
         a.done = true;
     }
 
@@ -519,13 +557,14 @@ class Builder : public YAML::EventHandler {
         f.dropValue = true;
     }
 
-    void deliver(Value v, YAML::anchor_t anchor) {
-        remember(anchor, v);
+    void deliver(Value v, YAML::anchor_t anchor, std::size_t size = 1) {
+        remember(anchor, v, size);
         if (stack_.empty()) {
             root_ = std::move(v);
             return;
         }
         Frame& f = stack_.back();
+        f.size += size;
         if (f.value.isList()) {
             f.value.push(std::move(v));
             return;
@@ -609,6 +648,8 @@ class Builder : public YAML::EventHandler {
     Diagnostics diags_; // kept only if the whole document parses (a syntax error is the only message)
     std::vector<Frame> stack_;
     std::vector<Anchor> anchors_;
+    std::size_t aliasNodes_ = 0; // values copied in by aliases so far
+    bool aliasBudgetHit_ = false;
     Value root_;
 };
 
@@ -626,24 +667,50 @@ std::optional<Value> readYaml(const std::string& text, const std::string& fileNa
         return std::move(b.root());
     } catch (const YAML::Exception& e) {
         diags.error(locOf(e.mark, file), "YAML syntax error: " + e.msg);
+    } catch (const Builder::Cancelled& c) {
+        diags.error(c.loc, kBuildCancelled);
     }
     return std::nullopt;
 }
 
 std::optional<std::string> readTextFile(const std::string& path, Diagnostics& diags) {
+    const SourceLoc where{internPath(path), 0, 0};
     std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) {
-        diags.error({internPath(path), 0, 0}, "is a directory, not a file");
+    const std::filesystem::file_status st = std::filesystem::status(path, ec);
+    if (std::filesystem::is_directory(st)) {
+        diags.error(where, "is a directory, not a file");
+        return std::nullopt;
+    }
+    // A device (/dev/zero), FIFO or socket could be read without end, or block: refused before opening.
+    if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
+        diags.error(where, "is not a regular file (a device, FIFO or socket): not read");
+        return std::nullopt;
+    }
+    const std::uint64_t limit = inputLimits().maxFileBytes;
+    auto tooLarge = [&](std::uint64_t size) {
+        diags.error(where, "is " + describeBytes(size) + ", more than the limit of " + describeBytes(limit) +
+                               " for one file (raise it with --max-file-size)");
+    };
+    if (const std::uintmax_t size = std::filesystem::file_size(path, ec); !ec && size > limit) {
+        tooLarge(size);
         return std::nullopt;
     }
     std::ifstream in(path, std::ios::binary);
     if (!in) {
-        diags.error({internPath(path), 0, 0}, "cannot open the file");
+        diags.error(where, "cannot open the file");
         return std::nullopt;
     }
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
+    // Read in chunks up to the limit: the file may grow after it was measured.
+    std::string text;
+    char buf[1 << 16];
+    while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+        text.append(buf, static_cast<std::size_t>(in.gcount()));
+        if (text.size() > limit) {
+            tooLarge(text.size());
+            return std::nullopt;
+        }
+    }
+    return text;
 }
 
 } // namespace tp

@@ -1,5 +1,7 @@
 # Every tests/test_*.cpp is a Qt Test suite run by ctest under the offscreen platform.
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+# What `ctest -L core` needs, to build without the GUI suites (.ci/run's sanitizer stage).
+add_custom_target(core_tests DEPENDS treeplate-cli)
 foreach(src ${TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
@@ -9,6 +11,17 @@ foreach(src ${TEST_SOURCES})
     TREEPLATE_CLI="$<TARGET_FILE:treeplate-cli>")
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 600)
+  # `ctest -L core` runs the engine and CLI suites, `-L gui` the widget ones (.ci/run's sanitizer stage).
+  if(name MATCHES "^test_gui_")
+    set_tests_properties(${name} PROPERTIES LABELS gui)
+  else()
+    set_tests_properties(${name} PROPERTIES LABELS core)
+    add_dependencies(core_tests ${name})
+  endif()
+  # Sanitized builds: the suppressions and halting options, for ctest and the CLI the tests start.
+  if(TREEPLATE_SANITIZER_ENV)
+    set_property(TEST ${name} APPEND PROPERTY ENVIRONMENT ${TREEPLATE_SANITIZER_ENV})
+  endif()
 endforeach()
 target_compile_definitions(test_abtm2_load PRIVATE TREEPLATE_SHARED_EXAMPLES="${CMAKE_SOURCE_DIR}/../shared/examples")
 target_compile_definitions(test_patch_corpus PRIVATE
@@ -34,4 +47,9 @@ if(benchmark_FOUND)
     target_link_libraries(${name} PRIVATE treeplate_core benchmark::benchmark)
     target_compile_definitions(${name} PRIVATE TREEPLATE_RESOURCES="${TREEPLATE_RESOURCES_DIR}")
   endforeach()
+endif()
+
+# libFuzzer targets (TREEPLATE_FUZZ=ON, clang): built by the `fuzzers` target, run by tests/fuzz/run_fuzzers.sh.
+if(TREEPLATE_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -201,11 +201,11 @@ nodes:
         // The limit is reported at the user's outermost instance, with no cascade of missing children.
         add("limit: sequence_star beyond maxNodes", kBigSequenceStar, "error", 2, 3,
             "the expanded tree exceeds the limit of 50 nodes (while expanding instance `r` of template "
-            "`sequence_star`)",
+            "`sequence_star`; raise it with --max-nodes)",
             {.maxNodes = 50, .errors = 1});
         add("limit: nested templates beyond maxNodes", kNestedTemplates, "error", 20, 3,
             "the expanded tree exceeds the limit of 50 nodes (while expanding instance `r` of template "
-            "`four`)",
+            "`four`; raise it with --max-nodes)",
             {.maxNodes = 50, .errors = 1});
         add("limit: one node short", kNestedTemplates, "error", 20, 3,
             "the expanded tree exceeds the limit of 84 nodes (while expanding instance `r`",

@@ -13,6 +13,8 @@
 #include <QRegularExpression>
 #include <QTemporaryDir>
 
+#include <sys/resource.h>
+
 namespace {
 
 struct Result {
@@ -22,10 +24,7 @@ struct Result {
     bool finished = false;
 };
 
-Result cli(const QStringList& args) {
-    QProcess p;
-    p.setProgram(QStringLiteral(TREEPLATE_CLI));
-    p.setArguments(args);
+Result finish(QProcess& p) {
     p.start();
     Result r;
     if (!p.waitForStarted(30'000)) return r;
@@ -40,12 +39,52 @@ Result cli(const QStringList& args) {
     return r;
 }
 
+Result cli(const QStringList& args) {
+    QProcess p;
+    p.setProgram(QStringLiteral(TREEPLATE_CLI));
+    p.setArguments(args);
+    return finish(p);
+}
+
 QString resource(const QString& relative) {
     return QStringLiteral(TREEPLATE_RESOURCES) + QLatin1Char('/') + relative;
 }
 
 QString latch() {
     return resource(QStringLiteral("examples/latch.yaml"));
+}
+
+// The CLI with its address space limited to `limit` bytes, so that a run whose memory grows without bound
+// fails (out of memory) in a second instead of taking the machine; standard output goes to `outFile`
+// (QProcess would keep it all) unless that is empty.
+Result cliLimited(const QStringList& args, rlim_t limit, const QString& outFile = {}) {
+    QProcess p;
+    p.setProgram(QStringLiteral(TREEPLATE_CLI));
+    p.setArguments(args);
+    p.setChildProcessModifier([limit] {
+        const rlimit r{limit, limit};
+        setrlimit(RLIMIT_AS, &r);
+    });
+    if (!outFile.isEmpty()) p.setStandardOutputFile(outFile);
+    return finish(p);
+}
+
+// 64 MB: the CLI itself needs under 32 MB of address space; before issue 11 every case below needed more.
+constexpr rlim_t kSmallMemory = rlim_t(64) << 20;
+
+// Whether the CLI starts at all within kSmallMemory (a sanitizer build reserves terabytes and cannot).
+bool smallMemoryWorks() {
+    const Result r = cliLimited({"validate", latch()}, kSmallMemory);
+    return r.finished && r.code == 0;
+}
+
+// `count` samples cycling through the latch's five values (SPEC §8: the root is R, R, S, S, S over them).
+QByteArray latchSamples(int count) {
+    static const char* const x[] = {"0", "0", "1", "2", "0"};
+    QByteArray text = "samples:\n";
+    text.reserve(count * 9 + 16);
+    for (int i = 0; i < count; ++i) text += QByteArray("- {x: ") + x[i % 5] + "}\n";
+    return text;
 }
 
 QString describe(const Result& r) {
@@ -136,6 +175,12 @@ class TestCli : public QObject {
     void deleteToOutputLeavesFileAlone();
     void deleteRefused();
     void deleteThatIsNoPatchSaysSo();
+    // Issue 11: hostile and huge input
+    void validateChecksSampleValuesAsRunDoes();
+    void hugeSamplesFileInSmallMemory();
+    void longRunsInSmallMemory();
+    void tickCountsUpTo10e18();
+    void outOfMemoryIsAClearMessage();
 };
 
 void TestCli::initTestCase() {
@@ -159,13 +204,17 @@ void TestCli::help() {
                             "rename FILE", "delete FILE"})
         QVERIFY2(out.contains(QLatin1String(cmd)), cmd);
     QVERIFY(out.contains(QStringLiteral("--help")));
+    // Every exit status the CLI uses is listed.
+    for (const char* status : {"0 success", "1 the file has errors", "2 bad command line", "3 out of memory",
+                               "4 an unexpected failure"})
+        QVERIFY2(out.simplified().contains(QLatin1String(status)), status);
     QVERIFY(r.err.isEmpty());
 }
 
 void TestCli::commandHelp_data() {
     QTest::addColumn<QString>("command");
     QTest::addColumn<QStringList>("options");
-    QTest::newRow("validate") << "validate" << QStringList{"--strict"};
+    QTest::newRow("validate") << "validate" << QStringList{"--strict", "--samples"};
     QTest::newRow("expand") << "expand" << QStringList{"-o", "--output", "--strict"};
     QTest::newRow("run") << "run" << QStringList{"--samples", "--ticks", "--format", "text",
                                                  "yaml",      "jsonl",   "--states", "--strict"};
@@ -868,6 +917,13 @@ void TestCli::badArguments_data() {
                                   << "--format must be text, yaml or jsonl, not `foo`";
     QTest::newRow("--states-at x") << QStringList{"dot", l, "--states-at", "x"} << 2
                                    << "--states-at needs a tick";
+    QTest::newRow("--ticks 10^19") << QStringList{"run", l, "--ticks", "10000000000000000000"} << 2
+                                   << "--ticks can be at most 10^18 (1000000000000000000), not `1000";
+    QTest::newRow("--ticks of 30 digits")
+        << QStringList{"run", l, "--ticks", "123456789012345678901234567890"} << 2
+        << "--ticks can be at most";
+    QTest::newRow("--states-at 10^18 + 1") << QStringList{"dot", l, "--states-at", "1000000000000000001"} << 2
+                                           << "--states-at can be at most 10^18";
     QTest::newRow("-o without value") << QStringList{"expand", l, "-o"} << 2 << "-o needs a value";
     QTest::newRow("missing file") << QStringList{"run", "/no/such/file.yaml"} << 1
                                   << "/no/such/file.yaml: error: no such file";
@@ -888,6 +944,124 @@ void TestCli::badArguments() {
     QVERIFY2(QString::fromUtf8(r.err).contains(message), qPrintable(describe(r)));
     // Usage errors point to the help.
     if (code == 2) QVERIFY2(r.err.contains("--help"), qPrintable(describe(r)));
+}
+
+// Values of the wrong type are the same located errors in validate as in run: for an input file given to
+// validate, and for `validate TREE --samples S.yaml`.
+void TestCli::validateChecksSampleValuesAsRunDoes() {
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString input = dir.filePath(QStringLiteral("input.yaml"));
+    QVERIFY(writeFile(input, "samples:\n- {x: abc}\n- {x: [1, 2]}\n- 5\n- {x: 1}\n"));
+    const QStringList expected{input + ":2:7: error: sample value of `x` must be a number",
+                               input + ":3:7: error: sample value of `x` must be a number",
+                               input + ":4:3: error: a sample must be a map {variable: value}"};
+    auto errors = [](const QByteArray& text) {
+        QStringList out;
+        for (const QString& l : QString::fromUtf8(text).split(QLatin1Char('\n')))
+            if (l.contains(QStringLiteral(": error: "))) out << l;
+        return out;
+    };
+    const Result run = cli({"run", latch(), "--samples", input});
+    QCOMPARE(run.code, 1);
+    QCOMPARE(errors(run.err), expected);
+
+    const Result alone = cli({"validate", input});
+    QCOMPARE(alone.code, 1);
+    QCOMPARE(errors(alone.out), expected);
+    QVERIFY2(alone.out.contains(": 3 errors; an input file with 4 samples"), qPrintable(describe(alone)));
+
+    const Result withTree = cli({"validate", latch(), "--samples", input});
+    QCOMPARE(withTree.code, 1);
+    QCOMPARE(errors(withTree.out), expected);
+
+    // On the JavaScript memory a text and a list are values; a sample that is no map is still an error.
+    const Result js = cli({"validate", input, "--memory", "javascript"});
+    QCOMPARE(js.code, 1);
+    QCOMPARE(errors(js.out), QStringList{expected[2]});
+
+    const Result good = cli({"validate", latch(), "--samples", latch()});
+    QVERIFY2(good.code == 0 && good.out.contains(": 0 errors"), qPrintable(describe(good)));
+}
+
+// A samples file is compiled as it is read (about 20 bytes a sample, yaml-cpp's own included): 300,000
+// samples (2.7 MB) run in 64 MB of address space, where the whole file as a located tree took 190 MB; a
+// bad value on its last line is located.
+void TestCli::hugeSamplesFileInSmallMemory() {
+    if (!smallMemoryWorks()) QSKIP("treeplate-cli does not start within 64 MB of address space");
+    constexpr int kSamples = 300000;
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString input = dir.filePath(QStringLiteral("input.yaml"));
+    const QString out = dir.filePath(QStringLiteral("out.jsonl"));
+    QVERIFY(writeFile(input, latchSamples(kSamples)));
+    const Result r = cliLimited({"run", latch(), "--samples", input, "--format", "jsonl"}, kSmallMemory, out);
+    QVERIFY2(r.finished && r.code == 0, qPrintable(describe(r)));
+    const QList<QByteArray> lines = readFile(out).trimmed().split('\n');
+    QCOMPARE(lines.size(), kSamples);
+    QVERIFY2(lines[2].startsWith(R"({"tick":3,"root":"SUCCESS","changed":{"x":1})"), lines[2].constData());
+    QVERIFY2(lines.last().startsWith(R"({"tick":300000,"root":"SUCCESS","changed":{"x":0})"),
+             lines.last().constData());
+
+    QVERIFY(writeFile(input, latchSamples(kSamples) + "- {x: one}\n"));
+    const Result bad = cliLimited({"validate", latch(), "--samples", input}, kSmallMemory);
+    QCOMPARE(bad.code, 1);
+    QVERIFY2(
+        bad.out.startsWith((input + ":300002:7: error: sample value of `x` must be a number\n").toUtf8()),
+        qPrintable(describe(bad)));
+    QVERIFY2(bad.out.contains(": 1 error, 0 warnings"), qPrintable(describe(bad)));
+}
+
+// run and dot --states-at keep nothing of the ticks they have printed: millions of ticks in 64 MB of address
+// space (a trace of 10,000,000 ticks of the latch is 170 MB).
+void TestCli::longRunsInSmallMemory() {
+    if (!smallMemoryWorks()) QSKIP("treeplate-cli does not start within 64 MB of address space");
+    const Result dot = cliLimited({"dot", latch(), "--states-at", "10000000"}, kSmallMemory);
+    QVERIFY2(dot.finished && dot.code == 0, qPrintable(describe(dot)));
+    QVERIFY2(dot.out.startsWith("digraph") && dot.out.contains("#33c833"), qPrintable(describe(dot)));
+    const Result run = cliLimited({"run", latch(), "--ticks", "6000000", "--format", "jsonl"}, kSmallMemory,
+                                  QProcess::nullDevice());
+    QVERIFY2(run.finished && run.code == 0, qPrintable(describe(run)));
+    QVERIFY(run.err.isEmpty());
+}
+
+// --ticks takes any count up to 10^18 (beyond it, the message names the limit: see badArguments): a run of
+// 10^12 ticks starts, prints, and is stopped here.
+void TestCli::tickCountsUpTo10e18() {
+    QProcess p;
+    p.setProgram(QStringLiteral(TREEPLATE_CLI));
+    p.setArguments({"run", latch(), "--ticks", "1000000000000"});
+    p.start();
+    QVERIFY(p.waitForStarted(30'000));
+    QByteArray out;
+    while (out.size() < (2 << 20) && p.state() == QProcess::Running && p.waitForReadyRead(30'000))
+        out += p.readAllStandardOutput();
+    p.kill();
+    p.waitForFinished(5'000);
+    QVERIFY2(out.size() >= (2 << 20), qPrintable(QString::fromUtf8(p.readAllStandardError())));
+    QVERIFY2(
+        out.startsWith("tick 1: example = RUNNING\ntick 2: example = RUNNING\ntick 3: example = SUCCESS"),
+        out.left(200).constData());
+    RUN_OK(zeros, {"run", latch(), "--ticks", "0000000000000000000000002"});
+    QCOMPARE(rootStates(zeros).size(), 2);
+}
+
+// Running out of memory is a message that names the file and what was being done, with exit status 3: here
+// a file whose own `samples:` (read as a located tree, as the app edits it) is too big for 64 MB.
+void TestCli::outOfMemoryIsAClearMessage() {
+    if (!smallMemoryWorks()) QSKIP("treeplate-cli does not start within 64 MB of address space");
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString file = dir.filePath(QStringLiteral("big.yaml"));
+    QVERIFY(writeFile(file, "nodes:\n  c: {type: condition, S: x = 1, R: default}\n" + latchSamples(400000)));
+    const Result r = cliLimited({"run", file}, kSmallMemory, QProcess::nullDevice());
+    QVERIFY(r.finished);
+    QVERIFY2(r.code == 3, qPrintable(describe(r)));
+    QVERIFY2(r.err.startsWith((file + ": error: out of memory while reading " + file +
+                               ": the input is too big for this machine\n")
+                                  .toUtf8()),
+             qPrintable(describe(r)));
+    QVERIFY(!r.err.contains("internal error"));
 }
 
 QTEST_GUILESS_MAIN(TestCli)

@@ -100,7 +100,7 @@ std::vector<std::string> findChildrenRaw(const NodeList& list, const std::string
 
 #define SAME_RUN(before, after, ...)                                                                         \
     do {                                                                                                     \
-        const std::string diff_ = compareRuns(before, after, ##__VA_ARGS__);                                 \
+        const std::string diff_ = compareRuns(before, after __VA_OPT__(, ) __VA_ARGS__);                     \
         QVERIFY2(diff_.empty(), diff_.c_str());                                                              \
     } while (0)
 

@@ -2,6 +2,9 @@
 // the bundled ABTM files, the trace, imports, and the hidden/expanded view.
 #include "document_io.h"
 #include "engine_test_util.h"
+#include "input_limits.h"
+#include "sample_compiler.h"
+#include "samples_reader.h"
 #include "view_tree.h"
 
 #include <QTemporaryDir>
@@ -31,6 +34,37 @@ std::string controlTree(const std::string& type, const std::string& kids) {
 
 void writeFile(const QString& path, const std::string& text) {
     std::ofstream(path.toStdString()) << text;
+}
+
+// `count` samples cycling through the latch's five values (SPEC §8: the root is R, R, S, S, S over them).
+std::string latchSamples(int count) {
+    static const char* const x[] = {"0", "0", "1", "2", "0"};
+    std::string text = "samples:\n";
+    for (int i = 0; i < count; ++i) text += std::string("- {x: ") + x[i % 5] + "}\n";
+    return text;
+}
+
+// A program's sample rows as plain lists, to compare.
+std::vector<std::vector<std::pair<std::int32_t, double>>> rows(const SampleRows& r) {
+    std::vector<std::vector<std::pair<std::int32_t, double>>> out(r.size());
+    for (std::size_t i = 0; i < r.size(); ++i)
+        for (const auto& [slot, v] : r[i]) out[i].emplace_back(slot, v);
+    return out;
+}
+std::vector<std::vector<std::pair<std::int32_t, std::string>>> rows(const SampleTextRows& r) {
+    std::vector<std::vector<std::pair<std::int32_t, std::string>>> out(r.size());
+    for (std::size_t i = 0; i < r.size(); ++i)
+        for (const auto& [slot, text] : r[i]) out[i].emplace_back(slot, std::string(text));
+    return out;
+}
+
+// A sample's variable gets the next slot: a program of nothing but samples.
+SampleCompiler::SlotFor newSlots(Program& p) {
+    return [&p](const std::string& key, const SourceLoc&) {
+        auto [it, fresh] = p.slotByName.emplace(key, static_cast<std::int32_t>(p.slotNames.size()));
+        if (fresh) p.slotNames.push_back(key);
+        return it->second;
+    };
 }
 
 } // namespace
@@ -68,6 +102,11 @@ class TestEngine : public QObject {
     void viewTreeHiddenAndExpanded();
     void collapsedNodeCountsWhatItHides();
     void templateCommentsAreKept();
+    // Issue 11: hostile and huge input
+    void samplesFileIsCompiledCompactly();
+    void samplesFileReadsAsTheWholeFile_data();
+    void samplesFileReadsAsTheWholeFile();
+    void runWithoutRecordingKeepsNothing();
 };
 
 void TestEngine::controlRules_data() {
@@ -649,6 +688,167 @@ void TestEngine::templateCommentsAreKept() {
     auto doc = loadDocumentFile(resource("examples/latch.yaml"), d);
     QVERIFY(doc);
     QCOMPARE(doc->templates.at(0).comment, std::string("remembers the first S or F of its child"));
+}
+
+// A samples file is compiled as it is read, into a few bytes a sample (a vector per tick took over 70), and
+// a bad value on its last line is located.
+void TestEngine::samplesFileIsCompiledCompactly() {
+    constexpr int kSamples = 200000;
+    QTemporaryDir dir;
+    const QString input = dir.filePath("input.yaml");
+    writeFile(input, latchSamples(kSamples));
+    BuildOptions opt;
+    opt.samplesFile = input.toStdString();
+    auto b = buildFromFile(resource("examples/latch.yaml"), opt);
+    QVERIFY2(b->runnable(), b->diags.formatAll().c_str());
+    QVERIFY(b->tree.samples.isNull()); // no located tree of the file is kept
+    QCOMPARE(b->program.samples.size(), std::size_t(kSamples));
+    QVERIFY2(b->program.samples.memoryBytes() <= std::size_t(kSamples) * 6,
+             std::to_string(b->program.samples.memoryBytes()).c_str());
+    const std::int32_t x = b->program.slot("x");
+    QCOMPARE(rows(b->program.samples)[kSamples - 2],
+             (std::vector<std::pair<std::int32_t, double>>{{x, 2.0}}));
+    QCOMPARE(stateHistory(*b, "example", 6), std::string("RRSSSS"));
+
+    // On the JavaScript memory the values are texts, as compact.
+    opt.memory = MemoryKind::JavaScript;
+    auto js = buildFromFile(resource("examples/latch.yaml"), opt);
+    QVERIFY2(js->runnable(), js->diags.formatAll().c_str());
+    QCOMPARE(js->program.js.samples.size(), std::size_t(kSamples));
+    QVERIFY(js->program.js.samples.memoryBytes() <= std::size_t(kSamples) * 8);
+    BuildOptions own;
+    own.memory = MemoryKind::JavaScript; // the same five samples, the file's own
+    QCOMPARE(stateHistory(*js, "example", 5),
+             stateHistory(*buildFromFile(resource("examples/latch.yaml"), own), "example", 5));
+    Executor ex(js->program);
+    ex.tick();
+    ex.tick();
+    ex.tick();
+    QCOMPARE(ex.lastTextChanges(), (std::vector<TextTrace::Change>{{js->program.slot("x"), "1"}}));
+
+    writeFile(input, latchSamples(kSamples) + "- {x: one}\n");
+    opt.memory.reset();
+    auto bad = buildFromFile(resource("examples/latch.yaml"), opt);
+    QVERIFY(!bad->runnable());
+    QCOMPARE(bad->diags.formatAll(), input.toStdString() + ":" + std::to_string(kSamples + 2) +
+                                         ":7: error: sample value of `x` must be a number\n");
+}
+
+void TestEngine::samplesFileReadsAsTheWholeFile_data() {
+    QTest::addColumn<QByteArray>("text");
+    QTest::newRow("plain list") << QByteArray("- {x: 1, y: -2.5}\n- {}\n- ~\n- {x: 0x1F, y: 1e3}\n");
+    QTest::newRow("samples section") << QByteArray(
+        "vars: {a: 1}\nsamples:\n  - x: 1\n    y: abc\n  - {z: [1, 2]}\n");
+    QTest::newRow("not maps") << QByteArray("samples: [5, [1], {x: 1}, abc]\n");
+    QTest::newRow("duplicate keys") << QByteArray(
+        "samples:\n- {x: 1, x: 2}\n- {y: {a: 1, a: 2}}\nother: {k: 1, k: 2}\n");
+    QTest::newRow("duplicate samples") << QByteArray("samples: [{x: 1}]\nsamples: [{x: 2}]\n");
+    QTest::newRow("bad keys") << QByteArray("samples:\n- {[k]: 1, x: 1}\n- {? {a: 1} : 2, y: 3}\n- {: 4}\n");
+    QTest::newRow("aliases") << QByteArray(
+        "base: &b {x: 3, y: 4}\none: &o 1\nsamples: [*b, {x: *o}, &c {y: 5}, *c]\n");
+    QTest::newRow("alias of the list") << QByteArray("list: &l [{x: 7}, {x: 8}]\nsamples: *l\n");
+    QTest::newRow("anchored list") << QByteArray("samples: &s [{x: 1}, {x: 2}]\nagain: *s\n");
+    QTest::newRow("alias as a key") << QByteArray("k: &k x\nsamples: [{*k : 1}]\n");
+    QTest::newRow("alias inside itself") << QByteArray("samples: &s [{x: 1}, *s]\n");
+    QTest::newRow("quoted and typed")
+        << QByteArray("- {x: '1', y: \"2\", z: !!str 3, w: .inf, v: true, u: null, t: 'a b'}\n");
+    QTest::newRow("samples: a scalar") << QByteArray("samples: 5\n");
+    QTest::newRow("samples: a map") << QByteArray("samples: {x: 1}\n");
+    QTest::newRow("samples: null") << QByteArray("samples:\nvars: {}\n");
+    QTest::newRow("no samples") << QByteArray("vars: {x: 1}\n");
+    QTest::newRow("a scalar") << QByteArray("hello\n");
+    QTest::newRow("empty") << QByteArray("");
+    QTest::newRow("syntax error") << QByteArray("samples:\n- {x: 1}\n- {x: [}\n");
+    QTest::newRow("unknown anchor") << QByteArray("samples: [{x: 1, y: *nope}]\n");
+    // Ten aliases of the level below, five levels deep: 10^5 values, over the limit of 1,000 set below.
+    QByteArray bomb = "l0: &l0 [{x: 1}]\n";
+    for (int i = 1; i <= 5; ++i) {
+        bomb += "l" + QByteArray::number(i) + ": &l" + QByteArray::number(i) + " [";
+        for (int k = 0; k < 10; ++k) bomb += (k ? ", *l" : "*l") + QByteArray::number(i - 1);
+        bomb += "]\n";
+    }
+    QTest::newRow("alias bomb outside the samples") << bomb + "samples: [{x: 1}, *l0]\n";
+    QTest::newRow("alias bomb in the samples") << bomb + "samples: *l5\n";
+}
+
+// The streaming reader of a samples file gives what reading the whole file as a located tree and compiling
+// it gives: the same rows, the same messages at the same places, on either memory.
+void TestEngine::samplesFileReadsAsTheWholeFile() {
+    QFETCH(QByteArray, text);
+    struct Limit { // lowered for the alias bombs, restored after the row
+        std::size_t saved = inputLimits().maxAliasNodes;
+        ~Limit() { inputLimits().maxAliasNodes = saved; }
+    } limit;
+    inputLimits().maxAliasNodes = 1000;
+    QTemporaryDir dir;
+    const QString input = dir.filePath("input.yaml");
+    writeFile(input, text.toStdString());
+    for (MemoryKind memory : {MemoryKind::Numeric, MemoryKind::JavaScript}) {
+        Program whole, streamed;
+        whole.memory = streamed.memory = memory;
+        Diagnostics wholeDiags, streamedDiags;
+        {
+            std::optional<Value> v = loadSamplesFile(input.toStdString(), wholeDiags);
+            SampleCompiler c(whole, wholeDiags, newSlots(whole));
+            if (v) c.addList(*v);
+            whole.samples = c.finish();
+        }
+        {
+            Diagnostics values;
+            SampleCompiler c(streamed, values, newSlots(streamed));
+            const bool read = readSamplesFile(input.toStdString(), c, streamedDiags);
+            streamed.samples = c.finish();
+            if (read) streamedDiags.append(values);
+        }
+        QCOMPARE(streamedDiags.formatAll(), wholeDiags.formatAll());
+        if (wholeDiags.hasErrors() && whole.samples.empty()) continue; // nothing read (a syntax error)
+        QCOMPARE(streamed.slotNames, whole.slotNames);
+        QCOMPARE(rows(streamed.samples), rows(whole.samples));
+        QCOMPARE(rows(streamed.js.samples), rows(whole.js.samples));
+    }
+}
+
+// Without recording (the CLI) a run keeps only the last tick's changes: the trace stays as it began however
+// long the run, and what each tick changed is what a recording run records.
+void TestEngine::runWithoutRecordingKeepsNothing() {
+    auto b = mustBuild(R"(
+nodes:
+  root: {type: parallel, children: [count, big, flip]}
+  count: {type: action, assign: {n: n + 1, half: n / 2}}
+  big: {type: condition, S: n > 700, R: default}
+  flip: {type: selector, children: [even, set]}
+  even: {type: condition, S: f = 1, F: default}
+  set: {type: action, assign: {f: 1 - f}}
+samples: [{f: 1}, {n: 5}]
+)");
+    QVERIFY(b->runnable());
+    Executor recorded(b->program), off(b->program);
+    off.setRecording(false);
+    const std::size_t start = off.trace().memoryBytes();
+    for (std::size_t t = 1; t <= 100000; ++t) {
+        recorded.tick();
+        off.tick();
+        if (off.lastChanges() != recorded.trace().changesAt(t) || recorded.lastChanges() != off.lastChanges())
+            QFAIL(qPrintable(QStringLiteral("tick %1: the last changes differ").arg(t)));
+    }
+    QCOMPARE(off.memory(), recorded.memory());
+    QCOMPARE(off.trace().tickCount(), std::size_t(0));
+    QCOMPARE(off.trace().memoryBytes(), start);
+    QCOMPARE(recorded.trace().tickCount(), std::size_t(100000));
+
+    // The JavaScript memory's value texts likewise.
+    auto js = buildFromFile(resource("examples/delivery_js.yaml"));
+    QVERIFY2(js->runnable(), js->diags.formatAll().c_str());
+    Executor jsRecorded(js->program), jsOff(js->program);
+    jsOff.setRecording(false);
+    for (std::size_t t = 1; t <= 30; ++t) {
+        jsRecorded.tick();
+        jsOff.tick();
+        QCOMPARE(jsOff.lastTextChanges(), jsRecorded.textTrace().changesAt(t));
+        QCOMPARE(jsOff.lastChanges(), jsRecorded.trace().changesAt(t));
+    }
+    QCOMPARE(jsOff.textTrace().tickCount(), std::size_t(0));
+    QVERIFY(!jsRecorded.textTrace().changesAt(1).empty());
 }
 
 QTEST_APPLESS_MAIN(TestEngine)

@@ -613,11 +613,12 @@ void TestGuiEditing::autosaveAndRestore() {
     const QString edited = text();
     const QString path = w_->session()->path();
     w_->autosaveNow();
-    // The "crash": the window goes without saving or discarding.
+    // The "crash": the window goes without saving or discarding (at once: while it lives it is a running
+    // instance, which holds its copy's lock).
     w_->setSaveQuestion([](const QString&) { return QMessageBox::Discard; });
     auto crashed = std::move(w_);
     crashed->hide();
-    crashed.release()->deleteLater();        // not closed: no clean close, the copy stays
+    crashed.reset();                         // not closed: no clean close, the copy stays
     QCOMPARE(readAll(path), QString(kTree)); // the file on disk was never touched
 
     w_ = std::make_unique<MainWindow>();
@@ -746,10 +747,11 @@ void TestGuiEditing::autosaveTakesTypingNotYetHandedOver() {
     ed->moveCursor(QTextCursor::End);
     QTest::keyClicks(ed, "# typed");
     w_->autosaveNow(); // before the pause hands the typing over
-    AutosaveStore other;
-    const auto pending = other.pending();
-    QCOMPARE(pending.size(), 1);
-    QVERIFY(other.restoreText(pending.first()).endsWith("# typed"));
+    const QDir store(AutosaveStore::defaultDirectory());
+    const QStringList copies = store.entryList({"*.autosave.yaml"}, QDir::Files);
+    QCOMPARE(copies.size(), 1);
+    QVERIFY(readAll(store.filePath(copies.first())).endsWith("# typed"));
+    QVERIFY(AutosaveStore().pending().isEmpty()); // the window holds it: not left over
 }
 
 void TestGuiEditing::screenshots() {

@@ -24,6 +24,7 @@
 #include <QXmlStreamReader>
 
 #include <cmath>
+#include <memory>
 #include <unistd.h>
 
 using namespace tp;
@@ -527,25 +528,38 @@ class TestGuiExport : public QObject {
         QVERIFY(writeFile(original, "nodes: {}\n"));
         QVERIFY(setModified(original, QDateTime::currentDateTime().addSecs(-60)));
         const QString text = QStringLiteral("nodes:\n  a: {type: condition, S: x > 1}  # é\n");
-        AutosaveStore run1(store.path());
+        auto run1 = std::make_unique<AutosaveStore>(store.path());
         QString error;
-        const QString copy = run1.save(original, text, &error);
+        const QString copy = run1->save(original, text, &error);
         QVERIFY2(!copy.isEmpty(), qPrintable(error));
-        QCOMPARE(copy, run1.copyPathFor(original));
+        QCOMPARE(copy, run1->copyPathFor(original));
         QCOMPARE(QFileInfo(copy).dir().absolutePath(), QDir(store.path()).absolutePath());
         QVERIFY2(QFileInfo(copy).fileName().contains(
                      QRegularExpression(QStringLiteral("^tree\\.yaml\\.[0-9a-f]{8}\\.autosave\\.yaml$"))),
                  qPrintable(copy));
         QVERIFY(readAll(copy).startsWith("# "));                // a YAML comment records where it came from
         QCOMPARE(readAll(original), QByteArray("nodes: {}\n")); // never touched
-        // Saving again replaces the copy.
-        QVERIFY(!run1.save(original, text + QStringLiteral("# more\n")).isEmpty());
-        QVERIFY(!run1.save(original, text).isEmpty());
-        QCOMPARE(QDir(store.path()).entryList(QDir::Files).size(), qsizetype(1));
-        // The copies this store wrote are its own work in progress, not left over.
-        QVERIFY(run1.pending().isEmpty());
+        // Saving again replaces the copy; its lock is held beside it.
+        QVERIFY(!run1->save(original, text + QStringLiteral("# more\n")).isEmpty());
+        QVERIFY(!run1->save(original, text).isEmpty());
+        QCOMPARE(QDir(store.path()).entryList(QDir::Files),
+                 QStringList({QFileInfo(copy).fileName(), QFileInfo(copy).fileName() + ".lock"}));
+        // The copies this store wrote are its own work in progress, not left over; nor are they for
+        // another instance running meanwhile, which writes its copy of the same file beside them.
+        QVERIFY(run1->pending().isEmpty());
+        {
+            AutosaveStore meanwhile(store.path());
+            QVERIFY(meanwhile.pending().isEmpty());
+            const QString second = meanwhile.save(original, QStringLiteral("other"));
+            QCOMPARE(second, QString(copy).replace(".autosave.yaml", "-2.autosave.yaml"));
+            meanwhile.discard(original);
+            QVERIFY(!QFile::exists(second));
+        }
+        QCOMPARE(readAll(copy).right(text.toUtf8().size()), text.toUtf8());
 
-        // The next run finds it.
+        // The next run finds it (the lock went with the store).
+        run1.reset();
+        QVERIFY(!QFile::exists(AutosaveStore::lockPathFor(copy)));
         AutosaveStore run2(store.path());
         const QList<AutosaveEntry> pending = run2.pending();
         QCOMPARE(pending.size(), qsizetype(1));
@@ -554,7 +568,7 @@ class TestGuiExport : public QObject {
         QCOMPARE(pending[0].text, text);
         QVERIFY(std::abs(pending[0].saved.secsTo(QDateTime::currentDateTime())) < 60);
         QCOMPARE(run2.restoreText(pending[0]), text);
-        run2.discard(original);
+        run2.discard(pending[0]);
         QVERIFY(!QFile::exists(copy));
         QVERIFY(run2.pending().isEmpty());
         QCOMPARE(run2.restoreText(pending[0]), QString());

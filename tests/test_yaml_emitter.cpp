@@ -209,6 +209,35 @@ class TestYamlEmitter : public QObject {
         QVERIFY2(error.empty(), error.c_str());
     }
 
+    // YAML limits an implicit key to 1,024 characters (yaml-cpp counts the bytes as written, so an escaped
+    // control character counts 4): longer keys are written `? key` / `: value` and still read back.
+    void longKeysReadBack_data() {
+        QTest::addColumn<QByteArray>("key");
+        QTest::newRow("just under") << QByteArray(1000, 'a');
+        QTest::newRow("just over") << QByteArray(1001, 'a');
+        QTest::newRow("long") << QByteArray(5000, 'k');
+        QTest::newRow("escapes count 4") << QByteArray(300, '\x01');
+        QTest::newRow("quoted") << (QByteArray("- ") + QByteArray(2000, 'q'));
+    }
+    void longKeysReadBack() {
+        QFETCH(QByteArray, key);
+        const std::string k = fetchBytes(key);
+        const Value doc = mapOf({{k, text("v")},
+                                 {"nested", mapOf({{k, mapOf({{"a", text("1")}, {"b", listOf({text("x")})}})}})},
+                                 {"items", listOf({mapOf({{k, text("v")}, {"after", text("w")}})})},
+                                 {"list", mapOf({{k, listOf({mapOf({{"c", text("d")}})})}})}});
+        const std::string error = roundTripError(doc);
+        QVERIFY2(error.empty(), error.c_str());
+        const Value flow = mapOf({{k, text("v")}, {"b", text("c")}});
+        const std::string line = tp::emitFlow(flow);
+        try {
+            const Value back = fromYaml(YAML::Load(line));
+            QVERIFY2(back == flow, line.c_str());
+        } catch (const YAML::Exception& e) {
+            QFAIL((std::string("unparsable flow (") + e.what() + ")").c_str());
+        }
+    }
+
     void scalarAsFlowItem_data() { addTrickyScalars(); }
     void scalarAsFlowItem() {
         QFETCH(QByteArray, scalar);

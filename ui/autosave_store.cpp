@@ -2,14 +2,13 @@
 
 #include "atomic_file.h"
 
-#include <QCoreApplication>
 #include <QCryptographicHash>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QRandomGenerator>
+#include <QLockFile>
 #include <QStandardPaths>
 
 #include <algorithm>
@@ -24,13 +23,22 @@ QString absolute(const QString& path) {
     return QDir::cleanPath(QFileInfo(path).absoluteFilePath());
 }
 
-// The untitled document's key: unique to this process, so that two runs never share a copy (process ids
-// alone are reused).
-const QString& untitledKey() {
-    static const QString key = QStringLiteral("untitled:%1:%2")
-                                   .arg(QCoreApplication::applicationPid())
-                                   .arg(QRandomGenerator::global()->generate64(), 16, 16, QLatin1Char('0'));
-    return key;
+// The key of `originalPath` in own_: its absolute path, "" for the untitled document.
+QString keyOf(const QString& originalPath) {
+    return originalPath.isEmpty() ? QString() : absolute(originalPath);
+}
+
+// The n-th name (from 1) a copy of `key` may take: the first unless a copy or another instance has it.
+QString candidate(const QString& dir, const QString& key, int n) {
+    QString stem = QStringLiteral("untitled");
+    if (!key.isEmpty()) {
+        QString name = QFileInfo(key).fileName();
+        if (name.isEmpty()) name = QStringLiteral("document");
+        const QByteArray hash = QCryptographicHash::hash(key.toUtf8(), QCryptographicHash::Sha1).toHex();
+        stem = name + QLatin1Char('.') + QLatin1String(hash.left(8));
+    }
+    if (n > 1) stem += QStringLiteral("-%1").arg(n);
+    return dir + QLatin1Char('/') + stem + kSuffix;
 }
 
 struct Copy {
@@ -70,58 +78,116 @@ QString AutosaveStore::defaultDirectory() {
 AutosaveStore::AutosaveStore(const QString& directory)
     : dir_(QDir::cleanPath(QDir(directory).absolutePath())) {}
 
+AutosaveStore::~AutosaveStore() = default;
+
+bool AutosaveStore::lock(const QString& copy, QString* error) {
+    auto lock = std::make_unique<QLockFile>(lockPathFor(copy));
+    // Held for as long as the document is open, hours maybe: only a dead owner makes a lock stale, not
+    // its age (QLockFile's default of 30 s is for short operations).
+    lock->setStaleLockTime(0);
+    if (!lock->tryLock(0)) {
+        if (error && lock->error() != QLockFile::LockFailedError)
+            *error = lock->error() == QLockFile::PermissionError
+                         ? QStringLiteral("cannot create its lock file (permission denied)")
+                         : QStringLiteral("cannot create its lock file");
+        return false;
+    }
+    locks_[copy] = std::move(lock);
+    return true;
+}
+
+QString AutosaveStore::takeFreeName(const QString& key, QString* error) {
+    for (int n = 1; n <= 1000; ++n) {
+        const QString copy = candidate(dir_, key, n);
+        if (locks_.count(copy)) continue; // a pending copy this store holds
+        if (QString reason; !lock(copy, &reason)) {
+            if (!reason.isEmpty()) {
+                *error = reason;
+                return {};
+            }
+            continue; // another running instance's copy
+        }
+        if (!QFileInfo::exists(copy)) return copy;
+        locks_.erase(copy); // a crashed run's copy, still to be offered: never written over
+    }
+    *error = QStringLiteral("no free name");
+    return {};
+}
+
+bool AutosaveStore::isOwn(const QString& copy) const {
+    return std::find(own_.cbegin(), own_.cend(), copy) != own_.cend();
+}
+
 QString AutosaveStore::copyPathFor(const QString& originalPath) const {
-    const bool untitled = originalPath.isEmpty();
-    const QString key = untitled ? untitledKey() : absolute(originalPath);
-    QString name = untitled ? QStringLiteral("untitled") : QFileInfo(key).fileName();
-    if (name.isEmpty()) name = QStringLiteral("document");
-    const QByteArray hash = QCryptographicHash::hash(key.toUtf8(), QCryptographicHash::Sha1).toHex().left(8);
-    return dir_ + QLatin1Char('/') + name + QLatin1Char('.') + QLatin1String(hash) + kSuffix;
+    const QString key = keyOf(originalPath);
+    const QString copy = own_.value(key);
+    return copy.isEmpty() ? candidate(dir_, key, 1) : copy;
 }
 
 QString AutosaveStore::save(const QString& originalPath, const QString& text, QString* error) {
-    const QString copy = copyPathFor(originalPath);
+    const QString key = keyOf(originalPath);
+    QString copy = own_.value(key);
     auto failed = [&](const QString& reason) {
         if (error)
-            *error = QStringLiteral("Cannot write the autosave copy %1: %2")
-                         .arg(QDir::toNativeSeparators(copy), reason);
+            *error =
+                QStringLiteral("Cannot write the autosave copy %1: %2")
+                    .arg(QDir::toNativeSeparators(copy.isEmpty() ? candidate(dir_, key, 1) : copy), reason);
         return QString();
     };
     if (!QDir().mkpath(dir_)) return failed(QStringLiteral("cannot create its folder"));
+    const bool fresh = copy.isEmpty();
+    if (fresh) {
+        QString reason;
+        copy = takeFreeName(key, &reason);
+        if (copy.isEmpty()) return failed(reason);
+    }
     const QJsonObject header{
-        {QLatin1String("original"), originalPath.isEmpty() ? QString() : absolute(originalPath)},
+        {QLatin1String("original"), key},
         {QLatin1String("saved"), QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs)}};
     // Compact JSON escapes newlines: the header stays one line whatever the path.
     const QByteArray data =
         QByteArray(kHeader) + QJsonDocument(header).toJson(QJsonDocument::Compact) + '\n' + text.toUtf8();
-    if (QString reason; !writeFileAtomically(copy, data, &reason)) return failed(reason);
-    own_.insert(copy);
+    if (QString reason; !writeFileAtomically(copy, data, &reason)) {
+        if (fresh) locks_.erase(copy);
+        return failed(reason);
+    }
+    own_.insert(key, copy);
     return copy;
 }
 
 void AutosaveStore::discard(const QString& originalPath) {
-    const QString copy = copyPathFor(originalPath);
-    QFile::remove(copy);
-    own_.remove(copy);
+    const QString copy = own_.take(keyOf(originalPath));
+    if (copy.isEmpty()) return;
+    QFile::remove(copy); // before the lock goes: another instance must not take the name with the file
+    locks_.erase(copy);
 }
 
 void AutosaveStore::discard(const AutosaveEntry& entry) {
-    QFile::remove(entry.copyPath);
-    own_.remove(entry.copyPath);
+    const QString& copy = entry.copyPath;
+    if (!locks_.count(copy) && !lock(copy)) return; // a running instance's: not ours to remove
+    own_.removeIf([&](const QHash<QString, QString>::iterator& it) { return it.value() == copy; });
+    QFile::remove(copy);
+    locks_.erase(copy);
 }
 
-QList<AutosaveEntry> AutosaveStore::pending() const {
+QList<AutosaveEntry> AutosaveStore::pending() {
     QList<AutosaveEntry> out;
     const QFileInfoList files = QDir(dir_).entryInfoList({QLatin1Char('*') + kSuffix}, QDir::Files);
     for (const QFileInfo& file : files) {
         const QString path = file.absoluteFilePath();
-        if (own_.contains(path)) continue;
+        if (isOwn(path)) continue;
+        // Locked before reading: a copy a running instance holds is neither offered nor deleted.
+        if (!locks_.count(path) && !lock(path)) continue;
         Copy c = readCopy(path);
-        if (!c.ok) continue;
+        if (!c.ok) {
+            locks_.erase(path);
+            continue;
+        }
         if (!c.original.isEmpty()) {
             const QFileInfo original(c.original);
             if (original.exists() && original.lastModified() > c.saved) {
                 QFile::remove(path);
+                locks_.erase(path);
                 continue;
             }
         }

@@ -83,19 +83,25 @@ QString DocumentSession::notRunnableReason() const {
 bool DocumentSession::open(const QString& path) {
     Diagnostics diags;
     std::optional<std::string> text = readTextFile(path.toStdString(), diags);
-    if (!text) {
-        // Nothing to read: the session shows why (diagnostics) and has no tree.
-        auto b = std::make_unique<Build>();
-        b->diags = diags;
-        text_.clear();
-        failed_.reset();
-        untitled_ = false;
-        undo_->clear();
-        adopt(std::move(b), path);
-        emit textChanged();
-        return false;
-    }
+    if (!text) return openUnreadable(path, diags);
     return startDocument(QString::fromStdString(*text), path, false);
+}
+
+bool DocumentSession::openBuilt(const QString& path, const QString& text, std::unique_ptr<Build> b) {
+    return startDocument(text, path, false, std::move(b));
+}
+
+bool DocumentSession::openUnreadable(const QString& path, const Diagnostics& diags) {
+    // Nothing to read: the session shows why (diagnostics) and has no tree.
+    auto b = std::make_unique<Build>();
+    b->diags = diags;
+    text_.clear();
+    failed_.reset();
+    untitled_ = false;
+    undo_->clear();
+    adopt(std::move(b), path);
+    emit textChanged();
+    return false;
 }
 
 bool DocumentSession::loadText(const QString& yaml, const QString& path) {
@@ -110,7 +116,8 @@ bool DocumentSession::reload() {
     return path_.isEmpty() || untitled_ ? false : open(path_);
 }
 
-bool DocumentSession::startDocument(const QString& text, const QString& path, bool untitled) {
+bool DocumentSession::startDocument(const QString& text, const QString& path, bool untitled,
+                                    std::unique_ptr<Build> built) {
     samplesOverride_.reset();
     failed_.reset();
     prepared_.reset();
@@ -122,7 +129,7 @@ bool DocumentSession::startDocument(const QString& text, const QString& path, bo
     untitled_ = untitled;
     text_ = text;
     undo_->clear();
-    auto b = buildFromText(text.toStdString(), path.toStdString());
+    auto b = built ? std::move(built) : buildFromText(text.toStdString(), path.toStdString());
     const bool readable = b->document.has_value();
     adopt(std::move(b), path);
     emit textChanged();

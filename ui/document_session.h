@@ -41,6 +41,10 @@ class DocumentSession : public QObject {
     // Returns false only when nothing could be read at all (missing file, YAML syntax error). Each starts a
     // new history (the undo stack is cleared) and leaves the document unmodified.
     bool open(const QString& path);
+    // Opens `path` whose `text` was read and built elsewhere (off the UI thread, ui/background_open), or
+    // could not be read (`diags` says why): as open() does, without reading it again.
+    bool openBuilt(const QString& path, const QString& text, std::unique_ptr<Build> b);
+    bool openUnreadable(const QString& path, const Diagnostics& diags);
     bool loadText(const QString& yaml, const QString& path = QStringLiteral("untitled.yaml"));
     bool reload();
     // A new untitled tree (a root sequence with one action), to be saved with saveAs.
@@ -210,7 +214,8 @@ class DocumentSession : public QObject {
     void finishBuild(quint64 generation, bool placesOnly, const std::shared_ptr<Build>& b);
     void joinWorkers(bool all);
     void discard(std::unique_ptr<Build> b); // deleted off the UI thread
-    bool startDocument(const QString& text, const QString& path, bool untitled);
+    bool startDocument(const QString& text, const QString& path, bool untitled,
+                       std::unique_ptr<Build> built = nullptr);
     std::unique_ptr<Build> adoptEdited(std::unique_ptr<Build> b);
     void rebuildView();
     void runBatch();

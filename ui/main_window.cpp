@@ -2,6 +2,7 @@
 
 #include "atomic_file.h"
 #include "autosave_store.h"
+#include "background_open.h"
 #include "breakpoints_panel.h"
 #include "canvas_export.h"
 #include "details_panel.h"
@@ -204,7 +205,7 @@ void MainWindow::createActions() {
     // X11 Ctrl+Shift+Z itself), and a key bound twice is an ambiguous shortcut that does nothing.
     QList<QKeySequence> redoKeys{QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)};
     redoAction->setShortcuts(redoKeys);
-    auto updateUndo = [this, undo, undoAction, redoAction] {
+    auto updateUndo = [undo, undoAction, redoAction] {
         undoAction->setEnabled(undo->canUndo());
         redoAction->setEnabled(undo->canRedo());
         undoAction->setText(undo->canUndo() ? tr("&Undo %1").arg(undo->undoText()) : tr("&Undo"));
@@ -422,8 +423,20 @@ bool MainWindow::openFile(const QString& path) {
         QMessageBox::warning(this, tr("Open"), tr("%1: no such file.").arg(path));
         return false;
     }
-    closeTemplateTabs();
-    bool ok = session_->open(path);
+    bool ok = false;
+    if (QFileInfo(path).size() >= backgroundOpenBytes()) {
+        std::optional<OpenedFile> opened = openInBackground(this, path);
+        if (!opened) {
+            statusBar()->showMessage(tr("Opening %1 was cancelled; nothing changed.").arg(path));
+            return false;
+        }
+        closeTemplateTabs();
+        ok = opened->build ? session_->openBuilt(path, opened->text, std::move(opened->build))
+                           : session_->openUnreadable(path, opened->readErrors);
+    } else {
+        closeTemplateTabs();
+        ok = session_->open(path);
+    }
     addRecent(QFileInfo(path).absoluteFilePath());
     return ok;
 }

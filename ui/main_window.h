@@ -88,8 +88,8 @@ class MainWindow : public QMainWindow {
     // Autosave: every minute a modified document is copied to the user's data folder (AutosaveStore);
     // the copy goes when the document is saved or closed clean. After a crash, the next start offers it.
     void autosaveNow();
-    // Asks (through the restore question) about each copy an earlier run left; returns how many were
-    // restored (the last one restored is the open document).
+    // Asks (through the restore question) about each copy an earlier run left (not those another running
+    // Treeplate holds); returns how many were restored (the last one restored is the open document).
     int offerRestore();
     using RestoreQuestion = std::function<bool(const AutosaveEntry& entry)>;
     void setRestoreQuestion(RestoreQuestion ask) { askRestore_ = std::move(ask); }
