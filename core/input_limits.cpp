@@ -9,6 +9,11 @@ InputLimits& inputLimits() {
     return limits;
 }
 
+std::string aliasLimitMessage() {
+    return "aliases in this file copy in more than " + std::to_string(inputLimits().maxAliasNodes) +
+           " values (an alias bomb?); the rest are read as null (raise the limit with --max-alias-nodes)";
+}
+
 std::string describeBytes(std::uint64_t bytes) {
     static constexpr const char* kUnits[] = {"KB", "MB", "GB", "TB"};
     if (bytes < 1024) return std::to_string(bytes) + (bytes == 1 ? " byte" : " bytes");

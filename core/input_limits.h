@@ -19,6 +19,9 @@ struct InputLimits {
 
 InputLimits& inputLimits();
 
+// The error at the alias that passes maxAliasNodes (the rest of the file's aliases read as null).
+std::string aliasLimitMessage();
+
 // "256 MB", "1.5 GB", "900 bytes": a size as a message says it.
 std::string describeBytes(std::uint64_t bytes);
 

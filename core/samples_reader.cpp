@@ -116,10 +116,7 @@ class SampleReader : public YAML::EventHandler {
         // where no copy is made, so that the file is refused as readYaml refuses it.
         const std::size_t limit = inputLimits().maxAliasNodes;
         if (aliasBudgetHit_ || a.values > limit - aliasValues_) {
-            if (!aliasBudgetHit_)
-                diags_.error(loc, "aliases in this file copy in more than " + std::to_string(limit) +
-                                      " values (an alias bomb?); the rest are read as null (raise the limit "
-                                      "with --max-alias-nodes)");
+            if (!aliasBudgetHit_) diags_.error(loc, aliasLimitMessage());
             aliasBudgetHit_ = true;
             deliver(Value::null(loc), 0);
             return;

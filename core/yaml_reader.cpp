@@ -419,11 +419,7 @@ class Builder : public YAML::EventHandler {
         const std::size_t size = anchors_[anchor].size;
         const std::size_t limit = inputLimits().maxAliasNodes;
         if (aliasBudgetHit_ || size > limit - aliasNodes_) {
-            if (!aliasBudgetHit_)
-                diags_.error(locOf(mark, file_),
-                             "aliases in this file copy in more than " + std::to_string(limit) +
-                                 " values (an alias bomb?); the rest are read as null (raise the limit "
-                                 "with --max-alias-nodes)");
+            if (!aliasBudgetHit_) diags_.error(locOf(mark, file_), aliasLimitMessage());
             aliasBudgetHit_ = true;
             deliver(Value::null(locOf(mark, file_)), 0);
             return;
