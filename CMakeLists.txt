@@ -14,7 +14,7 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   add_compile_options(-Wno-restrict)
 endif()
-include(cmake/sanitizers.cmake)
+include(tests/sanitizers.cmake)
 
 find_package(PkgConfig REQUIRED)
 find_package(yaml-cpp REQUIRED)

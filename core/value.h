@@ -158,6 +158,8 @@ inline Value Value::map(SourceLoc loc) {
     v.loc = loc;
     return v;
 }
-inline void Value::push(Value v) { items_.push_back(std::move(v)); }
+inline void Value::push(Value v) {
+    items_.push_back(std::move(v));
+}
 
 } // namespace tp

@@ -18,7 +18,7 @@ foreach(src ${TEST_SOURCES})
     set_tests_properties(${name} PROPERTIES LABELS core)
     add_dependencies(core_tests ${name})
   endif()
-  # Sanitized builds: the suppressions and halting options, for ctest and the CLI the tests start.
+  # Instrumented builds: the sanitizers' options (tests/sanitizers.cmake), also for the CLI a test starts.
   if(TREEPLATE_SANITIZER_ENV)
     set_property(TEST ${name} APPEND PROPERTY ENVIRONMENT ${TREEPLATE_SANITIZER_ENV})
   endif()

@@ -40,7 +40,7 @@ target_include_directories(treeplate_duktape SYSTEM PUBLIC ${DUK_OUT})
 target_compile_options(treeplate_duktape PRIVATE -w)
 set_target_properties(treeplate_duktape PROPERTIES C_STANDARD 99 POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(treeplate_duktape PRIVATE m)
-# Under the sanitizers (cmake/sanitizers.cmake) Duktape keeps ASan and UBSan but not UBSan's pointer-overflow
+# Under the sanitizers (tests/sanitizers.cmake) Duktape keeps ASan and UBSan but not UBSan's pointer-overflow
 # check: Duktape adds offsets to the NULL property table of an empty object (`NULL + 0`, e.g. in
 # duk_hobject_find_entry, duk_heap_refcount.c, duk_util_bufwriter.c), undefined by the letter of C and
 # harmless in practice; those were the only reports test_js_memory and the fuzzers gave. A suppression file

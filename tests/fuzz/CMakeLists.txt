@@ -1,5 +1,5 @@
 # libFuzzer targets (TREEPLATE_FUZZ=ON, clang). The core is built with libFuzzer's coverage and ASan+UBSan
-# (cmake/sanitizers.cmake); these link libFuzzer's main. `cmake --build B --target fuzzers` builds them,
+# (tests/sanitizers.cmake); these link libFuzzer's main. `cmake --build B --target fuzzers` builds them,
 # run_fuzzers.sh runs them with seed corpora and dictionaries.
 set(FUZZ_TARGETS fuzz_pipeline fuzz_expression fuzz_template_args fuzz_samples)
 foreach(name ${FUZZ_TARGETS})

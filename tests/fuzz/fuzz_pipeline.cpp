@@ -11,7 +11,8 @@ void checkRoundTrip(const tp::Document& doc, const std::string& path, const char
     const std::string written = tp::saveDocument(doc);
     tp::Diagnostics diags;
     const std::optional<tp::Document> reread = tp::parseDocument(written, path, diags);
-    if (!reread) fuzz::fail(what, "the written text does not read as YAML:\n" + written + "\n" + diags.formatAll());
+    if (!reread)
+        fuzz::fail(what, "the written text does not read as YAML:\n" + written + "\n" + diags.formatAll());
     if (!(*reread == doc))
         fuzz::fail(what, "the written text reads as another document:\n" + written + "\nwritten again:\n" +
                              tp::saveDocument(*reread));
@@ -21,6 +22,11 @@ void checkRoundTrip(const tp::Document& doc, const std::string& path, const char
 }
 
 } // namespace
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+    fuzz::useSmallLimits();
+    return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     // Named in an empty folder of its own; imports are dropped below, so no other file is ever read.

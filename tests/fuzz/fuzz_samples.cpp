@@ -30,6 +30,11 @@ const tp::Program& compiled(tp::MemoryKind memory) {
 
 } // namespace
 
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+    fuzz::useSmallLimits();
+    return 0;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string path = fuzz::scratchFile("samples.yaml", fuzz::text(data, size));
     for (const tp::MemoryKind memory : {tp::MemoryKind::Numeric, tp::MemoryKind::JavaScript}) {

@@ -63,6 +63,11 @@ tp::Value leaf() {
 
 } // namespace
 
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+    fuzz::useSmallLimits();
+    return 0;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     std::vector<std::string> in = lines(fuzz::text(data, size));
     in.resize(std::max<std::size_t>(in.size(), 3));

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "executor.h"
+#include "input_limits.h"
 #include "program.h"
 
 #include <cstddef>
@@ -33,7 +34,8 @@ inline const std::filesystem::path& scratchDir() {
         std::filesystem::path path;
         Dir() {
             std::error_code ec;
-            std::string pattern = (std::filesystem::temp_directory_path(ec) / "treeplate-fuzz-XXXXXX").string();
+            std::string pattern =
+                (std::filesystem::temp_directory_path(ec) / "treeplate-fuzz-XXXXXX").string();
             if (!mkdtemp(pattern.data())) fail("cannot make a scratch folder", pattern);
             path = pattern;
         }
@@ -55,6 +57,18 @@ inline std::string scratchFile(const char* name, std::string_view content) {
         fail("cannot write a scratch file", path);
     std::fclose(f);
     return path;
+}
+
+// The input limits at about a hundredth of the defaults: the limit paths run at a hundredth of the cost,
+// so that libFuzzer's -timeout and -rss_limit_mb catch work that grows faster than the input, not a
+// million alias copies taking seconds under ASan and coverage. The targets that read YAML call it from
+// LLVMFuzzerInitialize.
+inline void useSmallLimits() {
+    tp::InputLimits& l = tp::inputLimits();
+    l.maxFileBytes = 1u << 20;
+    l.maxAliasNodes = 10'000;
+    l.maxNodes = 10'000;
+    l.maxExpansionBytes = 1u << 20;
 }
 
 // Ticks a runnable program up to `ticks` times. A JavaScript call stopped by its time limit (1 s) would

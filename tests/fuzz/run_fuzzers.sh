@@ -18,8 +18,7 @@ targets=(${FUZZ_TARGETS:-fuzz_pipeline fuzz_expression fuzz_template_args fuzz_s
 out="$build/fuzz"
 mkdir -p "$out"/{seeds,corpus,crashes,logs}
 
-export LSAN_OPTIONS="suppressions=$repo/tests/sanitizers/lsan.supp:print_suppressions=0"
-export UBSAN_OPTIONS="print_stacktrace=1"
+export UBSAN_OPTIONS="print_stacktrace=1" # as ctest has it (tests/sanitizers.cmake)
 
 # Seed corpora, written afresh: the YAML files this repository has and the shared ABTM examples.
 yaml_files() {
@@ -74,7 +73,7 @@ for t in "${targets[@]}"; do
     "$@" "$out/corpus/$t" "$out/seeds/$t" > "$out/logs/$t.log" 2>&1
   rc=$?
   found=$(find "$out/crashes/$t" -type f -newer "$stamp")
-  echo "$t: exit $rc in $((SECONDS - start)) s; $(grep -E '^#[0-9]+ +DONE' "$out/logs/$t.log" | tail -1 || true)"
+  echo "$t: exit $rc in $((SECONDS - start)) s; $(grep -E '^#[0-9]+[[:space:]]+DONE' "$out/logs/$t.log" | tail -1 || true)"
   if [ $rc -ne 0 ] || [ -n "$found" ]; then
     status=1
     echo "---- $t found a problem (log: $out/logs/$t.log):"

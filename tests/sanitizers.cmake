@@ -21,10 +21,8 @@ elseif(TREEPLATE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Set for every ctest test of an instrumented build (tests/CMakeLists.txt): LeakSanitizer's suppressions
-# (tests/sanitizers/lsan.supp says what each is and why) and stack traces for UBSan's reports.
+# Set for every ctest test of an instrumented build (tests/CMakeLists.txt): stack traces for UBSan's
+# reports. Nothing is suppressed (README, "Sanitizers and fuzzing"); LeakSanitizer runs with its defaults.
 if(TREEPLATE_SANITIZE OR TREEPLATE_FUZZ)
-  set(TREEPLATE_SANITIZER_ENV
-      "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tests/sanitizers/lsan.supp:print_suppressions=0"
-      "UBSAN_OPTIONS=print_stacktrace=1")
+  set(TREEPLATE_SANITIZER_ENV "UBSAN_OPTIONS=print_stacktrace=1")
 endif()
