@@ -1,7 +1,9 @@
 # Every tests/test_*.cpp is a Qt Test suite run by ctest under the offscreen platform.
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-# What `ctest -L core` needs, to build without the GUI suites (.ci/run's sanitizer stage).
+# What `ctest -L core` and `ctest -L gui` run, to build without the app and the benchmarks (.ci/run's
+# sanitizer stage).
 add_custom_target(core_tests DEPENDS treeplate-cli)
+add_custom_target(gui_tests DEPENDS treeplate-cli)
 foreach(src ${TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
@@ -14,6 +16,7 @@ foreach(src ${TEST_SOURCES})
   # `ctest -L core` runs the engine and CLI suites, `-L gui` the widget ones (.ci/run's sanitizer stage).
   if(name MATCHES "^test_gui_")
     set_tests_properties(${name} PROPERTIES LABELS gui)
+    add_dependencies(gui_tests ${name})
   else()
     set_tests_properties(${name} PROPERTIES LABELS core)
     add_dependencies(core_tests ${name})
@@ -49,7 +52,8 @@ if(benchmark_FOUND)
   endforeach()
 endif()
 
-# libFuzzer targets (TREEPLATE_FUZZ=ON, clang): built by the `fuzzers` target, run by tests/fuzz/run_fuzzers.sh.
+# libFuzzer targets (TREEPLATE_FUZZ=ON, clang): the `fuzzers` target builds them, tests/fuzz/run_fuzzers.sh
+# runs them.
 if(TREEPLATE_FUZZ)
   add_subdirectory(fuzz)
 endif()

@@ -28,7 +28,10 @@ yaml_files() {
 seed() { # seed TARGET NAME TEXT
   printf '%s' "$3" > "$out/seeds/$1/$2"
 }
-for t in "${targets[@]}"; do rm -rf "$out/seeds/$t"; mkdir -p "$out/seeds/$t" "$out/corpus/$t" "$out/crashes/$t"; done
+for t in "${targets[@]}"; do
+  rm -rf "$out/seeds/$t"
+  mkdir -p "$out/seeds/$t" "$out/corpus/$t" "$out/crashes/$t"
+done
 n=0
 while IFS= read -r f; do
   n=$((n + 1))
@@ -38,7 +41,8 @@ while IFS= read -r f; do
   # Every condition and action text written in block style, one per seed.
   if [ -d "$out/seeds/fuzz_expression" ]; then
     k=0
-    grep -ohE '^\s+(S|F|R|expr|[A-Za-z_][A-Za-z0-9_]*): .*[=<>!&|+*/-].*$' "$f" | sed -E 's/^\s+[^:]+: //; s/^"(.*)"$/\1/' |
+    grep -ohE '^\s+(S|F|R|expr|[A-Za-z_][A-Za-z0-9_]*): .*[=<>!&|+*/-].*$' "$f" |
+      sed -E 's/^\s+[^:]+: //; s/^"(.*)"$/\1/' |
       head -n 40 | while IFS= read -r e; do k=$((k + 1)); seed fuzz_expression "$n-$k" "$e"; done
   fi
 done < <(yaml_files)
@@ -64,16 +68,16 @@ for t in "${targets[@]}"; do
     status=1
     continue
   fi
-  dict=(-dict="$here/yaml.dict")
-  [ "$t" = fuzz_expression ] && dict=(-dict="$here/expression.dict")
-  [ "$t" = fuzz_template_args ] && dict=()
+  dict="$here/yaml.dict" # its `$name`, `~`, `t/` and keys serve template arguments too
+  [ "$t" = fuzz_expression ] && dict="$here/expression.dict"
   touch "$stamp"
   start=$SECONDS
-  "$bin" -max_total_time=60 -rss_limit_mb=2048 -timeout=10 "${dict[@]}" -artifact_prefix="$out/crashes/$t/" \
+  "$bin" -max_total_time=60 -rss_limit_mb=2048 -timeout=10 -dict="$dict" -artifact_prefix="$out/crashes/$t/" \
     "$@" "$out/corpus/$t" "$out/seeds/$t" > "$out/logs/$t.log" 2>&1
   rc=$?
   found=$(find "$out/crashes/$t" -type f -newer "$stamp")
-  echo "$t: exit $rc in $((SECONDS - start)) s; $(grep -E '^#[0-9]+[[:space:]]+DONE' "$out/logs/$t.log" | tail -1 || true)"
+  done_line=$(grep -E '^#[0-9]+[[:space:]]+DONE' "$out/logs/$t.log" | tail -1 || true)
+  echo "$t: exit $rc in $((SECONDS - start)) s; $done_line"
   if [ $rc -ne 0 ] || [ -n "$found" ]; then
     status=1
     echo "---- $t found a problem (log: $out/logs/$t.log):"
