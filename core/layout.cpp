@@ -540,6 +540,11 @@ LayoutResult layoutTidy(const LayoutInput& in) {
     return TidyLayout(in, f).run();
 }
 
+std::string checkLayoutInput(const LayoutInput& in) {
+    Forest f;
+    return checkForest(in, f);
+}
+
 LayoutResult layoutTree(const LayoutInput& in, int dotLimit) {
     if (static_cast<long long>(in.nodes.size()) > dotLimit) return layoutTidy(in);
     LayoutResult r = layoutWithDot(in);

@@ -37,5 +37,7 @@ LayoutResult layoutWithDot(const LayoutInput& in);
 LayoutResult layoutTidy(const LayoutInput& in);
 // dot below `dotLimit` nodes, tidy above it.
 LayoutResult layoutTree(const LayoutInput& in, int dotLimit = 2500);
+// Why `in` is not a forest both layouts accept (a cycle, a second parent, a bad size), or "".
+std::string checkLayoutInput(const LayoutInput& in);
 
 } // namespace tp

@@ -433,8 +433,14 @@ class TestGuiCanvas : public QObject {
         QApplication::sendEvent(canvas->viewport(), &wheel);
         QVERIFY(std::abs(canvas->zoom() - TreeCanvas::kZoomStep) < 1e-9);
         QVERIFY((canvas->mapFromScene(sceneAt) - at).manhattanLength() <= 2);
-        // F fits the whole tree in the window.
+        // F fits, but no smaller than readable: this tree is 20 times wider than high, so the root is shown at
+        // the top at kReadableZoom.
         QTest::keyClick(canvas.get(), Qt::Key_F);
+        QCOMPARE(canvas->zoom(), TreeCanvas::kReadableZoom);
+        QVERIFY(canvas->viewport()->rect().contains(
+            canvas->mapFromScene(scene()->nodeItems().front()->sceneBoundingRect()).boundingRect()));
+        // Shift+F fits the whole tree in the window.
+        QTest::keyClick(canvas.get(), Qt::Key_F, Qt::ShiftModifier);
         const QRect shown = canvas->mapFromScene(scene()->contentRect()).boundingRect();
         const QRect vp = canvas->viewport()->rect();
         QVERIFY2(vp.adjusted(-2, -2, 2, 2).contains(shown), qPrintable(QStringLiteral("%1x%2 in %3x%4")
@@ -443,11 +449,12 @@ class TestGuiCanvas : public QObject {
                                                                            .arg(vp.width())
                                                                            .arg(vp.height())));
         QVERIFY(shown.width() >= vp.width() - 3 || shown.height() >= vp.height() - 3);
-        QVERIFY(std::abs(canvas->zoom() - fitted) < 0.02);
-        // Ctrl+0 fits too; a small tree is shown at 100 %.
+        QVERIFY(canvas->zoom() < TreeCanvas::kReadableZoom / 4);
+        // Ctrl+0 fits as F does; a small tree is shown at 100 %.
         canvas->zoomIn();
         QTest::keyClick(canvas.get(), Qt::Key_0, Qt::ControlModifier);
-        QVERIFY(std::abs(canvas->zoom() - fitted) < 0.02);
+        QCOMPARE(canvas->zoom(), TreeCanvas::kReadableZoom);
+        QTest::keyClick(canvas.get(), Qt::Key_F, Qt::ShiftModifier);
         for (int t = 0; t < 3; ++t) session->step();
         QVERIFY(savePng(canvas.get(), QStringLiteral("random_300_fitted_tick3")));
         openAndShow(example("latch.yaml"));

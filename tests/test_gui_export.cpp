@@ -416,6 +416,7 @@ class TestGuiExport : public QObject {
     void largeTree() {
         session = std::make_unique<DocumentSession>();
         scene = std::make_unique<TreeScene>(session.get());
+        scene->setWideNodes({WideNodes::Mode::Strip}); // 400 children side by side
         QVERIFY(session->loadText(latchesYaml(400)));
         session->expandAll();
         session->step();

@@ -1,5 +1,6 @@
-// Tree layout: Graphviz dot and the tidy tree, checked against the same geometric rules.
+// Tree layout: Graphviz dot and the tidy tree, checked against the same geometric rules; wide nodes wrapped.
 #include "layout.h"
+#include "layout_wrap.h"
 
 #include <QTest>
 
@@ -159,6 +160,75 @@ std::string checkLayout(const LayoutInput& in, const LayoutResult& r) {
     if (!r.ok) return "layout failed: " + r.error;
     if (r.centers.size() != in.nodes.size()) return "wrong number of centres";
     for (auto check : {findOverlap, findDisorder, findInversion, findBadEdge, findOutside})
+        if (std::string error = check(in, r); !error.empty()) return error;
+    return {};
+}
+
+// A wide node's children in reading order: row by row (top to bottom), left to right in a row, at most
+// `perRow` to a row; `rows` gets the number of rows.
+std::string findWrapDisorder(const LayoutInput& in, const LayoutResult& r, int parent, int perRow, int& rows) {
+    const std::vector<int>& c = in.children[parent];
+    rows = c.empty() ? 0 : 1;
+    int inRow = 1;
+    for (size_t k = 1; k < c.size(); ++k) {
+        const LayoutPoint a = r.centers[c[k - 1]], b = r.centers[c[k]];
+        const double topA = rectOf(in, r, c[k - 1]).top, topB = rectOf(in, r, c[k]).top;
+        if (std::abs(topA - topB) < kTolerance && b.x > a.x) {
+            if (++inRow > perRow) return "row " + std::to_string(rows) + " has more than " + std::to_string(perRow);
+        } else if (topB > topA && b.x < a.x) {
+            ++rows, inRow = 1;
+        } else {
+            return "children " + std::to_string(c[k - 1]) + " and " + std::to_string(c[k]) + " are not in reading order";
+        }
+    }
+    return {};
+}
+
+// No edge from a wide node passes through a box other than its own two ends (the bus runs between rows).
+// The straight edges of the other nodes may: neither dot nor tidy promise otherwise.
+std::string findEdgeThroughBox(const LayoutInput& in, const LayoutResult& r, size_t wide = 30) {
+    size_t k = 0;
+    for (size_t p = 0; p < in.children.size(); ++p)
+        for (int c : in.children[p]) {
+            const std::vector<LayoutPoint>& e = r.edges[k++];
+            if (in.children[p].size() <= wide) continue;
+            for (size_t i = 0; i + 3 < e.size(); i += 3) {
+                const LayoutPoint a = e[i], b = e[i + 3];
+                for (int v = 0; v < static_cast<int>(in.nodes.size()); ++v) {
+                    if (v == static_cast<int>(p) || v == c) continue;
+                    const Rect box = rectOf(in, r, v);
+                    const double l = std::min(a.x, b.x), rt = std::max(a.x, b.x);
+                    const double t = std::min(a.y, b.y), bt = std::max(a.y, b.y);
+                    if (rt > box.left + 0.5 && l < box.right - 0.5 && bt > box.top + 0.5 && t < box.bottom - 0.5)
+                        return "edge " + std::to_string(p) + "->" + std::to_string(c) + " crosses node " +
+                               std::to_string(v);
+                }
+            }
+        }
+    return {};
+}
+
+// Every box and every edge inside [0,width]x[0,height] (a bus lane may lie left of every box).
+std::string findOutsideWithEdges(const LayoutInput& in, const LayoutResult& r) {
+    auto outside = [&](double x, double y) {
+        return x < -kTolerance || y < -kTolerance || x > r.width + kTolerance || y > r.height + kTolerance;
+    };
+    for (int i = 0; i < static_cast<int>(in.nodes.size()); ++i) {
+        const Rect b = rectOf(in, r, i);
+        if (outside(b.left, b.top) || outside(b.right, b.bottom))
+            return "node " + std::to_string(i) + " is outside the bounding box";
+    }
+    for (const std::vector<LayoutPoint>& e : r.edges)
+        for (const LayoutPoint& p : e)
+            if (outside(p.x, p.y)) return "an edge leaves the bounding box";
+    return {};
+}
+
+// The rules a wrapped layout keeps (order within a parent is checked by findWrapDisorder).
+std::string checkWrapped(const LayoutInput& in, const LayoutResult& r) {
+    if (!r.ok) return "layout failed: " + r.error;
+    if (r.centers.size() != in.nodes.size()) return "wrong number of centres";
+    for (auto check : {findOverlap, findInversion, findBadEdge, findOutsideWithEdges})
         if (std::string error = check(in, r); !error.empty()) return error;
     return {};
 }
@@ -456,6 +526,92 @@ class TestLayout : public QObject {
             QCOMPARE(result.width, expected.width);
             QCOMPARE(result.centers[149].x, expected.centers[149].x);
         }
+    }
+    // 2,000 hidden latches under one parallel: 67 balanced rows of at most 30, none over another, the bus
+    // clear of every box; the block is about as high as it is wide instead of a 2,000-box strip.
+    void wideNodeWraps() {
+        LayoutInput in;
+        const int k = 2000;
+        in.nodes.assign(k + 1, {110, 36});
+        in.children.resize(k + 1);
+        for (int i = 1; i <= k; ++i) in.children[0].push_back(i);
+        const LayoutResult r = tp::layoutWrapped(in, {});
+        const std::string error = checkWrapped(in, r);
+        QVERIFY2(error.empty(), error.c_str());
+        int rows = 0;
+        const std::string order = findWrapDisorder(in, r, 0, 30, rows);
+        QVERIFY2(order.empty(), order.c_str());
+        QCOMPARE(rows, 67);
+        QVERIFY2(r.width < 30 * 130 && r.height < r.width * 2, qPrintable(QString::number(r.width)));
+        const std::string through = findEdgeThroughBox(in, r);
+        QVERIFY2(through.empty(), through.c_str());
+        // The strip, for comparison: 2,000 boxes side by side.
+        QVERIFY(tp::layoutWrapped(in, {tp::WideNodes::Mode::Strip}).width > k * 110);
+    }
+
+    // Wide nodes below wide nodes, with subtrees of their own, in a tree laid out by dot and by tidy: no two
+    // boxes overlap and nothing else is drawn over a block.
+    void nestedWideNodes_data() {
+        QTest::addColumn<int>("dotLimit");
+        QTest::newRow("dot") << 100000;
+        QTest::newRow("tidy") << 0;
+    }
+    void nestedWideNodes() {
+        QFETCH(int, dotLimit);
+        LayoutInput in = randomTree(300, 11);
+        auto addKids = [&](int parent, int count, double w) {
+            for (int i = 0; i < count; ++i) {
+                in.nodes.push_back({w + (i % 5) * 13, 30.0 + (i % 3) * 10});
+                in.children.emplace_back();
+                in.children[parent].push_back(static_cast<int>(in.nodes.size()) - 1);
+            }
+        };
+        addKids(0, 45, 60);   // the root, wide
+        addKids(7, 40, 80);   // a node in the middle, wide
+        const int inner = in.children[0].back();
+        addKids(inner, 35, 50); // a wide child of the root's block
+        for (int i = 0; i < 6; ++i) addKids(in.children[7][i], 3, 70); // subtrees inside a block
+        const LayoutResult r = tp::layoutWrapped(in, {tp::WideNodes::Mode::Rows, 30}, dotLimit);
+        const std::string error = checkWrapped(in, r);
+        QVERIFY2(error.empty(), error.c_str());
+        int rows = 0;
+        for (int parent : {0, 7, inner}) {
+            const std::string order = findWrapDisorder(in, r, parent, 30, rows);
+            QVERIFY2(order.empty(), order.c_str());
+            QVERIFY(rows >= 2);
+        }
+        const std::string through = findEdgeThroughBox(in, r);
+        QVERIFY2(through.empty(), through.c_str());
+    }
+
+    // One column: every child of the wide node in its own row, left-aligned, top to bottom.
+    void wideNodeAsColumn() {
+        LayoutInput in;
+        in.nodes.assign(41, {90, 30});
+        in.children.resize(41);
+        for (int i = 1; i <= 40; ++i) in.children[0].push_back(i);
+        const LayoutResult r = tp::layoutWrapped(in, {tp::WideNodes::Mode::Column, 30});
+        const std::string error = checkWrapped(in, r);
+        QVERIFY2(error.empty(), error.c_str());
+        for (int i = 2; i <= 40; ++i) {
+            QCOMPARE(r.centers[i].x, r.centers[1].x);
+            QVERIFY(r.centers[i].y > r.centers[i - 1].y);
+        }
+        const std::string through = findEdgeThroughBox(in, r);
+        QVERIFY2(through.empty(), through.c_str());
+    }
+
+    // No wide node, or the Strip mode: exactly layoutTree's result.
+    void narrowTreesUnchanged() {
+        const LayoutInput in = randomTree(200, 3);
+        const LayoutResult a = tp::layoutTree(in), b = tp::layoutWrapped(in, {});
+        QVERIFY(a.ok && b.ok);
+        QVERIFY(a.centers == b.centers);
+        QVERIFY(a.edges == b.edges);
+        LayoutInput bad = in;
+        bad.children[5].push_back(0); // a cycle through the root
+        for (int i = 0; i < 40; ++i) bad.children[1].push_back(2); // wide, and 2 has parents twice over
+        QVERIFY(!tp::layoutWrapped(bad, {}).ok);
     }
 };
 

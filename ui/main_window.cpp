@@ -5,6 +5,7 @@
 #include "background_open.h"
 #include "breakpoints_panel.h"
 #include "canvas_export.h"
+#include "canvas_view_menu.h"
 #include "details_panel.h"
 #include "document_session.h"
 #include "edit_actions.h"
@@ -15,6 +16,7 @@
 #include "make_template_dialog.h"
 #include "memory_menu.h"
 #include "memory_panel.h"
+#include "outline_panel.h"
 #include "samples_panel.h"
 #include "template_tab.h"
 #include "text_sync.h"
@@ -122,6 +124,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), session_(new Docu
     connect(session_, &DocumentSession::runningChanged, this, &MainWindow::updateDebugControls);
     connect(session_, &DocumentSession::breakpointHit, this, &MainWindow::onBreakpointHit);
     connect(find_, &FindBar::matchActivated, this, &MainWindow::onMatch);
+    // A node selected anywhere but on the canvas (the Outline, the text, the Errors panel) is brought into
+    // view; an edit keeps the view where it is (the canvas keeps the edited node in place).
+    connect(session_, &DocumentSession::selectionChanged, this, [this](int node) {
+        if (node >= 0 && !canvas_->isSelectingHere() && !session_->isEditing()) canvas_->bringIntoView(node);
+    });
     connect(errors_, &ErrorsPanel::locationActivated, this,
             [this](const QString& file, int line, int column) {
                 if (line > 0 && file == session_->path()) text_->goTo(line, std::max(1, column));
@@ -239,6 +246,7 @@ void MainWindow::createActions() {
     auto* fit = make("fit", tr("&Fit to Window"), QKeySequence(Qt::CTRL | Qt::Key_0),
                      [this] { canvas_->fitToWindow(); });
     fit->setShortcuts({QKeySequence(Qt::CTRL | Qt::Key_0), QKeySequence(Qt::Key_F)});
+    make("fitWhole", tr("Fit &Whole Tree"), QKeySequence(Qt::SHIFT | Qt::Key_F), [this] { canvas_->fitWholeTree(); });
     make("expandAll", tr("&Expand All Templated Nodes"), QKeySequence(Qt::CTRL | Qt::Key_E),
          [this] { session_->expandAll(); });
     make("collapseAll", tr("&Hide All Templated Nodes"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E),
@@ -298,12 +306,13 @@ void MainWindow::createMenus() {
     editMenu_->addSeparator();
     editMenu_->addAction(action("formatDocument"));
     viewMenu_ = menuBar()->addMenu(tr("&View"));
-    for (const char* n : {"zoomIn", "zoomOut", "fit"}) viewMenu_->addAction(action(n));
+    for (const char* n : {"zoomIn", "zoomOut", "fit", "fitWhole"}) viewMenu_->addAction(action(n));
     viewMenu_->addSeparator();
     viewMenu_->addAction(action("expandAll"));
     viewMenu_->addAction(action("collapseAll"));
     viewMenu_->addAction(action("find"));
     viewMenu_->addAction(action("showText"));
+    addCanvasViewActions(viewMenu_, canvas_);
     viewMenu_->addSeparator();
     for (QDockWidget* d : findChildren<QDockWidget*>()) viewMenu_->addAction(d->toggleViewAction());
     QMenu* debug = menuBar()->addMenu(tr("&Debug"));
@@ -382,6 +391,10 @@ void MainWindow::createDocks() {
     connect(library_, &LibraryPanel::openTemplateRequested, this, &MainWindow::openTemplate);
     connect(library_, &LibraryPanel::renameTemplateRequested, edit_, &EditActions::renameTemplateDialog);
     QDockWidget* lib = dock("libraryDock", tr("Library"), library_, Qt::LeftDockWidgetArea);
+    outline_ = new OutlinePanel(session_, this);
+    QDockWidget* out = dock("outlineDock", tr("Outline"), outline_, Qt::LeftDockWidgetArea);
+    tabifyDockWidget(lib, out);
+    lib->raise();
     QDockWidget* mem = dock("memoryDock", tr("Memory"), memory_, Qt::RightDockWidgetArea);
     QDockWidget* det = dock("detailsDock", tr("Details"), details_, Qt::RightDockWidgetArea);
     QDockWidget* bp = dock("breakpointsDock", tr("Breakpoints"), breakpoints_, Qt::RightDockWidgetArea);
@@ -698,7 +711,7 @@ void MainWindow::updateRecentMenu() {
 
 void MainWindow::onBreakpointHit(int node, qulonglong tick) {
     session_->reveal(node);
-    canvas_->centerOnNode(node);
+    canvas_->bringIntoView(node);
     statusBar()->showMessage(tr("Breakpoint: %1 at tick %2")
                                  .arg(QString::fromStdString(session_->tree().nodes[node].name))
                                  .arg(tick));
@@ -706,7 +719,7 @@ void MainWindow::onBreakpointHit(int node, qulonglong tick) {
 
 void MainWindow::onMatch(int node) {
     session_->reveal(node);
-    canvas_->centerOnNode(node);
+    canvas_->bringIntoView(node);
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* e) {

@@ -31,6 +31,7 @@ class DetailsPanel;
 class FindBar;
 class EditActions;
 class LibraryPanel;
+class OutlinePanel;
 class InspectorPanel;
 class TemplateTab;
 class YamlEditor;
@@ -55,6 +56,7 @@ class MainWindow : public QMainWindow {
     FindBar* findBar() const { return find_; }
     EditActions* editActions() const { return edit_; }
     LibraryPanel* libraryPanel() const { return library_; }
+    OutlinePanel* outlinePanel() const { return outline_; }
     InspectorPanel* inspectorPanel() const { return inspector_; }
     QTabWidget* tabs() const { return tabs_; }
     // Opens (or shows) the tab editing template `name`.
@@ -136,6 +138,7 @@ class MainWindow : public QMainWindow {
     RestoreQuestion askRestore_;
     EditActions* edit_ = nullptr;
     LibraryPanel* library_ = nullptr;
+    OutlinePanel* outline_ = nullptr;
     InspectorPanel* inspector_ = nullptr;
     QStackedWidget* inspectorStack_ = nullptr; // the tree's inspector, and each template tab's
     QSplitter* splitter_ = nullptr;

@@ -3,6 +3,7 @@
 #include "colors.h"
 #include "document_session.h"
 #include "node_item.h"
+#include "overview_map.h"
 #include "tree_scene.h"
 
 #include <QApplication>
@@ -142,7 +143,7 @@ QPointF anchorPoint(const NodeItem* item) {
 
 TreeCanvas::TreeCanvas(DocumentSession* session, QWidget* parent)
     : QGraphicsView(parent), session_(session), scene_(new TreeScene(session, this)),
-      legend_(new Legend(this)) {
+      legend_(new Legend(this)), overview_(new OverviewMap(this)) {
     setScene(scene_);
     setRenderHints(QPainter::Antialiasing | QPainter::TextAntialiasing);
     setBackgroundBrush(colors::background());
@@ -158,6 +159,8 @@ TreeCanvas::TreeCanvas(DocumentSession* session, QWidget* parent)
     setFocusPolicy(Qt::StrongFocus);
     connect(scene_, &TreeScene::aboutToRelayout, this, &TreeCanvas::rememberAnchor);
     connect(scene_, &TreeScene::relayouted, this, &TreeCanvas::restoreAnchor);
+    connect(scene_, &TreeScene::relayouted, overview_, &OverviewMap::treeChanged);
+    connect(this, &TreeCanvas::zoomChanged, overview_, &OverviewMap::viewMoved);
     legend_->raise();
     if (scene_->contentRect().isValid()) setSceneRect(scene_->contentRect());
 }
@@ -195,14 +198,31 @@ void TreeCanvas::resetZoom() {
 }
 
 void TreeCanvas::fitToWindow() {
+    fit(true);
+}
+
+void TreeCanvas::fitWholeTree() {
+    autoFit_ = false;
+    fit(false);
+}
+
+void TreeCanvas::fit(bool readable) {
     const QRectF r = scene_->contentRect();
     setSceneRect(r);
     if (r.isEmpty()) return;
-    const QSizeF vp = viewport()->size();
-    const double z =
-        std::clamp(std::min({vp.width() / r.width(), vp.height() / r.height(), 1.0}), kMinZoom, kMaxZoom);
+    // What the viewport will be once the scroll bars of a zoomed-in view are gone.
+    const QSizeF vp = maximumViewportSize();
+    const double whole = std::min({vp.width() / r.width(), vp.height() / r.height(), 1.0});
+    const double z = std::clamp(readable ? std::max(whole, kReadableZoom) : whole, kMinZoom, kMaxZoom);
     setTransform(QTransform::fromScale(z, z));
-    centerOn(r.center());
+    if (!readable || whole >= kReadableZoom) {
+        centerOn(r.center());
+    } else {
+        // The root at the top, centred; its children below it.
+        const NodeItem* root = scene_->nodeItems().empty() ? nullptr : scene_->nodeItems().front();
+        const QPointF top = root ? root->mapToScene(QPointF(0, root->rect().top())) : r.topLeft();
+        centerOn(QPointF(top.x(), r.top() + viewport()->height() / z / 2));
+    }
     emit zoomChanged(z);
 }
 
@@ -211,6 +231,35 @@ void TreeCanvas::centerOnNode(int treeNode) {
         autoFit_ = false;
         centerOn(item);
     }
+}
+
+void TreeCanvas::bringIntoView(int treeNode) {
+    const NodeItem* item = scene_->visibleItemFor(treeNode);
+    if (!item) return;
+    autoFit_ = false;
+    const QRectF box = item->mapRectToScene(item->rect());
+    if (zoom() < kReadableZoom) {
+        setZoom(kReadableZoom, QRectF(viewport()->rect()).center());
+        centerOn(box.center());
+        return;
+    }
+    // Well inside: a margin of a fifth of the view on every side (or all of it for a box wider than that).
+    const QRectF visible = mapToScene(viewport()->rect()).boundingRect();
+    const double mx = std::min(visible.width() / 5, std::max(0.0, (visible.width() - box.width()) / 2));
+    const double my = std::min(visible.height() / 5, std::max(0.0, (visible.height() - box.height()) / 2));
+    if (!visible.adjusted(mx, my, -mx, -my).contains(box)) centerOn(box.center());
+}
+
+void TreeCanvas::centerOnScenePoint(QPointF scenePoint) {
+    autoFit_ = false;
+    // The scene rect may be the tree's exactly: let the view go to any point of it.
+    setSceneRect(sceneRect() | scene_->contentRect());
+    centerOn(scenePoint);
+}
+
+void TreeCanvas::scrollContentsBy(int dx, int dy) {
+    QGraphicsView::scrollContentsBy(dx, dy);
+    overview_->viewMoved();
 }
 
 NodeItem* TreeCanvas::nodeItemAt(QPoint viewportPos) const {
@@ -375,6 +424,10 @@ bool TreeCanvas::event(QEvent* e) {
 
 void TreeCanvas::keyPressEvent(QKeyEvent* e) {
     const auto mods = e->modifiers() & ~Qt::KeypadModifier;
+    if (mods == Qt::ShiftModifier && e->key() == Qt::Key_F) {
+        fitWholeTree();
+        return;
+    }
     if (mods == Qt::NoModifier) {
         switch (e->key()) {
         case Qt::Key_F:
@@ -424,7 +477,9 @@ void TreeCanvas::wheelEvent(QWheelEvent* e) {
 
 void TreeCanvas::contextMenuEvent(QContextMenuEvent* e) {
     NodeItem* item = nodeItemAt(e->pos());
+    selectingHere_ = true;
     if (item) session_->select(item->treeNode());
+    selectingHere_ = false;
     QMenu* menu = createContextMenu(item, this);
     emit contextMenuAboutToShow(menu, item ? item->treeNode() : -1);
     menu->exec(e->globalPos());
@@ -439,7 +494,9 @@ void TreeCanvas::mousePressEvent(QMouseEvent* e) {
             pressedName_ = item->name();
             pressPos_ = e->pos();
         }
+    selectingHere_ = true;
     QGraphicsView::mousePressEvent(e);
+    selectingHere_ = false;
 }
 
 void TreeCanvas::mouseMoveEvent(QMouseEvent* e) {
@@ -512,6 +569,7 @@ void TreeCanvas::dropEvent(QDropEvent* e) {
 void TreeCanvas::resizeEvent(QResizeEvent* e) {
     QGraphicsView::resizeEvent(e);
     placeLegend();
+    overview_->viewMoved();
     // Until the user has moved the view, the whole tree stays in sight as the window settles.
     if (autoFit_) fitToWindow();
 }

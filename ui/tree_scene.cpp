@@ -363,6 +363,12 @@ void TreeScene::rebuild() {
     rebuildItems(false);
 }
 
+void TreeScene::setWideNodes(const WideNodes& wide) {
+    if (wide.mode == wide_.mode && wide.threshold == wide_.threshold) return;
+    wide_ = wide;
+    rebuildItems(false);
+}
+
 void TreeScene::rebuildItems(bool newDocument) {
     QElapsedTimer clock;
     clock.start();
@@ -400,7 +406,7 @@ void TreeScene::rebuildItems(bool newDocument) {
     if (n > 0) {
         // Graphviz dot only while it stays interactive (~35 ms at 500 nodes, 0.4 s at 2,000): above that
         // the linear tidy-tree layout keeps a toggle well under 100 ms (README: Decisions).
-        lay = layoutTree(in, kDotLayoutLimit);
+        lay = layoutWrapped(in, wide_, kDotLayoutLimit);
         if (!lay.ok) lay = layoutTidy(in); // should Graphviz fail, the tree is still drawn
     }
     layoutMs_ = layoutClock.nsecsElapsed() / 1e6;

@@ -5,6 +5,7 @@
 // zoom, panning, keys and menus.
 #pragma once
 
+#include "layout_wrap.h"
 #include "node_item.h"
 
 #include <QGraphicsScene>
@@ -61,6 +62,10 @@ class TreeScene : public QGraphicsScene {
     // The tooltip: type, name and every field; for a templated node its template and arguments.
     QString toolTipFor(const NodeItem* item) const;
 
+    // How a node with many children lays them out (View ▸ Wide Nodes): wrapped rows by default.
+    const WideNodes& wideNodes() const { return wide_; }
+    void setWideNodes(const WideNodes& wide);
+
     // Milliseconds spent by the last rebuild (items + layout), of which in layoutTree, and by the last state
     // update: for benchmarks and the tests that guard them.
     double lastRebuildMs() const { return rebuildMs_; }
@@ -106,6 +111,7 @@ class TreeScene : public QGraphicsScene {
     QRectF content_, indexArea_;
     NodeItem* highlighted_ = nullptr;
     int anchorNode_ = -1;
+    WideNodes wide_;
     bool pressedBadge_ = false; // the last press toggled through a badge
     double rebuildMs_ = 0, layoutMs_ = 0, stateMs_ = 0;
 };
