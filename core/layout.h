@@ -26,6 +26,9 @@ struct LayoutInput {
 struct LayoutResult {
     std::vector<LayoutPoint> centers;            // per node, its centre
     std::vector<std::vector<LayoutPoint>> edges; // per (parent, child) edge in input order: bezier points
+    // Lines shared by the edges of a wrapped wide node (layoutWrapped): its trunk, lane and row lines, each
+    // a straight segment as bezier points. The edges of its children start on them.
+    std::vector<std::vector<LayoutPoint>> buses;
     double width = 0, height = 0;                // bounding box
     bool ok = false;
     std::string error;

@@ -66,6 +66,8 @@ class Wrapper {
     std::vector<LayoutPoint> local_;                 // per node: its centre in its frame
     std::vector<std::vector<LayoutPoint>> edgeInto_; // per node: the edge from its parent, in edgeFrame_
     std::vector<Block> blocks_;                      // per wide node
+    std::vector<std::vector<LayoutPoint>> buses_;    // bus lines, each in busFrame_
+    std::vector<int> busFrame_;
 
     const std::vector<int>& kids(int v) const {
         static const std::vector<int> none;
@@ -201,41 +203,39 @@ class Wrapper {
         b.height = std::max(0.0, y - in_.rankSep);
     }
 
-    // Puts w's block with its top left at (left, top) of `frame` (w's own frame) and draws the bus from w.
+    // Puts w's block with its top left at (left, top) of `frame` (w's own frame) and draws its bus: the trunk
+    // from w down to the first row's line, the lane down the block's left, a line over each row; each child's
+    // edge drops from its row's line.
     void placeBlock(int w, int frame, double centreX, double top) {
         Block& b = blocks_[w];
         const double left = centreX - b.width / 2;
         frames_[b.frame] = {frame, left, top};
         const LayoutPoint from{local_[w].x, local_[w].y + in_.nodes[w].height / 2};
         const std::vector<int>& c = kids(w);
-        const double firstBus = top + b.busY.front();
+        const double laneX = left + b.laneX, firstBus = top + b.busY.front(), lastBus = top + b.busY.back();
+        addBus(frame, from, {from.x, firstBus});
+        if (lastBus > firstBus) addBus(frame, {laneX, firstBus}, {laneX, lastBus});
         for (std::size_t i = 0; i < c.size(); ++i) {
             const LayoutPoint to{left + b.kidTop[i].x, top + b.kidTop[i].y};
             const double bus = top + b.busY[i];
-            std::vector<LayoutPoint> line{from, {from.x, firstBus}};
-            if (bus != firstBus) {
-                line.push_back({left + b.laneX, firstBus});
-                line.push_back({left + b.laneX, bus});
+            // A row's line runs from the lane (the first row's from the trunk too) to its last child.
+            if (i + 1 == c.size() || b.busY[i + 1] != b.busY[i]) {
+                const double x0 = bus == firstBus ? std::min(laneX, from.x) : laneX;
+                addBus(frame, {x0, bus}, {std::max(to.x, bus == firstBus ? from.x : to.x), bus});
             }
-            line.push_back({to.x, bus});
-            line.push_back(to);
-            edgeInto_[c[i]] = asBezier(line);
+            edgeInto_[c[i]] = segment({to.x, bus}, to);
             edgeFrame_[c[i]] = frame;
         }
     }
 
-    // A polyline as cubic segments with their control points on the segment; zero-length steps dropped.
-    static std::vector<LayoutPoint> asBezier(const std::vector<LayoutPoint>& line) {
-        std::vector<LayoutPoint> out{line.front()};
-        for (std::size_t i = 1; i < line.size(); ++i) {
-            const LayoutPoint a = out.back(), b = line[i];
-            if (a == b && !(i + 1 == line.size() && out.size() == 1)) continue;
-            const double dx = (b.x - a.x) / 3, dy = (b.y - a.y) / 3;
-            out.push_back({a.x + dx, a.y + dy});
-            out.push_back({a.x + 2 * dx, a.y + 2 * dy});
-            out.push_back(b);
-        }
-        return out;
+    // A straight segment as a cubic bezier, its control points at thirds.
+    static std::vector<LayoutPoint> segment(LayoutPoint a, LayoutPoint b) {
+        const double dx = (b.x - a.x) / 3, dy = (b.y - a.y) / 3;
+        return {a, {a.x + dx, a.y + dy}, {a.x + 2 * dx, a.y + 2 * dy}, b};
+    }
+    void addBus(int frame, LayoutPoint a, LayoutPoint b) {
+        buses_.push_back(segment(a, b));
+        busFrame_.push_back(frame);
     }
 
     LayoutResult result(const Part& top) {
@@ -262,13 +262,14 @@ class Wrapper {
             const LayoutPoint o = at[frameOf_[v]];
             r.centers[v] = {local_[v].x + o.x, local_[v].y + o.y};
         }
+        auto moved = [&](std::vector<LayoutPoint>&& line, int frame) {
+            const LayoutPoint o = at[frame];
+            for (LayoutPoint& p : line) p = {p.x + o.x, p.y + o.y};
+            return std::move(line);
+        };
         for (int v = 0; v < n_; ++v)
-            for (int c : kids(v)) {
-                const LayoutPoint o = at[edgeFrame_[c]];
-                std::vector<LayoutPoint> e = std::move(edgeInto_[c]);
-                for (LayoutPoint& p : e) p = {p.x + o.x, p.y + o.y};
-                r.edges.push_back(std::move(e));
-            }
+            for (int c : kids(v)) r.edges.push_back(moved(std::move(edgeInto_[c]), edgeFrame_[c]));
+        for (std::size_t i = 0; i < buses_.size(); ++i) r.buses.push_back(moved(std::move(buses_[i]), busFrame_[i]));
         return r;
     }
 };

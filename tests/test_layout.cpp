@@ -205,7 +205,52 @@ std::string findEdgeThroughBox(const LayoutInput& in, const LayoutResult& r, siz
                 }
             }
         }
+    for (const std::vector<LayoutPoint>& bus : r.buses)
+        for (int v = 0; v < static_cast<int>(in.nodes.size()); ++v) {
+            const Rect box = rectOf(in, r, v);
+            const double l = std::min(bus.front().x, bus.back().x), rt = std::max(bus.front().x, bus.back().x);
+            const double t = std::min(bus.front().y, bus.back().y), bt = std::max(bus.front().y, bus.back().y);
+            if (rt > box.left + 0.5 && l < box.right - 0.5 && bt > box.top + 0.5 && t < box.bottom - 0.5)
+                return "a bus line crosses node " + std::to_string(v);
+        }
     return {};
+}
+
+// The edges of a layoutWrapped result: as findBadEdge for a plain parent; a wrapped child's edge drops
+// straight down from a horizontal bus line to the child's top, and some bus line starts at each wide parent's
+// bottom centre.
+std::string findBadWrappedEdge(const LayoutInput& in, const LayoutResult& r, size_t wide = 30) {
+    auto onBus = [&](LayoutPoint p, bool horizontal) {
+        for (const std::vector<LayoutPoint>& b : r.buses) {
+            const LayoutPoint a = b.front(), z = b.back();
+            if (horizontal && std::abs(a.y - z.y) < 1e-9 && std::abs(p.y - a.y) < kTolerance &&
+                p.x >= std::min(a.x, z.x) - kTolerance && p.x <= std::max(a.x, z.x) + kTolerance)
+                return true;
+            if (!horizontal && distance(a, p) < kTolerance) return true;
+        }
+        return false;
+    };
+    size_t k = 0;
+    for (size_t p = 0; p < in.children.size(); ++p) {
+        const bool isWide = in.children[p].size() > wide;
+        if (isWide && !onBus({r.centers[p].x, rectOf(in, r, p).bottom}, false))
+            return "no trunk from wide node " + std::to_string(p);
+        for (int c : in.children[p]) {
+            if (k >= r.edges.size()) return "too few edges";
+            const std::vector<LayoutPoint>& e = r.edges[k++];
+            const std::string name = "edge " + std::to_string(p) + "->" + std::to_string(c);
+            if (e.size() < 4 || e.size() % 3 != 1) return name + " is not a bezier";
+            const LayoutPoint to{r.centers[c].x, rectOf(in, r, c).top};
+            if (distance(e.back(), to) > kTolerance) return name + " does not end at the child's top";
+            if (!isWide) {
+                if (distance(e.front(), {r.centers[p].x, rectOf(in, r, p).bottom}) > kTolerance)
+                    return name + " does not start at the parent's bottom";
+            } else if (std::abs(e.front().x - to.x) > kTolerance || e.front().y >= to.y || !onBus(e.front(), true)) {
+                return name + " does not drop from a bus line";
+            }
+        }
+    }
+    return k == r.edges.size() ? std::string() : "too many edges";
 }
 
 // Every box and every edge inside [0,width]x[0,height] (a bus lane may lie left of every box).
@@ -218,9 +263,10 @@ std::string findOutsideWithEdges(const LayoutInput& in, const LayoutResult& r) {
         if (outside(b.left, b.top) || outside(b.right, b.bottom))
             return "node " + std::to_string(i) + " is outside the bounding box";
     }
-    for (const std::vector<LayoutPoint>& e : r.edges)
-        for (const LayoutPoint& p : e)
-            if (outside(p.x, p.y)) return "an edge leaves the bounding box";
+    for (const auto* lines : {&r.edges, &r.buses})
+        for (const std::vector<LayoutPoint>& e : *lines)
+            for (const LayoutPoint& p : e)
+                if (outside(p.x, p.y)) return "an edge or a bus line leaves the bounding box";
     return {};
 }
 
@@ -228,9 +274,9 @@ std::string findOutsideWithEdges(const LayoutInput& in, const LayoutResult& r) {
 std::string checkWrapped(const LayoutInput& in, const LayoutResult& r) {
     if (!r.ok) return "layout failed: " + r.error;
     if (r.centers.size() != in.nodes.size()) return "wrong number of centres";
-    for (auto check : {findOverlap, findInversion, findBadEdge, findOutsideWithEdges})
+    for (auto check : {findOverlap, findInversion, findOutsideWithEdges})
         if (std::string error = check(in, r); !error.empty()) return error;
-    return {};
+    return findBadWrappedEdge(in, r);
 }
 
 #define QVERIFY_LAYOUT(in, r)                                                                                \

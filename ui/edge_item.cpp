@@ -81,7 +81,7 @@ bool EdgeItem::setState(State s, bool dimmed, bool repaint) {
 
 void EdgeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget*) {
     painter->setBrush(Qt::NoBrush);
-    // Zoomed far out a curve is not worth its cost: straight, aliased, one-pixel lines (as the nodes do).
+    // Zoomed far out a curve is not worth its cost: a straight, aliased, one-pixel line (as the nodes do).
     const double lod = option->levelOfDetailFromTransform(painter->worldTransform());
     if (lod < 0.05) return; // a rank gap of two pixels: the nodes alone show the shape
     const bool detailed = lod >= kTextLod;
@@ -91,12 +91,8 @@ void EdgeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, 
         painter->drawPath(path());
     } else if (!points_.empty()) {
         painter->setPen(edgePen(state_, dimmed_, true));
-        // Through the ends of the segments: a wrapped node's edges are polylines along a bus.
-        QPointF line[16];
-        int count = 0;
-        for (std::size_t i = 0; i + 3 < points_.size() && count < 15; i += 3) line[count++] = {points_[i].x, points_[i].y};
-        line[count++] = {points_.back().x, points_.back().y};
-        painter->drawPolyline(line, count);
+        painter->drawLine(QPointF(points_.front().x, points_.front().y),
+                          QPointF(points_.back().x, points_.back().y));
     }
 }
 

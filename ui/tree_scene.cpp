@@ -1,5 +1,6 @@
 #include "tree_scene.h"
 
+#include "bus_item.h"
 #include "document_session.h"
 #include "dot_writer.h"
 #include "edge_item.h"
@@ -329,6 +330,7 @@ void TreeScene::forgetItems() {
     byNode_.clear();
     byInstance_.clear();
     frames_.clear();
+    buses_.clear();
     frameByInstance_.clear();
     collapsed_.clear();
     content_ = QRectF();
@@ -342,6 +344,7 @@ TreeScene::Reuse TreeScene::takeItems() {
     for (EdgeItem* e : edges_)
         if (e) r.edges.insert(e->to(), e);
     for (FrameItem* f : frames_) r.frames.insert(f->label(), f);
+    qDeleteAll(buses_); // made afresh by every layout
     forgetItems();
     return r;
 }
@@ -443,6 +446,12 @@ void TreeScene::rebuildItems(bool newDocument) {
                 ++edge;
                 edges_[c] = e;
             }
+        if (!lay.buses.empty()) {
+            auto* bus = new BusItem(lay.buses);
+            bus->setZValue(-1);
+            buses_.push_back(bus);
+            addedOthers.push_back(bus);
+        }
         collectFrameRects(plan, nodes_, view, tree);
         for (int f = 0; f < static_cast<int>(plan.frames.size()); ++f) {
             const FramePlan::Frame& fr = plan.frames[f];

@@ -15,6 +15,7 @@
 
 namespace tp::ui {
 
+class BusItem;
 class DocumentSession;
 class EdgeItem;
 class FrameItem;
@@ -106,6 +107,7 @@ class TreeScene : public QGraphicsScene {
     std::vector<NodeItem*> byNode_;     // by tree node
     std::vector<NodeItem*> byInstance_; // by instance: hidden Instance items
     std::vector<FrameItem*> frames_;
+    std::vector<BusItem*> buses_; // the bus lines of the wrapped wide nodes (none or one item)
     std::vector<FrameItem*> frameByInstance_;
     std::vector<NodeItem*> collapsed_; // the collapsed items, whose counts change with the tick
     QRectF content_, indexArea_;
