@@ -1,5 +1,7 @@
 #include "breakpoints_panel.h"
 
+#include "breakpoint_menu.h"
+
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QListWidget>
@@ -58,13 +60,7 @@ BreakpointsPanel::BreakpointsPanel(DocumentSession* session, QWidget* parent)
     add_->setPopupMode(QToolButton::InstantPopup);
     add_->setToolButtonStyle(Qt::ToolButtonTextOnly);
     auto* menu = new QMenu(add_);
-    const std::pair<Breakpoint::Kind, QString> kinds[] = {
-        {Breakpoint::Kind::BecomesSuccess, tr("Becomes SUCCESS")},
-        {Breakpoint::Kind::BecomesFailure, tr("Becomes FAILURE")},
-        {Breakpoint::Kind::BecomesRunning, tr("Becomes RUNNING")},
-        {Breakpoint::Kind::Changes, tr("Changes state")},
-    };
-    for (const auto& [kind, text] : kinds) {
+    for (const auto& [kind, text] : breakpointKinds()) {
         const Breakpoint::Kind k = kind;
         menu->addAction(text, this, [this, k] { addForSelectedNode(k); });
     }
@@ -100,16 +96,8 @@ BreakpointsPanel::BreakpointsPanel(DocumentSession* session, QWidget* parent)
     layout->addWidget(hint_);
 
     connect(session_, &DocumentSession::breakpointsChanged, this, &BreakpointsPanel::rebuild);
-    connect(session_, &DocumentSession::documentChanged, this, [this] {
-        hitNode_ = -1;
-        rebuild();
-    });
+    connect(session_, &DocumentSession::documentChanged, this, &BreakpointsPanel::rebuild);
     connect(session_, &DocumentSession::selectionChanged, this, &BreakpointsPanel::updateButtons);
-    connect(session_, &DocumentSession::breakpointHit, this, [this](int node, qulonglong tick) {
-        hitNode_ = node;
-        hitTick_ = tick;
-        rebuild();
-    });
     rebuild();
 }
 
@@ -133,8 +121,8 @@ void BreakpointsPanel::rebuild() {
                               : tr("(node %1)").arg(b.node)) +
                        QStringLiteral(" \u2014 ") + shortKind(b.kind);
         auto* it = new QListWidgetItem(list_);
-        if (b.node == hitNode_) {
-            text += QStringLiteral("   \u25c0 ") + tr("hit at tick %1").arg(hitTick_);
+        if (b.hitTick > 0) {
+            text += QStringLiteral("   \u25c0 ") + tr("hit at tick %1").arg(b.hitTick);
             QFont f = it->font();
             f.setBold(true);
             it->setFont(f);

@@ -1,7 +1,8 @@
 // The Breakpoints dock: one row per breakpoint ("c — becomes S"). Run stops at the tick where one fires
-// (DocumentSession does the stopping); the row of the node that fired last is marked until the document
-// changes. Add breakpoints for the selected node from the "Add for selected node" menu; Delete (or the
-// Remove button) removes the selected rows; double-click selects the node.
+// (DocumentSession does the stopping); the rows of the breakpoints that fired at the last stop are marked
+// until the next stop, Reset or a change of the document. Add breakpoints for the selected node from the "Add
+// for selected node" menu; Delete (or the Remove button) removes the selected rows; double-click selects the
+// node.
 #pragma once
 
 #include "document_session.h"
@@ -39,8 +40,6 @@ class BreakpointsPanel : public QWidget {
     QToolButton* add_;
     QToolButton* remove_;
     QLabel* hint_;
-    int hitNode_ = -1;
-    qulonglong hitTick_ = 0;
 };
 
 } // namespace tp::ui

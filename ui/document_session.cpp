@@ -2,6 +2,7 @@
 
 #include "atomic_file.h"
 #include "document_io.h"
+#include "renamed_nodes.h"
 #include "text_command.h"
 #include "text_patch.h"
 #include "yaml_reader.h"
@@ -12,7 +13,7 @@
 #include <QUndoStack>
 
 #include <algorithm>
-#include <set>
+#include <unordered_map>
 
 namespace tp::ui {
 
@@ -113,11 +114,19 @@ void DocumentSession::newDocument() {
 }
 
 bool DocumentSession::reload() {
-    return path_.isEmpty() || untitled_ ? false : open(path_);
+    if (path_.isEmpty() || untitled_) return false;
+    Diagnostics diags;
+    std::optional<std::string> text = readTextFile(path_.toStdString(), diags);
+    if (!text) return openUnreadable(path_, diags);
+    // The same file again: breakpoints, expanded and collapsed nodes and the selection stay on their nodes.
+    const Attached a = attached();
+    const QString path = path_;
+    return startDocument(QString::fromStdString(*text), path, false, nullptr,
+                         [this, &a](const Tree* before) { reattach(a, before); });
 }
 
 bool DocumentSession::startDocument(const QString& text, const QString& path, bool untitled,
-                                    std::unique_ptr<Build> built) {
+                                    std::unique_ptr<Build> built, const Restore& restore) {
     samplesOverride_.reset();
     failed_.reset();
     prepared_.reset();
@@ -131,7 +140,7 @@ bool DocumentSession::startDocument(const QString& text, const QString& path, bo
     undo_->clear();
     auto b = built ? std::move(built) : buildFromText(text.toStdString(), path.toStdString());
     const bool readable = b->document.has_value();
-    adopt(std::move(b), path);
+    adopt(std::move(b), path, restore);
     emit textChanged();
     emit pathChanged(path_);
     return readable;
@@ -334,43 +343,65 @@ bool DocumentSession::isBuilding() const {
 
 std::unique_ptr<Build> DocumentSession::adoptEdited(std::unique_ptr<Build> b) {
     // The view, the selection and the breakpoints follow the nodes by name into the rebuilt tree.
-    const Tree& old = tree();
-    std::set<std::string> expanded, collapsed;
-    for (std::size_t i = 0; i < old.instances.size(); ++i)
-        if (view_.isExpanded(static_cast<int>(i))) expanded.insert(old.instances[i].name);
-    for (std::size_t i = 0; i < old.nodes.size(); ++i)
-        if (view_.isCollapsed(static_cast<int>(i))) collapsed.insert(old.nodes[i].name);
-    const bool expandAll = view_.expandAll;
-    const std::string selected = !selectAfterEdit_.empty() ? std::exchange(selectAfterEdit_, std::string())
-                                 : selected_ >= 0          ? old.nodes[selected_].name
-                                                           : std::string();
-    std::vector<std::pair<std::string, Breakpoint::Kind>> marks;
-    for (const Breakpoint& bp : breakpoints_) marks.emplace_back(old.nodes[bp.node].name, bp.kind);
-
+    Attached a = attached();
+    a.select = std::exchange(selectAfterEdit_, std::string());
     if (samplesOverride_) {
         b->tree.samples = *samplesOverride_;
         Diagnostics d;
         b->program.samples = compileSamples(*samplesOverride_, b->program, d);
     }
     editing_ = true;
-    std::unique_ptr<Build> replaced = adopt(std::move(b), path_, [&] {
-        const Tree& now = tree();
-        view_.expandAll = expandAll;
-        view_.expanded.assign(now.instances.size(), 0);
-        for (std::size_t i = 0; i < now.instances.size(); ++i)
-            if (expanded.count(now.instances[i].name)) view_.expanded[i] = 1;
-        for (std::size_t i = 0; i < now.nodes.size(); ++i) {
-            if (!collapsed.count(now.nodes[i].name)) continue;
-            view_.collapsed.resize(now.nodes.size(), 0);
-            view_.collapsed[i] = 1;
-        }
-        for (const auto& [name, kind] : marks)
-            if (int n = now.find(name); n >= 0) breakpoints_.push_back({n, kind});
-        selected_ = now.find(selected);
-    });
+    std::unique_ptr<Build> replaced =
+        adopt(std::move(b), path_, [this, &a](const Tree* before) { reattach(a, before); });
     editing_ = false;
     emit selectionChanged(selected_);
     return replaced;
+}
+
+DocumentSession::Attached DocumentSession::attached() const {
+    return {view_, breakpoints_, selected_, {}};
+}
+
+void DocumentSession::reattach(const Attached& a, const Tree* before) {
+    const Tree& now = tree();
+    if (!before) {
+        selected_ = now.find(a.select);
+        return;
+    }
+    // A node renamed by the change (F2, its undo, the text typed anew) is the same node.
+    const std::unordered_map<std::string, std::string> renamed = renamedNodes(*before, now);
+    std::unordered_map<std::string, std::string> back;
+    for (const auto& [was, is] : renamed) back.emplace(is, was);
+    auto oldName = [&](const std::string& name) -> const std::string& {
+        auto it = back.find(name);
+        return it == back.end() ? name : it->second;
+    };
+    auto newIndex = [&](int oldNode) {
+        if (oldNode < 0 || oldNode >= static_cast<int>(before->nodes.size())) return -1;
+        const std::string& name = before->nodes[oldNode].name;
+        auto it = renamed.find(name);
+        return now.find(it == renamed.end() ? name : it->second);
+    };
+    // Nodes that were there keep their state; new ones start as the file says (`hide:`).
+    view_.expandAll = a.view.expandAll;
+    view_.expanded.resize(now.instances.size(), 0);
+    for (std::size_t i = 0; i < now.instances.size(); ++i) {
+        auto it = before->instanceByName.find(oldName(now.instances[i].name));
+        if (it == before->instanceByName.end()) continue;
+        const auto o = static_cast<std::size_t>(it->second);
+        view_.expanded[i] = o < a.view.expanded.size() && a.view.expanded[o];
+    }
+    view_.collapsed.resize(now.nodes.size(), 0);
+    for (std::size_t i = 0; i < now.nodes.size(); ++i)
+        if (const int o = before->find(oldName(now.nodes[i].name)); o >= 0)
+            view_.collapsed[i] = a.view.isCollapsed(o);
+    for (Breakpoint bp : a.breakpoints) {
+        bp.node = newIndex(bp.node);
+        bp.hitTick = 0; // the run starts again
+        if (bp.node >= 0 && std::find(breakpoints_.begin(), breakpoints_.end(), bp) == breakpoints_.end())
+            breakpoints_.push_back(bp);
+    }
+    selected_ = !a.select.empty() ? now.find(a.select) : newIndex(a.selected);
 }
 
 void DocumentSession::selectByName(const std::string& name) {
@@ -431,7 +462,7 @@ bool DocumentSession::saveAs(const QString& path, QString* error) {
 }
 
 std::unique_ptr<Build> DocumentSession::adopt(std::unique_ptr<Build> b, const QString& path,
-                                              const std::function<void()>& restore) {
+                                              const Restore& restore) {
     setRunning(false);
     executor_.reset();
     std::unique_ptr<Build> replaced = std::move(build_);
@@ -446,7 +477,7 @@ std::unique_ptr<Build> DocumentSession::adopt(std::unique_ptr<Build> b, const QS
     pendingTexts_.clear();
     breakpoints_.clear();
     selected_ = -1;
-    if (restore) restore();
+    if (restore) restore(replaced ? &replaced->tree : nullptr);
     rebuildView();
     emit documentChanged();
     emit diagnosticsChanged();
@@ -633,6 +664,7 @@ bool DocumentSession::tickOnce() {
     for (const auto& [slot, text] : pendingTexts_) executor_->queueText(slot, text);
     pendingTexts_.clear();
     executor_->tick();
+    int first = -1; // every breakpoint that fires in this tick is marked; the first one's node selected
     for (std::size_t i = 0; i < breakpoints_.size(); ++i) {
         const Breakpoint& b = breakpoints_[i];
         State now = executor_->state(b.node);
@@ -651,15 +683,21 @@ bool DocumentSession::tickOnce() {
             fired = now != before[i];
             break;
         }
-        if (fired) {
-            shownTick_ = executor_->tickCount();
-            setRunning(false);
-            select(b.node);
-            emit breakpointHit(b.node, static_cast<qulonglong>(shownTick_));
-            return true;
+        if (!fired) continue;
+        if (first < 0) {
+            first = static_cast<int>(i);
+            for (Breakpoint& o : breakpoints_) o.hitTick = 0; // only this stop's are marked
         }
+        breakpoints_[i].hitTick = executor_->tickCount();
     }
-    return false;
+    if (first < 0) return false;
+    shownTick_ = executor_->tickCount();
+    setRunning(false);
+    const int node = breakpoints_[static_cast<std::size_t>(first)].node;
+    select(node);
+    emit breakpointsChanged();
+    emit breakpointHit(node, static_cast<qulonglong>(shownTick_));
+    return true;
 }
 
 void DocumentSession::step() {
@@ -688,12 +726,21 @@ void DocumentSession::reset() {
     pendingTexts_.clear();
     shownMemoryCacheTick_ = static_cast<std::size_t>(-1);
     shownTextsCacheTick_ = static_cast<std::size_t>(-1);
+    if (std::any_of(breakpoints_.begin(), breakpoints_.end(),
+                    [](const Breakpoint& b) { return b.hitTick; })) {
+        for (Breakpoint& b : breakpoints_) b.hitTick = 0;
+        emit breakpointsChanged();
+    }
     showTick(0);
 }
 
 void DocumentSession::setRunning(bool running) {
     if (running == timer_.isActive()) return;
     if (running && !executor_) return;
+    if (running && atSamplesEnd()) {
+        emit samplesEnded(static_cast<qulonglong>(sampleCount()));
+        return;
+    }
     if (running) {
         timer_.start(rate_ > 0 ? std::max(1, static_cast<int>(1000.0 / rate_)) : 0);
     } else {
@@ -714,6 +761,11 @@ void DocumentSession::runBatch() {
     QElapsedTimer clock;
     clock.start();
     do {
+        if (atSamplesEnd()) {
+            setRunning(false);
+            emit samplesEnded(static_cast<qulonglong>(sampleCount()));
+            break;
+        }
         if (shownTick_ < executor_->tickCount()) {
             ++shownTick_;
         } else if (tickOnce()) {
@@ -723,6 +775,15 @@ void DocumentSession::runBatch() {
         }
     } while (rate_ == 0 && clock.elapsed() < 15);
     showTick(shownTick_);
+}
+
+std::size_t DocumentSession::sampleCount() const {
+    return build_ ? build_->program.samples.size() : 0;
+}
+
+bool DocumentSession::atSamplesEnd() const {
+    const std::size_t n = sampleCount();
+    return !runPastSamples_ && n > 0 && shownTick_ >= n;
 }
 
 void DocumentSession::dropFuture() {

@@ -27,6 +27,9 @@ struct Breakpoint {
     enum class Kind { BecomesSuccess, BecomesFailure, BecomesRunning, Changes };
     int node = -1;
     Kind kind = Kind::Changes;
+    // The tick of the last stop, when this breakpoint is one that fired there (0: it did not). Cleared by
+    // the next stop, Reset and any change of the document.
+    std::size_t hitTick = 0;
     bool operator==(const Breakpoint& o) const { return node == o.node && kind == o.kind; }
 };
 QString breakpointKindName(Breakpoint::Kind k);
@@ -162,6 +165,13 @@ class DocumentSession : public QObject {
     bool isRunning() const { return timer_.isActive(); }
     void setRate(double ticksPerSecond); // 0 = as fast as possible
     double rate() const { return rate_; }
+    // How many input samples there are: tick t applies sample t (1-based); later ticks apply none, so
+    // every variable keeps its value unless the tree (or the user) changes it.
+    std::size_t sampleCount() const;
+    // Run stops at the tick of the last sample (samplesEnded), unless it is told to keep running past it.
+    // Without samples Run is not limited. Step always goes on.
+    void setRunPastSamples(bool on) { runPastSamples_ = on; }
+    bool runsPastSamples() const { return runPastSamples_; }
     // Sets a variable; applied before the next tick and recorded as part of it. History after the shown
     // tick is dropped (it would no longer be true).
     void writeVariable(int slot, double value);
@@ -197,16 +207,28 @@ class DocumentSession : public QObject {
     void viewChanged();   // expanded/collapsed changed: relayout (the document is the same)
     void tickChanged();   // the shown tick changed: repaint states and memory
     void runningChanged(bool running);
-    void breakpointHit(int node, qulonglong tick);
+    void breakpointHit(int node, qulonglong tick); // the first that fired; each one's hitTick is set
+    void samplesEnded(qulonglong lastSampleTick);  // Run stopped (or did not start) at the last sample
     void breakpointsChanged();
     void samplesChanged();
     void selectionChanged(int node);
 
   private:
-    // Takes `b` as the document; `restore` (optional) sets the view state before the views hear of it.
-    // Returns the build it replaced.
-    std::unique_ptr<Build> adopt(std::unique_ptr<Build> b, const QString& path,
-                                 const std::function<void()>& restore = {});
+    // Takes `b` as the document; `restore` (optional) sets the view state before the views hear of it,
+    // given the tree it replaced (nullptr: none). Returns the build it replaced.
+    using Restore = std::function<void(const Tree* before)>;
+    std::unique_ptr<Build> adopt(std::unique_ptr<Build> b, const QString& path, const Restore& restore = {});
+    // What the user attached to the nodes of the shown tree (view state, breakpoints, selection), to be put
+    // back on the same nodes, found by name (renames followed: core/renamed_nodes), in a rebuilt tree.
+    struct Attached {
+        ViewOptions view;
+        std::vector<Breakpoint> breakpoints;
+        int selected = -1;
+        std::string select; // a name in the rebuilt tree that is selected instead (see edit())
+    };
+    Attached attached() const;
+    void reattach(const Attached& a, const Tree* before);
+    bool atSamplesEnd() const;
     // The build of `text` becomes the document (or, when it does not read, the text's diagnostics).
     // `patched`: the text is a patch of the edit that made `b` (stale): the places build checks it.
     void take(std::unique_ptr<Build> b, const QString& text, bool stale, bool patched = false);
@@ -215,7 +237,7 @@ class DocumentSession : public QObject {
     void joinWorkers(bool all);
     void discard(std::unique_ptr<Build> b); // deleted off the UI thread
     bool startDocument(const QString& text, const QString& path, bool untitled,
-                       std::unique_ptr<Build> built = nullptr);
+                       std::unique_ptr<Build> built = nullptr, const Restore& restore = {});
     std::unique_ptr<Build> adoptEdited(std::unique_ptr<Build> b);
     void rebuildView();
     void runBatch();
@@ -262,6 +284,7 @@ class DocumentSession : public QObject {
     int selected_ = -1;
     QTimer timer_;
     double rate_ = 10;
+    bool runPastSamples_ = false;
 };
 
 } // namespace tp::ui

@@ -3,6 +3,7 @@
 #include "atomic_file.h"
 #include "autosave_store.h"
 #include "background_open.h"
+#include "breakpoint_menu.h"
 #include "breakpoints_panel.h"
 #include "canvas_export.h"
 #include "details_panel.h"
@@ -16,6 +17,7 @@
 #include "memory_menu.h"
 #include "memory_panel.h"
 #include "samples_panel.h"
+#include "shortcuts_dialog.h"
 #include "template_tab.h"
 #include "text_sync.h"
 #include "tree_canvas.h"
@@ -121,7 +123,20 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), session_(new Docu
     connect(session_, &DocumentSession::tickChanged, this, &MainWindow::updateDebugControls);
     connect(session_, &DocumentSession::runningChanged, this, &MainWindow::updateDebugControls);
     connect(session_, &DocumentSession::breakpointHit, this, &MainWindow::onBreakpointHit);
+    connect(session_, &DocumentSession::samplesEnded, this, [this](qulonglong last) {
+        statusBar()->showMessage(
+            tr("Run stopped at tick %1, the last sample. Later ticks apply no sample: every input keeps its "
+               "last value. Step (F10) goes on, or check Debug ▸ Keep Running Past the Samples.")
+                .arg(last));
+    });
     connect(find_, &FindBar::matchActivated, this, &MainWindow::onMatch);
+    // Right-click a node of the tree: Break When (template tabs' canvases show no states to break on).
+    connect(canvas_, &TreeCanvas::contextMenuAboutToShow, this, [this](QMenu* menu, int node) {
+        if (node < 0) return;
+        menu->addSeparator();
+        auto clicked = [node] { return node; };
+        menu->addMenu(makeBreakpointMenu(session_, clicked, menu));
+    });
     connect(errors_, &ErrorsPanel::locationActivated, this,
             [this](const QString& file, int line, int column) {
                 if (line > 0 && file == session_->path()) text_->goTo(line, std::max(1, column));
@@ -230,9 +245,15 @@ void MainWindow::createActions() {
     make("step", tr("&Step"), QKeySequence(Qt::Key_F10), [this] { session_->step(); });
     make("stepBack", tr("Step &Back"), QKeySequence(Qt::SHIFT | Qt::Key_F10),
          [this] { session_->stepBack(); });
-    auto* run = make("run", tr("&Run"), QKeySequence(Qt::Key_F5),
-                     [this] { session_->setRunning(!session_->isRunning()); });
+    auto* run = make("run", tr("&Run"), QKeySequence(Qt::Key_F5), [this] {
+        session_->setRunning(!session_->isRunning());
+        updateDebugControls(); // Run refused at the end of the samples: the button is not left checked
+    });
     run->setCheckable(true);
+    auto* pastSamples = make("runPastSamples", tr("&Keep Running Past the Samples"), QKeySequence(),
+                             [this](bool on) { session_->setRunPastSamples(on); });
+    pastSamples->setCheckable(true);
+    pastSamples->setToolTip(tr("Run goes on after the last input sample (later ticks apply no sample)"));
     make("reset", tr("R&eset"), QKeySequence(Qt::CTRL | Qt::Key_R), [this] { session_->reset(); });
     make("zoomIn", tr("Zoom &In"), QKeySequence::ZoomIn, [this] { canvas_->zoomIn(); });
     make("zoomOut", tr("Zoom &Out"), QKeySequence::ZoomOut, [this] { canvas_->zoomOut(); });
@@ -262,6 +283,13 @@ void MainWindow::createActions() {
         }
         MakeTemplateDialog d(session_, root, this);
         d.exec();
+    });
+    make("shortcuts", tr("&Keyboard Shortcuts"), QKeySequence(), [this] {
+        auto* d = findChild<ShortcutsDialog*>();
+        if (!d) d = new ShortcutsDialog(this);
+        d->show();
+        d->raise();
+        d->activateWindow();
     });
     make("find", tr("&Find…"), QKeySequence::Find, [this] {
         find_->show();
@@ -295,6 +323,7 @@ void MainWindow::createMenus() {
     for (const char* n :
          {"quickAdd", "addChild", "insertParent", "moveUp", "moveDown", "rename", "inlineInstance"})
         editMenu_->addAction(action(n));
+    editMenu_->addAction(action("makeTemplate"));
     editMenu_->addSeparator();
     editMenu_->addAction(action("formatDocument"));
     viewMenu_ = menuBar()->addMenu(tr("&View"));
@@ -309,8 +338,12 @@ void MainWindow::createMenus() {
     QMenu* debug = menuBar()->addMenu(tr("&Debug"));
     for (const char* n : {"step", "run", "stepBack", "reset"}) debug->addAction(action(n));
     debug->addSeparator();
+    debug->addMenu(makeBreakpointMenu(session_, [this] { return session_->selectedNode(); }, debug));
+    debug->addAction(action("runPastSamples"));
+    debug->addSeparator();
     debug->addMenu(makeMemoryMenu(session_, this));
     QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(action("shortcuts"));
     help->addAction(tr("&About Treeplate"), this, [this] {
         QMessageBox::about(this, tr("About Treeplate"),
                            tr("<b>Treeplate</b> %1<br>Editor and step-by-step "

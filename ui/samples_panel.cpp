@@ -323,11 +323,15 @@ void SamplesPanel::updateHighlight() {
     QString text;
     if (row >= 0)
         text = tr("Tick %1 applied sample %2 of %3.").arg(tick).arg(row + 1).arg(n);
+    else if (n == 0)
+        text = tr("No samples: inputs keep their initial values.");
     else if (tick == 0)
-        text = n > 0 ? tr("Tick 0: the initial memory; sample 1 is applied by tick 1.")
-                     : tr("No samples: inputs keep their initial values.");
-    else
-        text = tr("Tick %1: past the last of %2 samples; inputs keep their values.").arg(tick).arg(n);
+        text = tr("Tick 0: the initial memory; sample 1 is applied by tick 1.");
+    else // the engine applies no sample after the last one: the memory goes on as the tree leaves it
+        text = tr("Tick %1: the samples end at tick %2; later ticks apply no sample, so every input keeps "
+                  "its last value.")
+                   .arg(tick)
+                   .arg(n);
     status_->setText(text);
     status_->setStyleSheet({});
 }
