@@ -144,6 +144,15 @@ void TestGuiDebugger::onlyTheBreakpointThatFiredIsMarked() {
     QCOMPARE(w_->tickLabel()->text(), QStringLiteral("tick 4 / 4"));
     QCOMPARE(rows().at(0), QStringLiteral("c \u2014 becomes F"));
     QCOMPARE(rows().at(1), QStringLiteral("c \u2014 becomes S   \u25c0 hit at tick 3"));
+    // Back to tick 1 (Shift+F10) and Run again: it replays the recorded ticks and stops at tick 3 again.
+    for (int i = 0; i < 3; ++i) QTest::keyClick(w_, Qt::Key_F10, Qt::ShiftModifier);
+    QCOMPARE(w_->tickLabel()->text(), QStringLiteral("tick 1 / 4"));
+    s()->select(-1);
+    QTest::keyClick(w_, Qt::Key_F5);
+    QTRY_VERIFY(!s()->isRunning());
+    QCOMPARE(w_->tickLabel()->text(), QStringLiteral("tick 3 / 4"));
+    QCOMPARE(rows().at(1), QStringLiteral("c \u2014 becomes S   \u25c0 hit at tick 3"));
+    QCOMPARE(s()->selectedNode(), s()->tree().find("c"));
     // Reset (Ctrl+R) clears the marks: the run they belong to is gone.
     QTest::keyClick(w_, Qt::Key_R, Qt::ControlModifier);
     QCOMPARE(w_->tickLabel()->text(), QStringLiteral("tick 0 / 0"));

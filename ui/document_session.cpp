@@ -654,6 +654,25 @@ void DocumentSession::showTick(std::size_t t) {
     emit tickChanged();
 }
 
+namespace {
+
+// Whether breakpoint `b` fires when its node goes from `before` to `now`.
+bool fires(const Breakpoint& b, State before, State now) {
+    switch (b.kind) {
+    case Breakpoint::Kind::BecomesSuccess:
+        return now == State::Success && before != State::Success;
+    case Breakpoint::Kind::BecomesFailure:
+        return now == State::Failure && before != State::Failure;
+    case Breakpoint::Kind::BecomesRunning:
+        return now == State::Running && before != State::Running;
+    case Breakpoint::Kind::Changes:
+        break;
+    }
+    return now != before;
+}
+
+} // namespace
+
 bool DocumentSession::tickOnce() {
     // Remember the breakpoint nodes' states before the tick to see which fire.
     std::vector<State> before;
@@ -664,36 +683,33 @@ bool DocumentSession::tickOnce() {
     for (const auto& [slot, text] : pendingTexts_) executor_->queueText(slot, text);
     pendingTexts_.clear();
     executor_->tick();
-    int first = -1; // every breakpoint that fires in this tick is marked; the first one's node selected
-    for (std::size_t i = 0; i < breakpoints_.size(); ++i) {
-        const Breakpoint& b = breakpoints_[i];
-        State now = executor_->state(b.node);
-        bool fired = false;
-        switch (b.kind) {
-        case Breakpoint::Kind::BecomesSuccess:
-            fired = now == State::Success && before[i] != State::Success;
-            break;
-        case Breakpoint::Kind::BecomesFailure:
-            fired = now == State::Failure && before[i] != State::Failure;
-            break;
-        case Breakpoint::Kind::BecomesRunning:
-            fired = now == State::Running && before[i] != State::Running;
-            break;
-        case Breakpoint::Kind::Changes:
-            fired = now != before[i];
-            break;
-        }
-        if (!fired) continue;
-        if (first < 0) {
-            first = static_cast<int>(i);
-            for (Breakpoint& o : breakpoints_) o.hitTick = 0; // only this stop's are marked
-        }
-        breakpoints_[i].hitTick = executor_->tickCount();
-    }
-    if (first < 0) return false;
-    shownTick_ = executor_->tickCount();
+    std::vector<char> fired(breakpoints_.size(), 0);
+    for (std::size_t i = 0; i < breakpoints_.size(); ++i)
+        fired[i] = fires(breakpoints_[i], before[i], executor_->state(breakpoints_[i].node));
+    return stopAtBreakpoints(executor_->tickCount(), fired);
+}
+
+bool DocumentSession::replayBreakpoints(std::size_t tick) {
+    if (breakpoints_.empty()) return false;
+    // A recorded tick: a node's state slot (slot i is node i's) is in its changes when the state changed.
+    const std::vector<Trace::Change> changes = executor_->trace().changesAt(tick);
+    std::vector<char> fired(breakpoints_.size(), 0);
+    for (std::size_t i = 0; i < breakpoints_.size(); ++i)
+        for (const auto& [slot, value] : changes)
+            if (slot == breakpoints_[i].node)
+                fired[i] = fires(breakpoints_[i], State::Undefined, stateFromValue(value)) ||
+                           breakpoints_[i].kind == Breakpoint::Kind::Changes;
+    return stopAtBreakpoints(tick, fired);
+}
+
+bool DocumentSession::stopAtBreakpoints(std::size_t tick, const std::vector<char>& fired) {
+    const auto first = std::find(fired.begin(), fired.end(), 1);
+    if (first == fired.end()) return false;
+    // Every breakpoint that fired in this tick is marked (only this stop's); the first one's node selected.
+    for (std::size_t i = 0; i < breakpoints_.size(); ++i) breakpoints_[i].hitTick = fired[i] ? tick : 0;
+    shownTick_ = tick;
     setRunning(false);
-    const int node = breakpoints_[static_cast<std::size_t>(first)].node;
+    const int node = breakpoints_[static_cast<std::size_t>(first - fired.begin())].node;
     select(node);
     emit breakpointsChanged();
     emit breakpointHit(node, static_cast<qulonglong>(shownTick_));
@@ -703,7 +719,9 @@ bool DocumentSession::tickOnce() {
 void DocumentSession::step() {
     if (!executor_) return;
     if (shownTick_ < executor_->tickCount()) {
-        showTick(shownTick_ + 1);
+        const std::size_t next = shownTick_ + 1;
+        replayBreakpoints(next);
+        showTick(next);
         return;
     }
     tickOnce();
@@ -767,7 +785,7 @@ void DocumentSession::runBatch() {
             break;
         }
         if (shownTick_ < executor_->tickCount()) {
-            ++shownTick_;
+            if (replayBreakpoints(++shownTick_)) break; // Run stops at a recorded tick as at a new one
         } else if (tickOnce()) {
             break;
         } else {

@@ -241,7 +241,9 @@ class DocumentSession : public QObject {
     std::unique_ptr<Build> adoptEdited(std::unique_ptr<Build> b);
     void rebuildView();
     void runBatch();
-    bool tickOnce(); // returns true when a breakpoint fired
+    bool tickOnce();                          // returns true when a breakpoint fired
+    bool replayBreakpoints(std::size_t tick); // the same for a recorded tick shown again
+    bool stopAtBreakpoints(std::size_t tick, const std::vector<char>& fired);
     void dropFuture();
     void showTick(std::size_t t);
 
