@@ -809,6 +809,14 @@ void DocumentSession::dropFuture() {
     if (shownTick_ < executor_->tickCount()) executor_->rewindTo(shownTick_);
     shownMemoryCacheTick_ = static_cast<std::size_t>(-1);
     shownTextsCacheTick_ = static_cast<std::size_t>(-1);
+    // A stop in the ticks dropped is no longer true.
+    bool unmarked = false;
+    for (Breakpoint& b : breakpoints_)
+        if (b.hitTick > shownTick_) {
+            b.hitTick = 0;
+            unmarked = true;
+        }
+    if (unmarked) emit breakpointsChanged();
 }
 
 void DocumentSession::writeText(int slot, const std::string& valueText) {
