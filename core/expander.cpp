@@ -92,6 +92,9 @@ class Expander {
     void link(const Document& doc);
     void chooseRoot(const Document& doc);
     void checkCycles();
+    // Where the file declares `node`: a templated node's `$name` node at the templated node's own line (its
+    // own loc is inside the template), every other node at its name.
+    const SourceLoc& declaredAt(int node) const;
 
     const Library& lib_;
     Diagnostics& diags_;
@@ -646,7 +649,7 @@ void Expander::checkCycles() {
             auto start = std::find(chain.begin(), chain.end(), j);
             for (auto it = chain.end(); --it != start;) text += " -> " + tree_.nodes[*it].name;
             text += " -> " + tree_.nodes[j].name;
-            diags_.error(tree_.nodes[j].loc, "cycle in the tree: " + text);
+            diags_.error(declaredAt(j), "cycle in the tree: " + text);
             inCycle_.insert(start, chain.end());
             // Break the edge j -> chain.back() so that later passes terminate.
             int last = chain.back();
@@ -658,6 +661,12 @@ void Expander::checkCycles() {
     }
 }
 
+const SourceLoc& Expander::declaredAt(int node) const {
+    const TreeNode& n = tree_.nodes[node];
+    if (n.instance >= 0 && tree_.instances[n.instance].rootNode == node) return tree_.instances[n.instance].loc;
+    return n.loc;
+}
+
 Tree Expander::run(const Document& doc) {
     tree_.variables = lib_.importedVariables;
     for (auto& v : declaredVariables(doc, diags_)) tree_.variables.push_back(std::move(v));
@@ -666,7 +675,7 @@ Tree Expander::run(const Document& doc) {
     checkCycles();
     chooseRoot(doc);
     if (tree_.root >= 0 && tree_.nodes[tree_.root].parent >= 0)
-        diags_.warning(tree_.nodes[tree_.root].loc,
+        diags_.warning(declaredAt(tree_.root),
                        "the root `" + tree_.nodes[tree_.root].name + "` has a parent: only its subtree runs");
     if (tree_.root >= 0) {
         std::vector<char> reached(tree_.nodes.size(), 0);
@@ -679,7 +688,7 @@ Tree Expander::run(const Document& doc) {
         }
         for (std::size_t i = 0; i < reached.size(); ++i)
             if (!reached[i] && tree_.nodes[i].parent < 0 && !inCycle_.count(static_cast<int>(i)))
-                diags_.warning(tree_.nodes[i].loc, "node `" + tree_.nodes[i].name +
+                diags_.warning(declaredAt(static_cast<int>(i)), "node `" + tree_.nodes[i].name +
                                                        "` is not reachable from the root and never runs");
     }
     for (const auto& t : doc.templates)

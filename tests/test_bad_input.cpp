@@ -100,6 +100,16 @@ const std::vector<Case>& cases() {
         add("yaml: recursive alias", "nodes:\n  a: &x {type: sequence, children: [*x]}\n", "error", 2, 37,
             "an alias cannot refer to a node that contains it", {});
 
+        // --- warnings about a templated node point at the templated node, not at its template's `$name`
+        add("tree: templated node not reachable",
+            "root: root\ntemplates:\n  t:\n    nodes:\n      $name: {type: condition, S: x = 1}\n"
+            "nodes:\n  root: {type: condition, S: x = 2}\n  a: {type: t/t}\n",
+            "warning", 8, 3, "node `a` is not reachable from the root", {});
+        add("tree: plain node not reachable",
+            "root: root\nnodes:\n  root: {type: condition, S: x = 2}\n  b: {type: condition, S: x = 1}\n",
+            "warning", 4, 3,
+            "node `b` is not reachable from the root", {});
+
         // --- the file's shape
         add("file: a list, not a map", "- a\n- b\n", "error", 1, 1, "the top level must be a map",
             {.errors = 1});

@@ -44,6 +44,7 @@ class TestGuiBigTrees : public QObject {
     void outlineFollowsExpandAndStates();
     void textCursorBringsNodeIntoView();
     void overviewClickMovesTheCanvas();
+    void editKeepsTheTreeInView();
 
   private:
     TreeCanvas* canvas() const { return w_->canvas(); }
@@ -282,6 +283,37 @@ void TestGuiBigTrees::overviewClickMovesTheCanvas() {
     QVERIFY(!map->isVisible());
     w_->findChild<QAction*>("showOverview")->trigger();
     QVERIFY(map->isVisible());
+}
+
+// Alt+Down moves c0 to the end of its siblings; the canvas keeps c0 where it was on screen, but not at the
+// price of the tree: one that fits stays whole in view.
+void TestGuiBigTrees::editKeepsTheTreeInView() {
+    const QString path = dir_.filePath("three.yaml");
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("nodes:\n  root: {type: sequence, children: [c0, c1, c2]}\n"
+            "  c0: {type: condition, S: x = 0}\n  c1: {type: condition, S: x = 1}\n"
+            "  c2: {type: condition, S: x = 2}\n");
+    f.close();
+    QVERIFY(w_->openFile(path));
+    QTRY_COMPARE(canvas()->treeScene()->nodeItems().size(), std::size_t(4));
+    auto treeShown = [&] {
+        return canvas()->viewport()->rect().adjusted(-3, -3, 3, 3).contains(
+            canvas()->mapFromScene(canvas()->treeScene()->contentRect()).boundingRect());
+    };
+    QTRY_VERIFY(treeShown());
+    QTest::mouseClick(canvas()->viewport(), Qt::LeftButton, {}, onScreen("c0").center());
+    QCOMPARE(w_->session()->selectedNode(), node("c0"));
+    auto place = [&] {
+        const std::vector<int>& kids = w_->session()->tree().nodes[w_->session()->tree().root].children;
+        return int(std::find(kids.begin(), kids.end(), node("c0")) - kids.begin());
+    };
+    for (int i = 1; i <= 2; ++i) {
+        QTest::keyClick(canvas(), Qt::Key_Down, Qt::AltModifier);
+        QTRY_COMPARE(place(), i);
+    }
+    QTRY_VERIFY(treeShown());
+    QVERIFY(inSight("c0"));
 }
 
 QTEST_MAIN(TestGuiBigTrees)

@@ -354,6 +354,32 @@ void TreeCanvas::restoreAnchor(bool newDocument) {
     const QPointF moved = viewportTransform().map(p) - anchorViewPos_;
     horizontalScrollBar()->setValue(horizontalScrollBar()->value() + qRound(moved.x()));
     verticalScrollBar()->setValue(verticalScrollBar()->value() + qRound(moved.y()));
+    if (!anchorName_.isEmpty()) keepTreeInView();
+}
+
+// Keeping the edited node where it was can push the rest of the tree out of sight (a node moved to the far
+// end of its siblings, a subtree cut away): the view then moves as little as it can so that a tree that fits
+// is seen whole, and one that does not leaves no empty strip on a side it runs past on the other.
+void TreeCanvas::keepTreeInView() {
+    const QRectF tree = scene_->contentRect();
+    const QRectF seen = mapToScene(viewport()->rect()).boundingRect();
+    if (tree.isEmpty()) return;
+    auto shift = [](double treeLo, double treeHi, double seenLo, double seenHi) {
+        if (treeHi - treeLo <= seenHi - seenLo) { // fits: all of it
+            if (treeLo < seenLo) return treeLo - seenLo;
+            if (treeHi > seenHi) return treeHi - seenHi;
+            return 0.0;
+        }
+        if (seenLo < treeLo) return treeLo - seenLo; // empty on the left (top), tree beyond the right
+        if (seenHi > treeHi) return treeHi - seenHi;
+        return 0.0;
+    };
+    const double dx = shift(tree.left(), tree.right(), seen.left(), seen.right());
+    const double dy = shift(tree.top(), tree.bottom(), seen.top(), seen.bottom());
+    if (dx == 0 && dy == 0) return;
+    const QRectF wanted = seen.translated(dx, dy);
+    setSceneRect(tree | wanted.adjusted(-2, -2, 2, 2));
+    centerOn(wanted.center());
 }
 
 void TreeCanvas::placeLegend() {

@@ -95,6 +95,7 @@ class TreeCanvas : public QGraphicsView {
     void rememberAnchor();
     void restoreAnchor(bool newDocument);
     void placeLegend();
+    void keepTreeInView(); // after an edit's relayout: no empty side while the tree runs off the other
     void scrollContentsBy(int dx, int dy) override;
 
     DocumentSession* session_;
