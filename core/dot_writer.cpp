@@ -84,6 +84,12 @@ std::string writeDot(const Tree& tree, const ViewTree& view, const DotOptions& o
     }
     for (std::size_t i = 0; i < view.items.size(); ++i) {
         const ViewItem& it = view.items[i];
+        if (it.kind == ViewItem::Kind::Broken) { // a child that could not be made (the GUI's view only)
+            const BrokenChild& b = tree.broken[it.index];
+            out << "  n" << i << " [label=" << quote(b.name + "\n(error)") << ", tooltip=" << quote(b.problem)
+                << ", fillcolor=\"#ffe4e4\", color=\"#fa3232\", style=\"rounded,filled,dashed\"];\n";
+            continue;
+        }
         const TreeNode& n = tree.nodes[it.node];
         std::string label, fill = "white", extra;
         if (it.kind == ViewItem::Kind::Instance) {
@@ -113,7 +119,7 @@ std::string writeDot(const Tree& tree, const ViewTree& view, const DotOptions& o
     for (std::size_t i = 0; i < view.items.size(); ++i)
         for (int c : view.items[i].children) {
             out << "  n" << i << " -> n" << c;
-            if (opt.memory)
+            if (opt.memory && view.items[c].node >= 0)
                 out << " [color=" << quote(stateColor(stateFromValue((*opt.memory)[view.items[c].node])))
                     << "]";
             out << ";\n";

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <set>
+#include <unordered_map>
 #include <unordered_set>
 
 namespace tp {
@@ -92,6 +93,12 @@ class Expander {
     void link(const Document& doc);
     void chooseRoot(const Document& doc);
     void checkCycles();
+    // `name` could not be built: its children lists skip it (no cascade of errors) and the GUI draws it
+    // marked with the last error, which is the one that said why.
+    void fail(const std::string& name) {
+        failed_.insert(name);
+        if (!diags_.empty()) failedWhy_[name] = diags_.all().back().message;
+    }
     // Where the file declares `node`: a templated node's `$name` node at the templated node's own line (its
     // own loc is inside the template), every other node at its name.
     const SourceLoc& declaredAt(int node) const;
@@ -102,6 +109,7 @@ class Expander {
     Tree tree_;
     std::vector<std::vector<Value>> pendingViewChildren_; // per instance, names before resolution
     std::unordered_set<std::string> failed_;              // nodes that could not be built (no cascades)
+    std::unordered_map<std::string, std::string> failedWhy_; // ... and the error that said why
     std::unordered_set<std::string> duplicated_;          // names made twice (the first one is kept)
     std::set<int> inCycle_;                               // nodes of a reported cycle (not root candidates)
     std::set<std::string> usedTemplates_;
@@ -147,7 +155,7 @@ void Expander::addNode(const std::string& name, const SourceLoc& loc, const Valu
         diags_.error(loc, "node `" + name +
                               "` has no `type` (sequence, selector, skipper, parallel, action, "
                               "condition, or t/TEMPLATE)");
-        failed_.insert(name);
+        fail(name);
         return;
     }
     const std::string& type = typeV->text();
@@ -160,7 +168,7 @@ void Expander::addNode(const std::string& name, const SourceLoc& loc, const Valu
         diags_.error(typeV->loc, "unknown node type `" + type + "` for node `" + name +
                                      "` (expected sequence, selector, skipper, parallel, action, condition, "
                                      "or t/TEMPLATE)");
-        failed_.insert(name);
+        fail(name);
         return;
     }
     if (auto it = tree_.byName.find(name); it != tree_.byName.end()) {
@@ -367,7 +375,7 @@ void Expander::instantiate(const std::string& name, const SourceLoc& loc, const 
     const TemplateDecl* t = lib_.templates.find(tname);
     if (!t) {
         diags_.error(typeV->loc, "unknown template `" + tname + "` for node `" + name + "`");
-        failed_.insert(name);
+        fail(name);
         return;
     }
     usedTemplates_.insert(tname);
@@ -381,20 +389,20 @@ void Expander::instantiate(const std::string& name, const SourceLoc& loc, const 
                                   "` instantiates itself with the same "
                                   "arguments (through " +
                                   describe(p) + ")");
-            failed_.insert(name);
+            fail(name);
             return;
         }
     }
     if (depth >= opt_.maxDepth) {
         stop(loc, "templates nested deeper than " + std::to_string(opt_.maxDepth) +
                       " levels: recursion without end? (at " + describe(parentInstance) + ")");
-        failed_.insert(name);
+        fail(name);
         return;
     }
     ArgSpec spec;
     Substitution sub(name);
     if (!readArgSpec(*t, spec, true) || !bindArguments(*t, spec, name, loc, body, sub)) {
-        failed_.insert(name);
+        fail(name);
         return;
     }
     int self = static_cast<int>(tree_.instances.size());
@@ -422,13 +430,13 @@ void Expander::instantiate(const std::string& name, const SourceLoc& loc, const 
                                              " of text (while expanding " + describe(outer) +
                                              (outer == self ? std::string() : ", at " + describe(self)) +
                                              "; raise it with --max-expansion-text)");
-        failed_.insert(name);
+        fail(name);
         return;
     }
     tree_.instances[self].viewArgs = viewArguments(tree_.instances[self].args, spec, gen.nodes, name);
     for (auto& v : gen.vars) tree_.variables.push_back({v.key, v.value.text(), v.keyLoc, ""});
     if (!generated) {
-        failed_.insert(name);
+        fail(name);
         return;
     }
     if (gen.viewChildren.isList())
@@ -548,6 +556,13 @@ void Expander::link(const Document& doc) {
                 if (!failed_.count(item.text()) && !tooLarge_)
                     diags_.error(item.loc,
                                  "child `" + item.text() + "` of `" + node.name + "` does not exist");
+                if (!tooLarge_) {
+                    auto why = failedWhy_.find(item.text());
+                    tree_.broken.push_back({static_cast<int>(i), static_cast<int>(node.children.size()),
+                                            item.text(), item.loc,
+                                            why != failedWhy_.end() ? why->second
+                                                                    : "`" + item.text() + "` is not declared"});
+                }
                 continue;
             }
             if (tree_.nodes[c].parent >= 0) {

@@ -45,8 +45,20 @@ struct VariableDecl {
     std::string scope; // input, output, pure_output, output_no_send_zero, or ""
 };
 
+// A child named in a `children` list that could not be made: not declared, or its declaration failed (an
+// unknown type or template, bad arguments). The tree leaves it out; the GUI draws it, marked, where it
+// would be, so that a broken tree keeps its shape.
+struct BrokenChild {
+    int parent = -1;   // the node whose `children` names it
+    int position = 0;  // how many of the parent's (good) children come before it
+    std::string name;
+    SourceLoc loc;       // of the name in the `children` list
+    std::string problem; // the error that left it out
+};
+
 struct Tree {
     std::vector<TreeNode> nodes;
+    std::vector<BrokenChild> broken;
     std::vector<TemplateInstance> instances;
     std::vector<VariableDecl> variables; // file, imports and template `vars`, in declaration order
     Value samples;                       // list of {variable: value}

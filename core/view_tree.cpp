@@ -1,5 +1,7 @@
 #include "view_tree.h"
 
+#include <unordered_map>
+
 namespace tp {
 
 ViewOptions ViewOptions::initial(const Tree& tree) {
@@ -15,7 +17,10 @@ namespace {
 class Builder {
   public:
     Builder(const Tree& t, const ViewOptions& o, const std::vector<double>* m)
-        : tree_(t), opt_(o), memory_(m), onPath_(t.nodes.size(), 0) {}
+        : tree_(t), opt_(o), memory_(m), onPath_(t.nodes.size(), 0) {
+        if (opt_.showBroken)
+            for (int b = 0; b < static_cast<int>(t.broken.size()); ++b) brokenOf_[t.broken[b].parent].push_back(b);
+    }
 
     int visit(int node, int parent) {
         // A broken file (a templated node passing itself as its child, two nodes naming each other) can make
@@ -40,7 +45,22 @@ class Builder {
             collapse(id, node);
             return id;
         }
-        for (int c : tree_.nodes[node].children) link(id, visit(c, id));
+        const auto broken = brokenOf_.find(node);
+        if (broken == brokenOf_.end()) {
+            for (int c : tree_.nodes[node].children) link(id, visit(c, id));
+            return id;
+        }
+        // The children that could not be made, each where the file lists it.
+        const std::vector<int>& kids = tree_.nodes[node].children;
+        std::size_t next = 0;
+        for (int b : broken->second) {
+            for (; next < kids.size() && static_cast<int>(next) < tree_.broken[b].position; ++next)
+                link(id, visit(kids[next], id));
+            const int item = add(ViewItem::Kind::Broken, b, -1, id);
+            items_[item].frame = items_[id].frame;
+            link(id, item);
+        }
+        for (; next < kids.size(); ++next) link(id, visit(kids[next], id));
         return id;
     }
 
@@ -109,6 +129,7 @@ class Builder {
     const std::vector<double>* memory_;
     std::vector<ViewItem> items_;
     std::vector<char> onPath_; // nodes on the path from the root to the one being visited
+    std::unordered_map<int, std::vector<int>> brokenOf_; // parent node -> its broken children (Tree::broken)
 };
 
 } // namespace

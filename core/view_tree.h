@@ -12,10 +12,11 @@
 namespace tp {
 
 struct ViewItem {
-    enum class Kind { Node, Instance };
+    // Broken: a child that could not be made (Tree::broken), drawn where it would be (with showBroken).
+    enum class Kind { Node, Instance, Broken };
     Kind kind = Kind::Node;
-    int index = -1;  // Tree node index (Node) or instance index (Instance)
-    int node = -1;   // the primary node whose state it shows (the instance's `$name` node)
+    int index = -1;  // Tree node index (Node), instance index (Instance) or index into Tree::broken (Broken)
+    int node = -1;   // the primary node whose state it shows (the instance's `$name` node; -1: Broken)
     int parent = -1; // parent item
     std::vector<int> children;
     bool collapsed = false;
@@ -29,6 +30,7 @@ struct ViewOptions {
     std::vector<char> expanded;  // per instance; missing = hidden
     std::vector<char> collapsed; // per tree node; missing = not collapsed
     bool expandAll = false;
+    bool showBroken = false; // draw Tree::broken children (the GUI does, DOT export does not)
 
     // Hidden instances, and the nodes the file marks `hide:` collapsed.
     static ViewOptions initial(const Tree& tree);

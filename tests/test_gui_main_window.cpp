@@ -194,7 +194,9 @@ void TestGuiMainWindow::brokenFileShowsItsErrors() {
     QVERIFY(w_->errorsPanel()->headerText().contains("annot run"));
     QVERIFY(!w_->action("step")->isEnabled());
     QCOMPARE(w_->tickLabel()->text(), QString("cannot run"));
-    QCOMPARE(w_->canvas()->treeScene()->nodeItems().size(), std::size_t(2)); // opened as far as it can
+    // Opened as far as it can: root, a, and the missing ghost drawn marked where the file lists it.
+    QCOMPARE(w_->canvas()->treeScene()->nodeItems().size(), std::size_t(3));
+    QVERIFY(w_->canvas()->treeScene()->nodeItems().back()->isBroken());
     QVERIFY(savePng(w_, "window-errors"));
 }
 

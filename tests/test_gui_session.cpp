@@ -205,7 +205,8 @@ void TestGuiSession::brokenFileOpensButCannotRun() {
     QVERIFY(!s.runnable());
     QVERIFY(s.notRunnableReason().contains("error"));
     QCOMPARE(s.tree().nodes.size(), std::size_t(2)); // shown as far as it could be read
-    QCOMPARE(s.viewTree().items.size(), std::size_t(2));
+    QCOMPARE(s.viewTree().items.size(), std::size_t(3)); // ghost too, as a broken child
+    QCOMPARE(s.viewTree().items.back().kind, ViewItem::Kind::Broken);
     s.step(); // does nothing, does not crash
     QCOMPARE(s.shownTick(), std::size_t(0));
 }

@@ -51,6 +51,9 @@ inline QColor frameBorder() {
 }
 
 // An argument slot of a template (`$child`): a stand-in, drawn faint.
+inline QColor brokenFill() {
+    return {255, 228, 228};
+} // a child that could not be made
 inline QColor placeholderFill() {
     return {244, 244, 244};
 }

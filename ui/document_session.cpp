@@ -470,6 +470,7 @@ std::unique_ptr<Build> DocumentSession::adopt(std::unique_ptr<Build> b, const QS
     path_ = path;
     if (build_->runnable()) executor_ = std::make_unique<Executor>(build_->program);
     view_ = ViewOptions::initial(build_->tree);
+    view_.showBroken = true;
     shownTick_ = 0;
     shownMemoryCacheTick_ = static_cast<std::size_t>(-1);
     shownTextsCacheTick_ = static_cast<std::size_t>(-1);

@@ -50,7 +50,7 @@ NodeStyle::NodeStyle(const QFont& base)
       templ(derived(base, 0.9, false, true)), namePen(colors::text()), detailPen(colors::detailText()),
       templatePen(colors::templateAccent().darker(130)), highlightPen(colors::selection(), 2.5),
       badgePen(Qt::white, 1.8), placeholderPen(colors::placeholderText(), 1.6, Qt::DashLine),
-      placeholderTextPen(colors::placeholderText()) {
+      placeholderTextPen(colors::placeholderText()), brokenPen(colors::state(State::Failure), 2.0, Qt::DashLine) {
     badgePen.setCapStyle(Qt::RoundCap);
     for (int i = 0; i < 8; ++i) {
         QPen& p = borderPens[i];
@@ -90,7 +90,7 @@ QStringList wrapParts(const QStringList& parts, const NodeFont& font, double wid
 
 bool NodeItem::Content::looksLike(const Content& o) const {
     return kind == o.kind && type == o.type && viewChild == o.viewChild && placeholder == o.placeholder &&
-           collapsed == o.collapsed && hiddenCount == o.hiddenCount && name == o.name &&
+           collapsed == o.collapsed && broken == o.broken && hiddenCount == o.hiddenCount && name == o.name &&
            templateName == o.templateName && details == o.details;
 }
 
@@ -121,6 +121,7 @@ void NodeItem::setContent(Content c) {
         fill_ = colors::controlFill();
     if (c_.viewChild) fill_ = colors::viewChildFill();
     if (c_.placeholder) fill_ = colors::placeholderFill();
+    if (c_.broken) fill_ = colors::brokenFill();
     lines_.clear();
     buildLines();
 }
@@ -241,7 +242,7 @@ void NodeItem::paint(QPainter* p, const QStyleOptionGraphicsItem* option, QWidge
     const NodeStyle& st = *style_;
     const double lod = option->levelOfDetailFromTransform(p->worldTransform());
     if (dimmed_) p->setOpacity(colors::kDimmedOpacity);
-    p->setPen(c_.placeholder ? st.placeholderPen : pen_);
+    p->setPen(c_.placeholder ? st.placeholderPen : c_.broken ? st.brokenPen : pen_);
     p->setBrush(fill_);
     // Tiny boxes: no antialiasing, no rounding, no text (the view restores nothing: every item sets it).
     p->setRenderHint(QPainter::Antialiasing, lod >= kTextLod);
@@ -263,6 +264,7 @@ void NodeItem::paint(QPainter* p, const QStyleOptionGraphicsItem* option, QWidge
             p->drawText(l.baseline, l.text);
         }
         if (c_.kind == Kind::Instance) paintBadge(p);
+        if (c_.broken) paintErrorBadge(p);
         if (c_.collapsed) paintCounts(p);
     }
     if (highlighted_) {
@@ -284,6 +286,20 @@ void NodeItem::paintBadge(QPainter* p) const {
     const double a = b.width() * 0.28;
     p->drawLine(QPointF(c.x() - a, c.y()), QPointF(c.x() + a, c.y()));
     p->drawLine(QPointF(c.x(), c.y() - a), QPointF(c.x(), c.y() + a));
+}
+
+// A red disc with "!" on the top left corner: this child is in the file, but could not be made.
+void NodeItem::paintErrorBadge(QPainter* p) const {
+    const double d = style_->detail.metrics.height() * 1.1;
+    const QRectF b(rect_.left() - d / 3, rect_.top() - d / 3, d, d);
+    p->setPen(Qt::NoPen);
+    p->setBrush(colors::state(State::Failure));
+    p->drawEllipse(b);
+    QFont f = style_->name.font;
+    f.setBold(true);
+    p->setFont(f);
+    p->setPen(Qt::white);
+    p->drawText(b, Qt::AlignCenter, QStringLiteral("!"));
 }
 
 // "+16  ● 1  ● 15": how many nodes the collapsed node hides, and how many are in each state.

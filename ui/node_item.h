@@ -41,6 +41,7 @@ struct NodeStyle {
     NodeFont name, detail, templ;
     QPen namePen, detailPen, templatePen, highlightPen, badgePen;
     QPen placeholderPen, placeholderTextPen; // an argument slot: dashed grey box, grey text
+    QPen brokenPen;                          // a child that could not be made: dashed red box
     // The border in a state colour, solid or (not ticked in the shown tick) dashed; shared by the items.
     const QPen& borderPen(State s, bool dimmed) const { return borderPens[static_cast<int>(s) * 2 + dimmed]; }
     std::array<QPen, 8> borderPens;
@@ -67,6 +68,7 @@ class NodeItem : public QGraphicsItem {
         bool viewChild = false;   // a view child of an expanded instance (yellow)
         bool placeholder = false; // an argument slot (`$child`) drawn on a template's tab (TemplateTab)
         bool collapsed = false;   // nothing below it is drawn
+        bool broken = false;      // a child that could not be made (Tree::broken): drawn marked as an error
         int hiddenCount = 0;
         QString name;
         QString templateName; // Instance only
@@ -97,6 +99,7 @@ class NodeItem : public QGraphicsItem {
     bool isViewChild() const { return c_.viewChild; }
     bool isPlaceholder() const { return c_.placeholder; }
     bool isCollapsed() const { return c_.collapsed; }
+    bool isBroken() const { return c_.broken; }
     int hiddenCount() const { return c_.hiddenCount; }
     const std::array<int, 4>& hiddenStates() const { return hiddenStates_; }
     // The text lines as drawn, top to bottom (the counts line of a collapsed node included).
@@ -127,6 +130,7 @@ class NodeItem : public QGraphicsItem {
     const NodeFont& font(LineStyle s) const;
     void buildLines();
     void paintBadge(QPainter* p) const;
+    void paintErrorBadge(QPainter* p) const;
     void paintCounts(QPainter* p) const;
     void updateCountsText();
 

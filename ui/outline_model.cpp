@@ -65,7 +65,7 @@ void OutlineModel::reset() {
         const ViewItem& item = view.items[i];
         if (item.parent < 0) row_[i] = static_cast<int>(top_.size()), top_.push_back(i);
         for (int k = 0; k < static_cast<int>(item.children.size()); ++k) row_[item.children[k]] = k;
-        const int node = item.kind == ViewItem::Kind::Node ? item.index : item.node;
+        const int node = item.kind == ViewItem::Kind::Node ? item.index : item.node; // -1: Broken
         if (node >= 0 && node < static_cast<int>(byNode_.size())) byNode_[node] = i;
     }
 }
@@ -97,6 +97,16 @@ QVariant OutlineModel::data(const QModelIndex& index, int role) const {
     if (!index.isValid()) return {};
     const ViewItem& item = session_->viewTree().items[itemOf(index)];
     const Tree& tree = session_->tree();
+    if (item.kind == ViewItem::Kind::Broken) {
+        // A child the file names that could not be made: its name, "error", and the reason on hover.
+        const BrokenChild& b = tree.broken[item.index];
+        if (role == TreeNodeRole) return -1;
+        if (role == Qt::DisplayRole && index.column() == Name) return QString::fromStdString(b.name);
+        if (role == Qt::DisplayRole && index.column() == Kind) return tr("error");
+        if (role == Qt::ToolTipRole) return QString::fromStdString(b.problem);
+        if (role == Qt::ForegroundRole) return QColor(colors::state(State::Failure)).darker(130);
+        return {};
+    }
     const bool hidden = item.kind == ViewItem::Kind::Instance;
     const int node = hidden ? item.node : item.index;
     if (role == TreeNodeRole) return node;

@@ -516,7 +516,7 @@ void TreeCanvas::mousePressEvent(QMouseEvent* e) {
     autoFit_ = false;
     pressedName_.clear();
     if (e->button() == Qt::LeftButton)
-        if (NodeItem* item = nodeItemAt(e->pos())) {
+        if (NodeItem* item = nodeItemAt(e->pos()); item && !item->isBroken()) {
             pressedName_ = item->name();
             pressPos_ = e->pos();
         }

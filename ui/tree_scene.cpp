@@ -64,6 +64,18 @@ NodeItem::Content contentOf(const Tree& tree, const ViewItem& v, int viewIndex) 
     c.viewChild = v.viewChild;
     c.collapsed = v.collapsed;
     c.hiddenCount = v.hiddenCount;
+    if (v.kind == ViewItem::Kind::Broken) {
+        // A leaf with the reason as its one detail line; the tooltip has it whole.
+        const BrokenChild& b = tree.broken[v.index];
+        c.broken = true;
+        c.type = NodeType::Condition;
+        c.name = qs(b.name);
+        c.details = {b.problem.rfind("unknown template", 0) == 0 ? QObject::tr("unknown template")
+                     : b.problem.rfind("unknown node type", 0) == 0 ? QObject::tr("unknown type")
+                     : b.problem.find("is not declared") != std::string::npos ? QObject::tr("not declared")
+                                                                                : QObject::tr("not made: see Errors")};
+        return c;
+    }
     const TreeNode& n = tree.nodes[v.node];
     c.type = n.type;
     if (v.kind == ViewItem::Kind::Instance) {
@@ -108,7 +120,7 @@ struct FramePlan {
             memberOf[i] = frameOf(tree, opt, view.items[i].frame);
         std::vector<int> itemOfNode(tree.nodes.size(), -1);
         for (std::size_t i = 0; i < view.items.size(); ++i)
-            itemOfNode[view.items[i].node] = static_cast<int>(i);
+            if (view.items[i].node >= 0) itemOfNode[view.items[i].node] = static_cast<int>(i);
         for (std::size_t f = 0; f < frames.size(); ++f) {
             frames[f].labelWidth = FrameItem::labelWidth(style, frames[f].label);
             for (int vc : tree.instances[frames[f].instance].viewChildren)
@@ -504,7 +516,7 @@ std::vector<NodeItem*> TreeScene::makeNodeItems(const std::vector<NodeItem::Cont
             added.push_back(item);
         }
         nodes_.push_back(item);
-        byNode_[v.node] = item;
+        if (v.node >= 0) byNode_[v.node] = item;
         if (v.kind == ViewItem::Kind::Instance) byInstance_[v.index] = item;
         if (v.collapsed) collapsed_.push_back(item);
     }
@@ -635,6 +647,14 @@ void TreeScene::mouseDoubleClickEvent(QGraphicsSceneMouseEvent* event) {
 QString TreeScene::toolTipFor(const NodeItem* item) const {
     if (!item) return {};
     const Tree& tree = session_->tree();
+    if (item->isBroken()) {
+        const ViewItem& v = session_->viewTree().items[item->viewIndex()];
+        const BrokenChild& b = tree.broken[v.index];
+        return tr("%1 — could not be made (not in the tree that runs)\n%2:%3: %4")
+            .arg(qs(b.name), qs(b.loc.fileName()))
+            .arg(b.loc.line)
+            .arg(qs(b.problem));
+    }
     const TreeNode& n = tree.nodes[item->treeNode()];
     QStringList lines;
     if (item->kind() == NodeItem::Kind::Instance) {
