@@ -22,6 +22,7 @@
 #include "shortcuts_dialog.h"
 #include "template_tab.h"
 #include "text_sync.h"
+#include "timeline_slider.h"
 #include "tree_canvas.h"
 #include "tree_scene.h"
 #include "yaml_editor.h"
@@ -383,7 +384,7 @@ void MainWindow::createToolBar() {
     connect(rate_, &QDoubleSpinBox::valueChanged, session_, &DocumentSession::setRate);
     bar->addWidget(rate_);
     bar->addSeparator();
-    timeline_ = new QSlider(Qt::Horizontal, bar);
+    timeline_ = new TimelineSlider(bar);
     timeline_->setObjectName("timeline");
     timeline_->setMinimumWidth(260);
     timeline_->setToolTip(tr("Jump to any recorded tick"));
