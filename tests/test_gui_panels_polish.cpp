@@ -4,13 +4,19 @@
 // in the Inspector and keeps the Library's built-in templates.
 #include "document_session.h"
 #include "gui_test_util.h"
+#include "inspector_panel.h"
+#include "library_panel.h"
 #include "main_window.h"
+#include "text_sync.h"
+#include "yaml_editor.h"
 
 #include <QAction>
 #include <QLabel>
 #include <QSlider>
 #include <QStyle>
 #include <QStyleOptionSlider>
+#include <QTemporaryDir>
+#include <QTreeWidget>
 #include <QtTest>
 
 using namespace tp;
@@ -34,6 +40,25 @@ QPoint timelinePoint(QSlider* s, int v) {
     return {x, s->rect().center().y()};
 }
 
+QString inspectorNote(MainWindow* w) {
+    auto* note = w->inspectorPanel()->content()->findChild<QLabel*>("inspectorNote");
+    return note && note->isVisible() ? note->text() : QString();
+}
+
+// The Library's groups as shown, each with its entries: "Built-in templates: latch, ...".
+QStringList libraryGroups(MainWindow* w) {
+    QStringList out;
+    QTreeWidget* list = w->libraryPanel()->list();
+    for (int g = 0; g < list->topLevelItemCount(); ++g) {
+        QTreeWidgetItem* group = list->topLevelItem(g);
+        if (group->isHidden()) continue;
+        QStringList names;
+        for (int i = 0; i < group->childCount(); ++i) names << group->child(i)->text(0);
+        out << group->text(0) + ": " + names.join(", ");
+    }
+    return out;
+}
+
 } // namespace
 
 class TestGuiPanelsPolish : public QObject {
@@ -43,6 +68,8 @@ class TestGuiPanelsPolish : public QObject {
     void init();
     void cleanup();
     void timelineClickGoesToTheTickUnderTheCursor();
+    void unreadableFileSaysWhyAndKeepsTheLibrary();
+    void typingThatDoesNotReadSaysWhere();
 
   private:
     MainWindow* w_ = nullptr;
@@ -86,6 +113,63 @@ void TestGuiPanelsPolish::timelineClickGoesToTheTickUnderTheCursor() {
     QApplication::sendEvent(timeline, &move);
     QTest::mouseRelease(timeline, Qt::LeftButton, {}, timelinePoint(timeline, 5));
     QCOMPARE(w_->session()->shownTick(), std::size_t(5));
+}
+
+void TestGuiPanelsPolish::unreadableFileSaysWhyAndKeepsTheLibrary() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("broken.yaml");
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("nodes:\n  a:\n    type: action\n    assign: {x: 1\n");
+    f.close();
+    w_->openFile(path);
+    QVERIFY(!w_->session()->document());
+    // Not "No file is open.": what is wrong and where, and what to do.
+    const QString note = inspectorNote(w_);
+    QVERIFY2(note.contains("does not read (line 5, column 1: YAML syntax error: end of map flow not found)"), qPrintable(note));
+    QVERIFY(note.contains("YAML Text"));
+    QVERIFY(!note.contains("No file is open"));
+    // The built-in templates are there to be used once it reads.
+    const QStringList groups = libraryGroups(w_);
+    QVERIFY2(groups.filter(QRegularExpression("^Built-in templates: .*latch")).size() == 1,
+             qPrintable(groups.join(" | ")));
+    QVERIFY(groups.first().startsWith("Node types: sequence"));
+
+    // Fixed in the text, it reads: the usual hint, the library as before.
+    QPlainTextEdit* text = w_->textEditor();
+    text->setFocus();
+    QTest::keyClick(text, Qt::Key_End, Qt::ControlModifier);
+    QTest::keyClick(text, Qt::Key_Backspace); // the line end
+    QTest::keyClicks(text, "}");
+    QTest::keyClick(text, Qt::Key_Return);
+    w_->textSync()->flush();
+    w_->session()->settle();
+    QVERIFY(w_->session()->document());
+    QTRY_COMPARE(inspectorNote(w_), QString("Select a node to edit it here."));
+    QVERIFY(libraryGroups(w_).filter("Built-in templates").size() == 1);
+}
+
+void TestGuiPanelsPolish::typingThatDoesNotReadSaysWhere() {
+    QVERIFY(w_->openFile(example("latch.yaml")));
+    const QStringList before = libraryGroups(w_);
+    QVERIFY(before.filter("Templates of this file: latch").size() == 1);
+    QPlainTextEdit* text = w_->textEditor();
+    text->setFocus();
+    QTest::keyClick(text, Qt::Key_End, Qt::ControlModifier);
+    QTest::keyClicks(text, "bad: [");
+    QTest::keyClick(text, Qt::Key_Return);
+    w_->textSync()->flush();
+    w_->session()->settle();
+    QVERIFY(w_->session()->textHasErrors());
+    // Nothing selected: the note says the text does not read, where, and that the canvas is the last good
+    // tree (not "Select a node").
+    QTRY_VERIFY(inspectorNote(w_).contains("does not read (line"));
+    QVERIFY(inspectorNote(w_).contains("last good tree"));
+    // The last good version's templates stay listed.
+    QCOMPARE(libraryGroups(w_), before);
+    // A node selected: the form of the last good tree, with the same note above it.
+    w_->session()->selectByName("c");
+    QTRY_VERIFY(inspectorNote(w_).contains("does not read (line"));
 }
 
 QTEST_MAIN(TestGuiPanelsPolish)

@@ -141,6 +141,18 @@ void InspectorPanel::setTemplateScope(DocumentSession* document, std::function<Q
     rebuild(FocusMemo());
 }
 
+QString InspectorPanel::firstError() const {
+    const Diagnostics& diags = (inTemplate() ? document_ : session_)->diagnostics();
+    for (const Diagnostic& d : diags.all()) {
+        if (d.severity != Severity::Error) continue;
+        const QString msg = qs(d.message);
+        if (d.loc.line <= 0) return msg;
+        return d.loc.column > 0 ? tr("line %1, column %2: %3").arg(d.loc.line).arg(d.loc.column).arg(msg)
+                                : tr("line %1: %2").arg(d.loc.line).arg(msg);
+    }
+    return tr("no error reported");
+}
+
 const TemplateDecl* InspectorPanel::scopeTemplate() const {
     const Document* doc = document_ ? document_->document() : nullptr;
     return doc ? doc->findTemplate(templateName_().toStdString()) : nullptr;
@@ -170,7 +182,7 @@ void InspectorPanel::refresh() {
     if (applying_ || rebuilding_) return; // apply() rebuilds once the edit and its selection are done
     const InspectorTarget t = inspectorTarget(session_->tree(), session_->selectedNode());
     if (content_ && t.declaration == target_.declaration && t.member == target_.member &&
-        session_->text() == shownText_ &&
+        session_->text() == shownText_ && (session_->document() != nullptr) == shownReadable_ &&
         (inTemplate() ? document_ : session_)->textHasErrors() == shownErrors_)
         return; // the same form: keep it, and whatever is being typed in it
     rebuild(FocusMemo::capture(this));
@@ -181,6 +193,7 @@ void InspectorPanel::rebuild(const FocusMemo& memo) {
     target_ = inspectorTarget(session_->tree(), session_->selectedNode());
     shownText_ = session_->text();
     shownErrors_ = (inTemplate() ? document_ : session_)->textHasErrors();
+    shownReadable_ = session_->document() != nullptr;
     const int scrolled = scroll_->verticalScrollBar()->value();
     // The old form may be the sender of the signal that brought us here: it goes later, and out of sight
     // first (its fields' focus-out commits are ignored while rebuilding_).
@@ -227,14 +240,26 @@ void InspectorPanel::rebuild(const FocusMemo& memo) {
         content_->setEnabled(false);
     } else if (decl) {
         if (shownErrors_) {
-            auto* n = hint(tr("The YAML text has errors: fix them in the text pane to edit here."), content_,
-                           "#c62828");
+            auto* n = hint(tr("The YAML text does not read (%1): fix it in the text pane to edit here.")
+                               .arg(firstError()),
+                           content_, "#c62828");
             n->setObjectName(QStringLiteral("inspectorNote"));
             page->addWidget(n);
         }
         buildNode(page, *decl);
     } else {
-        auto* n = hint(doc ? tr("Select a node to edit it here.") : tr("No file is open."), content_);
+        // Nothing to edit: say why, above all when the file does not read.
+        const bool unread = session_->hasDocument() && !doc;
+        QString text = !session_->hasDocument() ? tr("No file is open.")
+                       : unread ? tr("The file does not read (%1). Fix it in the YAML text (View \u25b8 YAML "
+                                     "Text): the tree is drawn as soon as it reads.")
+                                      .arg(firstError())
+                                : tr("Select a node to edit it here.");
+        if (doc && shownErrors_)
+            text = tr("The YAML text does not read (%1): the canvas shows the last good tree; fix the text to "
+                      "edit here.")
+                       .arg(firstError());
+        auto* n = hint(text, content_, unread || shownErrors_ ? "#c62828" : "#6b6b6b");
         n->setObjectName(QStringLiteral("inspectorNote"));
         page->addWidget(n);
     }

@@ -73,6 +73,9 @@ class InspectorPanel : public QWidget {
     using Check = std::function<FieldCheck(const QString&)>;
     FieldCheck checkText(const QString& text, const Check& check) const;
     QStringList scopeArguments() const; // the names of the scope's template's arguments
+    // The first error of the text, where it is ("line 4, column 4: YAML syntax error: ..."), for the notes
+    // that say why nothing can be edited.
+    QString firstError() const;
     // setField, or removeField for an empty value (refused when it is the condition's last rule).
     bool setOrRemove(const std::string& node, const std::string& key, const QString& text, QString* why);
 
@@ -84,6 +87,7 @@ class InspectorPanel : public QWidget {
     InspectorTarget target_;
     QString shownText_; // the document text the form was built from
     bool shownErrors_ = false;
+    bool shownReadable_ = false; // the text read (an opened file may never have)
     bool applying_ = false, rebuilding_ = false;
 };
 

@@ -90,7 +90,9 @@ std::vector<LibraryPanel::Row> LibraryPanel::templateRows() const {
     const Build* b = session_->build();
     if (!b) return rows;
     const Document* doc = session_->document();
-    for (const TemplateDecl* t : b->library.templates.all()) {
+    // A file that does not read has no library of its own: what every document can use is still there.
+    const TemplateLibrary& library = doc ? b->library.templates : builtinTemplates();
+    for (const TemplateDecl* t : library.all()) {
         Row r;
         r.own = doc && doc->findTemplate(t->name) && !t->builtin;
         r.builtin = t->builtin;
@@ -101,7 +103,7 @@ std::vector<LibraryPanel::Row> LibraryPanel::templateRows() const {
             r.signature += (r.signature.isEmpty() ? QString() : QStringLiteral("  ·  ")) + about;
         r.tip = QStringLiteral("<b>t/%1</b>").arg(r.name.toHtmlEscaped());
         if (!t->comment.empty()) r.tip += "<br>" + qs(t->comment).toHtmlEscaped().replace('\n', "<br>");
-        r.tip += "<br>" + tr("from %1").arg(qs(b->library.templates.originOf(t->name)).toHtmlEscaped());
+        r.tip += "<br>" + tr("from %1").arg(qs(library.originOf(t->name)).toHtmlEscaped());
         rows.push_back(std::move(r));
     }
     return rows;
