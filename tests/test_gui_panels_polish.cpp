@@ -2,16 +2,22 @@
 // driven by the mouse and keys: the timeline goes to the clicked tick, the legend folds out of the tree's way
 // (View ▸ Legend), memory names stay distinct when elided, and a file that does not read as YAML says why
 // in the Inspector and keeps the Library's built-in templates.
+#include "canvas_legend.h"
 #include "document_session.h"
 #include "gui_test_util.h"
 #include "inspector_panel.h"
 #include "library_panel.h"
 #include "main_window.h"
+#include "node_item.h"
+#include "overview_map.h"
 #include "text_sync.h"
+#include "tree_canvas.h"
+#include "tree_scene.h"
 #include "yaml_editor.h"
 
 #include <QAction>
 #include <QLabel>
+#include <QSettings>
 #include <QSlider>
 #include <QStyle>
 #include <QStyleOptionSlider>
@@ -38,6 +44,21 @@ QPoint timelinePoint(QSlider* s, int v) {
     const int x = groove.x() + handle.width() / 2 +
                   QStyle::sliderPositionFromValue(s->minimum(), s->maximum(), v, groove.width() - handle.width());
     return {x, s->rect().center().y()};
+}
+
+CanvasLegend* legendOf(MainWindow* w) {
+    return qobject_cast<CanvasLegend*>(w->canvas()->legend());
+}
+
+// The nodes drawn under `r` (the canvas's coordinates), by name.
+QStringList nodesUnder(TreeCanvas* canvas, QRect r) {
+    QStringList out;
+    for (const NodeItem* n : canvas->treeScene()->nodeItems()) {
+        const QRect box = canvas->mapFromScene(n->sceneBoundingRect()).boundingRect().translated(
+            canvas->viewport()->pos());
+        if (box.intersects(r) && canvas->viewport()->geometry().intersects(box)) out << n->name();
+    }
+    return out;
 }
 
 QString inspectorNote(MainWindow* w) {
@@ -67,6 +88,10 @@ class TestGuiPanelsPolish : public QObject {
     void initTestCase();
     void init();
     void cleanup();
+    void legendOpenWhereItHidesNothing();
+    void legendFoldsOverTheTreeAndOpensOnHover();
+    void legendKeepsClearOfTheOverview();
+    void viewMenuHidesTheLegendForGood();
     void timelineClickGoesToTheTickUnderTheCursor();
     void unreadableFileSaysWhyAndKeepsTheLibrary();
     void typingThatDoesNotReadSaysWhere();
@@ -81,6 +106,7 @@ void TestGuiPanelsPolish::initTestCase() {
 }
 
 void TestGuiPanelsPolish::init() {
+    QSettings().remove("view");
     w_ = new MainWindow;
     w_->resize(1200, 800);
     w_->show();
@@ -90,6 +116,104 @@ void TestGuiPanelsPolish::init() {
 void TestGuiPanelsPolish::cleanup() {
     delete w_;
     w_ = nullptr;
+}
+
+void TestGuiPanelsPolish::legendOpenWhereItHidesNothing() {
+    QVERIFY(w_->openFile(example("latch.yaml")));
+    CanvasLegend* legend = legendOf(w_);
+    QVERIFY(legend && legend->isVisible());
+    QVERIFY(legend->isOpen());
+    QCOMPARE(legend->size(), legend->openSize());
+    const QRect vp = w_->canvas()->viewport()->geometry();
+    QVERIFY(vp.contains(legend->geometry()));
+    QVERIFY(legend->geometry().bottom() > vp.bottom() - 20 && legend->geometry().left() < vp.left() + 20);
+    QVERIFY(nodesUnder(w_->canvas(), legend->geometry()).isEmpty());
+    QVERIFY(savePng(w_->canvas(), "legend_open"));
+}
+
+void TestGuiPanelsPolish::legendFoldsOverTheTreeAndOpensOnHover() {
+    QVERIFY(w_->openFile(example("latch.yaml")));
+    TreeCanvas* canvas = w_->canvas();
+    CanvasLegend* legend = legendOf(w_);
+    // Zoomed in until the tree fills the canvas: the legend would hide nodes, so it folds into a tab.
+    canvas->setFocus();
+    for (int i = 0; i < 6; ++i) QTest::keyClick(canvas, Qt::Key_Plus, Qt::ControlModifier);
+    QVERIFY(canvas->zoom() > 3);
+    QTest::mouseMove(canvas->viewport(), canvas->viewport()->rect().center());
+    QVERIFY(!legend->isOpen());
+    QCOMPARE(legend->size(), legend->foldedSize());
+    QVERIFY(legend->width() < legend->openSize().width() / 2);
+    const QRect vp = canvas->viewport()->geometry();
+    QVERIFY(legend->geometry().bottom() > vp.bottom() - 20 && legend->geometry().left() < vp.left() + 20);
+    QVERIFY(savePng(canvas, "legend_folded"));
+    // The mouse on the tab opens it; off it, it folds again.
+    QTest::mouseMove(legend, legend->rect().center());
+    QTRY_VERIFY(legend->isOpen());
+    QCOMPARE(legend->size(), legend->openSize());
+    QVERIFY(savePng(canvas, "legend_peeked"));
+    QTest::mouseMove(canvas->viewport(), canvas->viewport()->rect().center());
+    QTRY_VERIFY(!legend->isOpen());
+    // A click opens it too (no hover on a touch screen), a second one folds it.
+    QTest::mouseClick(legend, Qt::LeftButton, {}, legend->rect().center());
+    QVERIFY(legend->isOpen());
+    QTest::mouseClick(legend, Qt::LeftButton, {}, QPoint(5, legend->height() - 5));
+    QVERIFY(!legend->isOpen());
+    // Back to the fitted tree: open again, hiding nothing.
+    QTest::keyClick(canvas, Qt::Key_F);
+    QTest::mouseMove(canvas->viewport(), canvas->viewport()->rect().topRight() + QPoint(-5, 5));
+    QTRY_VERIFY(legend->isOpen());
+    QVERIFY(nodesUnder(canvas, legend->geometry()).isEmpty());
+}
+
+void TestGuiPanelsPolish::legendKeepsClearOfTheOverview() {
+    QVERIFY(w_->openFile(example("latch.yaml")));
+    w_->session()->loadText(latchesYaml(200), "/tmp/latches.yaml");
+    TreeCanvas* canvas = w_->canvas();
+    CanvasLegend* legend = legendOf(w_);
+    QWidget* overview = canvas->overview();
+    for (int width : {1400, 900, 700, 520}) {
+        w_->resize(width, 700);
+        QTest::qWait(20);
+        QTest::keyClick(canvas, Qt::Key_F);
+        QVERIFY2(overview->isVisible(), qPrintable(QString::number(width)));
+        QVERIFY2(!legend->geometry().intersects(overview->geometry()),
+                 qPrintable(QStringLiteral("%1: legend %2,%3 %4x%5 (%6), overview %7,%8 %9x%10")
+                                .arg(width)
+                                .arg(legend->x())
+                                .arg(legend->y())
+                                .arg(legend->width())
+                                .arg(legend->height())
+                                .arg(legend->isOpen() ? "open" : "folded")
+                                .arg(overview->x())
+                                .arg(overview->y())
+                                .arg(overview->width())
+                                .arg(overview->height())));
+        const QStringList hidden = nodesUnder(canvas, legend->geometry());
+        QVERIFY2(hidden.isEmpty() || !legend->isOpen(), qPrintable(hidden.join(", ")));
+        if (legend->isOpen()) QVERIFY(hidden.isEmpty());
+    }
+    QVERIFY(savePng(canvas, "legend_with_overview"));
+}
+
+void TestGuiPanelsPolish::viewMenuHidesTheLegendForGood() {
+    QVERIFY(w_->openFile(example("latch.yaml")));
+    auto* show = w_->findChild<QAction*>("showLegend");
+    QVERIFY(show && show->isCheckable() && show->isChecked());
+    show->trigger();
+    QVERIFY(!legendOf(w_)->isVisible());
+    QVERIFY(!show->isChecked());
+    // Remembered: the next window starts without it.
+    delete w_;
+    w_ = new MainWindow;
+    w_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(w_));
+    QVERIFY(w_->openFile(example("latch.yaml")));
+    show = w_->findChild<QAction*>("showLegend");
+    QVERIFY(!show->isChecked());
+    QVERIFY(!legendOf(w_)->isVisible());
+    show->trigger();
+    QVERIFY(legendOf(w_)->isVisible());
+    QVERIFY(legendOf(w_)->isOpen());
 }
 
 void TestGuiPanelsPolish::timelineClickGoesToTheTickUnderTheCursor() {

@@ -10,11 +10,24 @@
 
 namespace tp::ui {
 namespace {
+constexpr const char* kLegendKey = "view/legend";
 constexpr const char* kOverviewKey = "view/overview";
 constexpr const char* kWideKey = "view/wideNodes"; // rows, column or strip
 } // namespace
 
 void addCanvasViewActions(QMenu* view, TreeCanvas* canvas) {
+    QAction* legend = view->addAction(QMenu::tr("&Legend"));
+    legend->setObjectName("showLegend");
+    legend->setCheckable(true);
+    legend->setToolTip(QMenu::tr("What the colours mean, in the canvas's corner (folded while it would hide "
+                                 "nodes)"));
+    legend->setChecked(QSettings().value(kLegendKey, true).toBool());
+    canvas->setLegendVisible(legend->isChecked());
+    QObject::connect(legend, &QAction::toggled, canvas, [canvas](bool on) {
+        QSettings().setValue(kLegendKey, on);
+        canvas->setLegendVisible(on);
+    });
+
     QAction* overview = view->addAction(QMenu::tr("&Overview"));
     overview->setObjectName("showOverview");
     overview->setCheckable(true);

@@ -1,5 +1,6 @@
 #include "tree_canvas.h"
 
+#include "canvas_legend.h"
 #include "colors.h"
 #include "document_session.h"
 #include "node_item.h"
@@ -23,117 +24,6 @@
 namespace tp::ui {
 namespace {
 
-// The legend in a corner of the canvas. A child of the view, not of the viewport: the viewport scrolls its
-// children along with the scene.
-class Legend : public QWidget {
-  public:
-    explicit Legend(QWidget* parent) : QWidget(parent) {
-        setAttribute(Qt::WA_TransparentForMouseEvents);
-        QFont f = font();
-        f.setPointSizeF(f.pointSizeF() > 0 ? f.pointSizeF() * 0.85 : 8);
-        setFont(f);
-        resize(sizeHint());
-    }
-
-    QSize sizeHint() const override {
-        const QFontMetrics fm(font());
-        auto widest = [&](const auto& rows) {
-            int w = 0;
-            for (const Row& r : rows) w = std::max(w, fm.horizontalAdvance(r.text));
-            return w;
-        };
-        const int w =
-            kPad + kSwatchW + kGap + widest(states()) + 3 * kGap + kSwatchW + kGap + widest(kinds()) + kPad;
-        const int rows = static_cast<int>(std::max(states().size(), kinds().size())) + 1;
-        return {w, 2 * kPad + rows * rowHeight(fm)};
-    }
-
-  protected:
-    void paintEvent(QPaintEvent*) override {
-        QPainter p(this);
-        p.setRenderHint(QPainter::Antialiasing);
-        p.setPen(QPen(QColor(0, 0, 0, 60), 1));
-        p.setBrush(QColor(255, 255, 255, 225));
-        p.drawRoundedRect(QRectF(rect()).adjusted(0.5, 0.5, -0.5, -0.5), 5, 5);
-        const QFontMetrics fm(font());
-        int colA = kPad, colB = kPad;
-        int w = 0;
-        for (const Row& r : states()) w = std::max(w, fm.horizontalAdvance(r.text));
-        colB = kPad + kSwatchW + kGap + w + 3 * kGap;
-        drawColumn(p, fm, colA, tr("State (border)"), states());
-        drawColumn(p, fm, colB, tr("Kind (fill)"), kinds());
-    }
-
-  private:
-    static constexpr int kPad = 7, kGap = 6, kSwatchW = 22, kSwatchH = 11;
-    enum class Swatch { Border, DimmedBorder, Fill, Frame };
-    struct Row {
-        Swatch swatch;
-        QColor color;
-        QString text;
-    };
-
-    static int rowHeight(const QFontMetrics& fm) { return std::max(fm.height(), kSwatchH) + 3; }
-
-    static std::vector<Row> states() {
-        return {{Swatch::Border, colors::state(State::Running), tr("R  running")},
-                {Swatch::Border, colors::state(State::Success), tr("S  success")},
-                {Swatch::Border, colors::state(State::Failure), tr("F  failure")},
-                {Swatch::Border, colors::state(State::Undefined), tr("\u2205  not run yet")},
-                {Swatch::DimmedBorder, colors::state(State::Success), tr("not ticked in this tick")}};
-    }
-    static std::vector<Row> kinds() {
-        return {{Swatch::Fill, colors::actionFill(), tr("action")},
-                {Swatch::Fill, colors::conditionFill(), tr("condition")},
-                {Swatch::Fill, colors::controlFill(), tr("control  -> ? => =")},
-                {Swatch::Fill, colors::templateFill(), tr("<template> hidden")},
-                {Swatch::Fill, colors::viewChildFill(), tr("its child (expanded)")},
-                {Swatch::Frame, colors::frameBorder(), tr("expanded template")}};
-    }
-
-    void drawColumn(QPainter& p, const QFontMetrics& fm, int x, const QString& title,
-                    const std::vector<Row>& rows) const {
-        const int rh = rowHeight(fm);
-        int y = kPad;
-        QFont bold = font();
-        bold.setBold(true);
-        p.setFont(bold);
-        p.setPen(colors::text());
-        p.drawText(QRect(x, y, width() - x, rh), Qt::AlignLeft | Qt::AlignVCenter, title);
-        p.setFont(font());
-        for (const Row& r : rows) {
-            y += rh;
-            const QRectF sw(x + 1.5, y + (rh - kSwatchH) / 2.0, kSwatchW - 3, kSwatchH);
-            QPen pen(r.color, 2.5);
-            QBrush brush(Qt::white);
-            p.setOpacity(1.0);
-            switch (r.swatch) {
-            case Swatch::DimmedBorder:
-                pen.setDashPattern({2.0, 1.5});
-                p.setOpacity(colors::kDimmedOpacity);
-                break;
-            case Swatch::Fill:
-                pen = QPen(QColor(120, 120, 120), 1);
-                brush = r.color;
-                break;
-            case Swatch::Frame:
-                pen = QPen(colors::frameBorder(), 1.5);
-                brush = colors::frameFill();
-                break;
-            case Swatch::Border:
-                break;
-            }
-            p.setPen(pen);
-            p.setBrush(brush);
-            p.drawRoundedRect(sw, 3, 3);
-            p.setOpacity(1.0);
-            p.setPen(colors::text());
-            p.drawText(QRect(x + kSwatchW + kGap, y, width() - x, rh), Qt::AlignLeft | Qt::AlignVCenter,
-                       r.text);
-        }
-    }
-};
-
 // Where a node is pinned across a relayout: its top centre (its box may change size when toggled).
 QPointF anchorPoint(const NodeItem* item) {
     return item->mapToScene(QPointF(0, item->rect().top()));
@@ -143,7 +33,7 @@ QPointF anchorPoint(const NodeItem* item) {
 
 TreeCanvas::TreeCanvas(DocumentSession* session, QWidget* parent)
     : QGraphicsView(parent), session_(session), scene_(new TreeScene(session, this)),
-      legend_(new Legend(this)), overview_(new OverviewMap(this)) {
+      overview_(new OverviewMap(this)) {
     setScene(scene_);
     setRenderHints(QPainter::Antialiasing | QPainter::TextAntialiasing);
     setBackgroundBrush(colors::background());
@@ -161,7 +51,7 @@ TreeCanvas::TreeCanvas(DocumentSession* session, QWidget* parent)
     connect(scene_, &TreeScene::relayouted, this, &TreeCanvas::restoreAnchor);
     connect(scene_, &TreeScene::relayouted, overview_, &OverviewMap::treeChanged);
     connect(this, &TreeCanvas::zoomChanged, overview_, &OverviewMap::viewMoved);
-    legend_->raise();
+    legend_ = new CanvasLegend(this); // after the overview, which it keeps clear of
     if (scene_->contentRect().isValid()) setSceneRect(scene_->contentRect());
 }
 
@@ -354,11 +244,6 @@ void TreeCanvas::restoreAnchor(bool newDocument) {
     const QPointF moved = viewportTransform().map(p) - anchorViewPos_;
     horizontalScrollBar()->setValue(horizontalScrollBar()->value() + qRound(moved.x()));
     verticalScrollBar()->setValue(verticalScrollBar()->value() + qRound(moved.y()));
-}
-
-void TreeCanvas::placeLegend() {
-    const QRect vp = viewport()->geometry();
-    legend_->move(vp.left() + 8, vp.bottom() - legend_->height() - 7);
 }
 
 QMenu* TreeCanvas::createContextMenu(NodeItem* item, QWidget* parent) {
@@ -568,7 +453,6 @@ void TreeCanvas::dropEvent(QDropEvent* e) {
 
 void TreeCanvas::resizeEvent(QResizeEvent* e) {
     QGraphicsView::resizeEvent(e);
-    placeLegend();
     overview_->viewMoved();
     // Until the user has moved the view, the whole tree stays in sight as the window settles.
     if (autoFit_) fitToWindow();

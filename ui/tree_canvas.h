@@ -1,6 +1,6 @@
 // The tree canvas: a QGraphicsView of a TreeScene. Wheel zoom about the cursor, Ctrl++/Ctrl+- and fit to
 // window (F, Ctrl+0), panning by dragging the background, keys E (toggle the selected node's templated node)
-// and C (collapse/expand the selected subtree), a context menu, and an always-visible legend. When the view
+// and C (collapse/expand the selected subtree), a context menu, and a legend (CanvasLegend). When the view
 // changes (a toggle here or anywhere else) the layout is redone without the view jumping: the toggled node
 // (or the selected one) stays where it was on screen. Fit and bringIntoView never zoom out below a readable
 // size (kReadableZoom); an overview in the corner (OverviewMap) shows what is out of sight.
@@ -94,12 +94,11 @@ class TreeCanvas : public QGraphicsView {
     void fit(bool readable);
     void rememberAnchor();
     void restoreAnchor(bool newDocument);
-    void placeLegend();
     void scrollContentsBy(int dx, int dy) override;
 
     DocumentSession* session_;
     TreeScene* scene_;
-    QWidget* legend_;
+    QWidget* legend_; // a CanvasLegend
     OverviewMap* overview_;
     int anchorNode_ = -1;
     QString anchorName_;
