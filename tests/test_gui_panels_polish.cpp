@@ -8,6 +8,9 @@
 #include "inspector_panel.h"
 #include "library_panel.h"
 #include "main_window.h"
+#include "memory_model.h"
+#include "memory_name_delegate.h"
+#include "memory_panel.h"
 #include "node_item.h"
 #include "overview_map.h"
 #include "text_sync.h"
@@ -17,7 +20,10 @@
 
 #include <QAction>
 #include <QLabel>
+#include <QHeaderView>
 #include <QSettings>
+#include <QTableView>
+#include <QToolTip>
 #include <QSlider>
 #include <QStyle>
 #include <QStyleOptionSlider>
@@ -92,6 +98,7 @@ class TestGuiPanelsPolish : public QObject {
     void legendFoldsOverTheTreeAndOpensOnHover();
     void legendKeepsClearOfTheOverview();
     void viewMenuHidesTheLegendForGood();
+    void memoryNamesStayDistinctWhenElided();
     void timelineClickGoesToTheTickUnderTheCursor();
     void unreadableFileSaysWhyAndKeepsTheLibrary();
     void typingThatDoesNotReadSaysWhere();
@@ -214,6 +221,49 @@ void TestGuiPanelsPolish::viewMenuHidesTheLegendForGood() {
     show->trigger();
     QVERIFY(legendOf(w_)->isVisible());
     QVERIFY(legendOf(w_)->isOpen());
+}
+
+void TestGuiPanelsPolish::memoryNamesStayDistinctWhenElided() {
+    DocumentSession s;
+    QVERIFY(s.loadText("vars:\n"
+                       "  __mission_sequence_star_latch_0_mem: 0\n"
+                       "  __mission_sequence_star_latch_1_mem: 0\n"
+                       "  __other_sequence_star_latch_1_mem: 0\n"
+                       "  x: 1\n"
+                       "nodes:\n"
+                       "  root: {type: action, assign: {x: 2}}\n"));
+    MemoryPanel panel(&s);
+    panel.resize(330, 220);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    QTableView* view = panel.view();
+    // The names take the room the values do not need.
+    QVERIFY(view->columnWidth(MemoryModel::NameColumn) > view->columnWidth(MemoryModel::ValueColumn));
+    auto* delegate = qobject_cast<MemoryNameDelegate*>(view->itemDelegateForColumn(MemoryModel::NameColumn));
+    QVERIFY(delegate);
+    QStringList shown;
+    for (const char* name : {"__mission_sequence_star_latch_0_mem", "__mission_sequence_star_latch_1_mem",
+                             "__other_sequence_star_latch_1_mem"}) {
+        const QModelIndex i = panel.indexOf(name, MemoryModel::NameColumn);
+        QVERIFY(i.isValid());
+        const QString text = delegate->shownText(i);
+        QVERIFY2(text != QLatin1String(name), qPrintable(text)); // the column is too narrow for it
+        QVERIFY2(QFontMetrics(view->font()).horizontalAdvance(text) <= view->visualRect(i).width(),
+                 qPrintable(text));
+        shown << text;
+        // Hovering shows the whole name.
+        const QPoint at = view->visualRect(i).center();
+        QHelpEvent help(QEvent::ToolTip, at, view->viewport()->mapToGlobal(at));
+        QCoreApplication::sendEvent(view->viewport(), &help);
+        QTRY_COMPARE(QToolTip::text(), QString::fromLatin1(name));
+        QToolTip::hideText();
+    }
+    // Each reads as itself: the two latches by their ends, the two instances by their starts.
+    QVERIFY2(shown.removeDuplicates() == 0, qPrintable(shown.join(" | ")));
+    QVERIFY2(shown[0].endsWith("_0_mem") && shown[1].endsWith("_1_mem"), qPrintable(shown.join(" | ")));
+    QVERIFY2(shown[1].startsWith("__mi") && shown[2].startsWith("__ot"), qPrintable(shown.join(" | ")));
+    QCOMPARE(delegate->shownText(panel.indexOf("x", MemoryModel::NameColumn)), QString("x"));
+    QVERIFY(savePng(&panel, "memory_long_names"));
 }
 
 void TestGuiPanelsPolish::timelineClickGoesToTheTickUnderTheCursor() {

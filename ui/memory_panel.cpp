@@ -2,6 +2,7 @@
 
 #include "document_session.h"
 #include "memory_model.h"
+#include "memory_name_delegate.h"
 
 #include <QCheckBox>
 #include <QHBoxLayout>
@@ -36,13 +37,14 @@ MemoryPanel::MemoryPanel(DocumentSession* session, QWidget* parent)
     // Fixed row heights: no per-row size hints to compute for 10,000 variables.
     view_->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
     view_->verticalHeader()->setDefaultSectionSize(view_->fontMetrics().height() + 6);
-    // Fixed widths, never "resize to contents": that would measure 10,000 rows. Long names (nested
-    // template members) keep both ends readable.
+    // Fixed widths, never "resize to contents": that would measure 10,000 rows. The names take the room
+    // (numbers are short); long ones (nested template members) keep their distinct ends.
     view_->setTextElideMode(Qt::ElideMiddle);
+    view_->setItemDelegateForColumn(MemoryModel::NameColumn, new MemoryNameDelegate(view_));
     view_->horizontalHeader()->setStretchLastSection(false);
     view_->horizontalHeader()->setSectionResizeMode(MemoryModel::NameColumn, QHeaderView::Stretch);
-    view_->setColumnWidth(MemoryModel::ValueColumn, 160);
-    view_->setColumnWidth(MemoryModel::ScopeColumn, 90);
+    view_->setColumnWidth(MemoryModel::ValueColumn, 110);
+    view_->setColumnWidth(MemoryModel::ScopeColumn, 70);
 
     tree_->setModel(proxy_);
     tree_->setSortingEnabled(true);
@@ -52,12 +54,13 @@ MemoryPanel::MemoryPanel(DocumentSession* session, QWidget* parent)
     tree_->setWordWrap(false);
     tree_->setUniformRowHeights(true); // no per-row size hints, as in the table
     tree_->setTextElideMode(Qt::ElideMiddle);
+    tree_->setItemDelegateForColumn(MemoryModel::NameColumn, new MemoryNameDelegate(tree_));
     tree_->setAllColumnsShowFocus(true);
     // The values take the room here: objects are long, and names are short members under their variable.
     tree_->setIndentation(14);
     tree_->header()->setStretchLastSection(false);
     tree_->header()->setSectionResizeMode(MemoryModel::ValueColumn, QHeaderView::Stretch);
-    tree_->setColumnWidth(MemoryModel::NameColumn, 150);
+    tree_->setColumnWidth(MemoryModel::NameColumn, 180);
     tree_->setColumnWidth(MemoryModel::ScopeColumn, 60);
     tree_->hide();
 
