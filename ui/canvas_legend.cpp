@@ -183,7 +183,7 @@ void CanvasLegend::place() {
         setGeometry(QRect(QPoint(tab.left(), tab.bottom() - open.height() + 1), open.size()));
     else
         setGeometry(open_ ? open : tab);
-    raise();
+    if (peeking_) raise(); // above the overview it may lie over; at rest they never meet
     if (wasOpen != open_) update();
 }
 
