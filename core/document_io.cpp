@@ -32,13 +32,15 @@ void readNodes(Value& v, Document& doc, Diagnostics& diags) {
         diags.error(v.loc, "`nodes` must be a map from node names to their fields");
         return;
     }
+    doc.nodes.reserve(doc.nodes.size() + v.entries().size());
     for (auto& e : v.entries()) {
         if (!e.value.isMap()) {
             diags.error(e.keyLoc, "node `" + e.key + "` must be a map of fields (type, children, ...)");
             continue;
         }
-        doc.nodes.push_back({e.key, e.keyLoc, std::move(e.value)});
+        doc.nodes.push_back({std::move(e.key), e.keyLoc, std::move(e.value)});
     }
+    v = Value(); // the moved-from entries (a million for a flat sequence) are not needed any more
 }
 
 // The `# ...` comment block right above a template's name, without the `#`s: what the template does.

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <set>
+#include <span>
 #include <unordered_set>
 
 namespace tp {
@@ -515,7 +516,6 @@ void Expander::checkUnusedTemplate(const TemplateDecl& t) {
 void Expander::link(const Document& doc) {
     (void)doc;
     const int n = static_cast<int>(tree_.nodes.size());
-    std::vector<std::string> parentName(n);
     for (int i = 0; i < n; ++i) {
         TreeNode& node = tree_.nodes[i];
         const Value* ch = node.fields.find("children");
@@ -531,7 +531,9 @@ void Expander::link(const Document& doc) {
                                                       "missing or empty)");
             continue;
         }
-        std::vector<Value> items = ch->isList() ? ch->items() : std::vector<Value>{*ch};
+        // The items in place (a copy would cost a Value a child: a million for a flat sequence).
+        const std::span<const Value> items =
+            ch->isList() ? std::span<const Value>(ch->items()) : std::span<const Value>(ch, 1);
         if (ch->isScalar())
             diags_.warning(ch->loc,
                            "`children` of `" + node.name + "` should be a list: [" + ch->text() + "]");
@@ -549,8 +551,9 @@ void Expander::link(const Document& doc) {
             }
             if (tree_.nodes[c].parent >= 0) {
                 if (duplicated_.count(item.text())) continue; // already reported as a duplicate
-                diags_.error(item.loc, "node `" + item.text() + "` has two parents: `" + parentName[c] +
-                                           "` and `" + node.name + "`");
+                diags_.error(item.loc, "node `" + item.text() + "` has two parents: `" +
+                                           tree_.nodes[tree_.nodes[c].parent].name + "` and `" + node.name +
+                                           "`");
                 continue;
             }
             if (c == i) {
@@ -558,7 +561,6 @@ void Expander::link(const Document& doc) {
                 continue;
             }
             tree_.nodes[c].parent = i;
-            parentName[c] = node.name;
             node.children.push_back(c);
         }
     }
@@ -661,6 +663,9 @@ void Expander::checkCycles() {
 Tree Expander::run(const Document& doc) {
     tree_.variables = lib_.importedVariables;
     for (auto& v : declaredVariables(doc, diags_)) tree_.variables.push_back(std::move(v));
+    // At least one node per declaration: no doubling of a million-node vector while it is filled.
+    tree_.nodes.reserve(std::min(doc.nodes.size(), opt_.maxNodes));
+    tree_.byName.reserve(std::min(doc.nodes.size(), opt_.maxNodes));
     for (const auto& nd : doc.nodes) addNode(nd.name, nd.loc, nd.body, -1, 0);
     link(doc);
     checkCycles();

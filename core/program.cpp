@@ -462,6 +462,12 @@ Program Compiler::run() {
     const auto& nodes = tree_.nodes;
     p_.memory = opt_.memory;
     // Slot i is __STATE__ of node i: a node's state is its memory slot, nothing is kept twice.
+    const std::size_t slots = nodes.size() + tree_.variables.size();
+    p_.slotByName.reserve(slots);
+    p_.slotNames.reserve(slots);
+    p_.initial.reserve(slots);
+    p_.slotScope.reserve(slots);
+    p_.childIndex.reserve(nodes.size());
     for (const auto& n : nodes) slotFor("__STATE__" + n.name);
     for (std::size_t i = 0; i < nodes.size(); ++i) p_.initial[i] = static_cast<double>(State::Undefined);
     std::vector<std::vector<RawAssign>> assigns(nodes.size());

@@ -6,7 +6,7 @@
 namespace tp {
 
 const Value::Entry* Value::findEntry(std::string_view key) const {
-    for (const auto& e : entries_)
+    for (const auto& e : entries())
         if (e.key == key) return &e;
     return nullptr;
 }
@@ -17,7 +17,8 @@ const Value* Value::find(std::string_view key) const {
 }
 
 Value* Value::find(std::string_view key) {
-    for (auto& e : entries_)
+    if (!findEntry(key)) return nullptr; // a miss changes nothing: the items stay shared
+    for (auto& e : entries())
         if (e.key == key) return &e.value;
     return nullptr;
 }
@@ -28,13 +29,13 @@ void Value::set(std::string key, Value v, SourceLoc keyLoc) {
         *existing = std::move(v);
         return;
     }
-    entries_.push_back({std::move(key), keyLoc, std::move(v)});
+    entries().push_back({std::move(key), keyLoc, std::move(v)});
 }
 
 bool Value::remove(std::string_view key) {
-    auto it = std::find_if(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.key == key; });
-    if (it == entries_.end()) return false;
-    entries_.erase(it);
+    if (!findEntry(key)) return false;
+    auto& es = entries();
+    es.erase(std::find_if(es.begin(), es.end(), [&](const Entry& e) { return e.key == key; }));
     return true;
 }
 
@@ -123,9 +124,9 @@ bool Value::operator==(const Value& o) const {
     case Kind::Scalar:
         return text_ == o.text_;
     case Kind::List:
-        return items_ == o.items_;
+        return items_ == o.items_ || items() == o.items();
     case Kind::Map:
-        return entries_ == o.entries_;
+        return items_ == o.items_ || entries() == o.entries();
     }
     return false;
 }

@@ -62,12 +62,22 @@ class TextMapBuilder {
     std::vector<TextSpan> more_;    // all spans, once there are more than small_ holds
 };
 
+// Lists and maps share their items between copies until one of them is changed (copy on write), so a
+// copy costs a pointer: the expanded tree's nodes keep the document's fields this way, and a million-node
+// file is not held twice. A Value that handed out a non-const reference into its items (items(),
+// entries(), find(), as std::vector would) copies them when it is copied itself, so that such a reference
+// never writes into another Value; forgetReferences() ends that.
 class Value {
   public:
     enum class Kind : std::uint8_t { Null, Scalar, List, Map };
     struct Entry;
 
     Value() = default;
+    Value(const Value& o);
+    Value(Value&& o) noexcept = default;
+    Value& operator=(const Value& o);
+    Value& operator=(Value&& o) noexcept = default;
+    ~Value() = default;
     // These and push are defined below Entry: making, moving or destroying a Value instantiates the
     // members of std::vector<Entry>, which need Entry complete (clang instantiates them at once).
     static Value null(SourceLoc loc = {});
@@ -99,19 +109,23 @@ class Value {
     SourceLoc locate(int offset) const;
 
     // List items.
-    const std::vector<Value>& items() const { return items_; }
-    std::vector<Value>& items() { return items_; }
+    const std::vector<Value>& items() const;
+    std::vector<Value>& items();
     void push(Value v);
 
     // Map entries in document order.
-    const std::vector<Entry>& entries() const { return entries_; }
-    std::vector<Entry>& entries() { return entries_; }
+    const std::vector<Entry>& entries() const;
+    std::vector<Entry>& entries();
     const Value* find(std::string_view key) const;
     Value* find(std::string_view key);
     const Entry* findEntry(std::string_view key) const;
     // Replaces the value of `key`, or appends it.
     void set(std::string key, Value v, SourceLoc keyLoc = {});
     bool remove(std::string_view key);
+
+    // The caller holds no reference into the items any more (a reader that finished a list or map):
+    // copies of this Value may share them again.
+    void forgetReferences() { lent_ = false; }
 
     // Structural equality; locations (and position maps) are ignored.
     bool operator==(const Value& other) const;
@@ -120,10 +134,14 @@ class Value {
     bool quoted = false; // written quoted ('…' or "…"): a quoted ~ is text, not null
 
   private:
+    struct Items;
+    // The items, this Value's alone (copied first if another Value shares them), for changing them.
+    Items& own();
+
     Kind kind_ = Kind::Null;
+    bool lent_ = false; // a non-const reference into items_ was handed out: copies copy the items
     std::string text_;
-    std::vector<Value> items_;
-    std::vector<Entry> entries_;
+    std::shared_ptr<Items> items_; // null while there are none
     TextMap textMap_;
 };
 
@@ -133,6 +151,44 @@ struct Value::Entry {
     Value value;
     bool operator==(const Entry& o) const { return key == o.key && value == o.value; }
 };
+
+struct Value::Items {
+    std::vector<Value> items;
+    std::vector<Entry> entries;
+};
+
+inline Value::Value(const Value& o)
+    : loc(o.loc), quoted(o.quoted), kind_(o.kind_), text_(o.text_),
+      items_(o.lent_ && o.items_ ? std::make_shared<Items>(*o.items_) : o.items_), textMap_(o.textMap_) {}
+
+inline Value& Value::operator=(const Value& o) {
+    if (this != &o) *this = Value(o);
+    return *this;
+}
+
+inline Value::Items& Value::own() {
+    if (!items_)
+        items_ = std::make_shared<Items>();
+    else if (items_.use_count() > 1)
+        items_ = std::make_shared<Items>(*items_);
+    lent_ = true;
+    return *items_;
+}
+
+inline std::vector<Value>& Value::items() {
+    return own().items;
+}
+inline std::vector<Value::Entry>& Value::entries() {
+    return own().entries;
+}
+inline const std::vector<Value>& Value::items() const {
+    static const std::vector<Value> none;
+    return items_ ? items_->items : none;
+}
+inline const std::vector<Value::Entry>& Value::entries() const {
+    static const std::vector<Entry> none;
+    return items_ ? items_->entries : none;
+}
 
 inline Value Value::null(SourceLoc loc) {
     Value v;
@@ -159,7 +215,7 @@ inline Value Value::map(SourceLoc loc) {
     return v;
 }
 inline void Value::push(Value v) {
-    items_.push_back(std::move(v));
+    items().push_back(std::move(v));
 }
 
 } // namespace tp

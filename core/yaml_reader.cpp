@@ -507,6 +507,7 @@ class Builder : public YAML::EventHandler {
     void close() {
         Frame f = std::move(stack_.back());
         stack_.pop_back();
+        f.value.forgetReferences(); // complete: its copies (anchors, the expanded tree's) share its items
         if (keyPosition()) {
             remember(f.anchor, f.value, f.size);
             badKey(f.value.loc);
