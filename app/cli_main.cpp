@@ -359,12 +359,14 @@ int emit(const Args& a, const std::string& text) {
     return 0;
 }
 
-std::unique_ptr<Build> load(const Args& a) {
+// `keepNodeDecls` false: the command never reads the document's node declarations after the build.
+std::unique_ptr<Build> load(const Args& a, bool keepNodeDecls = true) {
     g_doing = "reading " + a.file + (a.samples.empty() ? "" : " and the samples file " + a.samples);
     BuildOptions opt;
     opt.strict = a.strict;
     opt.samplesFile = a.samples;
     opt.memory = a.memory;
+    opt.keepNodeDecls = keepNodeDecls;
     return buildFromFile(a.file, opt);
 }
 
@@ -375,7 +377,7 @@ bool isInputFile(const Build& b) {
 }
 
 int cmdValidate(const Args& a) {
-    auto b = load(a);
+    auto b = load(a, false);
     if (isInputFile(*b)) {
         if (!a.samples.empty()) {
             std::cerr << a.file << ": error: this is an input-samples file, not a tree: --samples goes with "
@@ -442,7 +444,7 @@ std::string locText(const SourceLoc& l, const std::string& file) {
 }
 
 int cmdRun(const Args& a) {
-    auto b = load(a);
+    auto b = load(a, false);
     if (isInputFile(*b)) {
         std::cerr << a.file
                   << ": error: this is an input-samples file, not a tree: use `treeplate-cli run TREE "

@@ -21,6 +21,7 @@ void finish(Build& b, const BuildOptions& opt) {
     // The samples file is compiled as it is read; the tree's own samples do not run.
     if (!opt.samplesFile.empty()) b.tree.samples = Value();
     b.memory = chooseMemory(*b.document, b.library.memoryImport, b.tree, opt.memory);
+    if (!opt.keepNodeDecls) std::vector<NodeDecl>().swap(b.document->nodes); // the tree shares their fields
     CompileOptions copt;
     copt.strict = opt.strict;
     copt.memory = b.memory.kind;
@@ -66,10 +67,23 @@ std::unique_ptr<Build> buildFromDocument(Document doc, const BuildOptions& opt) 
 
 Document expandedDocument(const Build& build) {
     Document out;
-    if (build.document) {
-        out = *build.document;
+    if (build.document) { // all but its nodes and templates, which the expansion replaces
+        const Document& d = *build.document;
+        out.path = d.path;
+        out.imports = d.imports;
+        out.common = d.common;
+        out.root = d.root;
+        out.variables = d.variables;
+        out.set = d.set;
+        out.vars = d.vars;
+        out.ros = d.ros;
+        out.memory = d.memory;
+        out.samples = d.samples;
+        out.extra = d.extra;
+        out.sectionOrder = d.sectionOrder;
+        out.sectionPlaces = d.sectionPlaces;
+        out.hasNodes = d.hasNodes;
     }
-    out.templates.clear();
     // Only the JavaScript memory's part of `import` stays (its scripts); the memory is written explicitly,
     // so the expansion runs on the memory the original ran on.
     Value memoryImport;
@@ -88,12 +102,13 @@ Document expandedDocument(const Build& build) {
         if (std::find(out.sectionOrder.begin(), out.sectionOrder.end(), "memory") == out.sectionOrder.end())
             out.sectionOrder.insert(out.sectionOrder.begin(), "memory");
     }
-    out.nodes.clear();
     out.hasNodes = true;
+    out.nodes.reserve(build.tree.nodes.size());
     for (const auto& n : build.tree.nodes) {
         Value body = n.fields;
         body.set("type", Value::scalar(std::string(nodeTypeName(n.type))));
-        out.nodes.push_back({n.name, n.loc, body});
+        body.forgetReferences(); // none is kept: the writer's copies share its items
+        out.nodes.push_back({n.name, n.loc, std::move(body)});
     }
     // Variables the document did not declare itself (imports, template `vars`) join `vars`.
     std::set<std::string> own;

@@ -22,8 +22,12 @@ struct BuildOptions {
     // An input file whose samples replace the document's `samples`: compiled straight from the file, one
     // sample at a time (Build::tree.samples is then null).
     std::string samplesFile;
-    std::optional<MemoryKind> memory; // overrides the document's choice (the CLI's --memory)
+    std::optional<MemoryKind> memory;  // overrides the document's choice (the CLI's --memory)
     BuildProgress* progress = nullptr; // reading progress and Cancel, for a build off the UI thread
+    // False: the document's node declarations are dropped once the tree is expanded, before it compiles
+    // (the CLI's validate and run never read them again; a million-node file is then not held twice).
+    // Build::document keeps everything else.
+    bool keepNodeDecls = true;
 };
 
 struct Build {

@@ -8,6 +8,7 @@
 #include <set>
 #include <span>
 #include <unordered_set>
+#include <utility>
 
 namespace tp {
 
@@ -518,7 +519,8 @@ void Expander::link(const Document& doc) {
     const int n = static_cast<int>(tree_.nodes.size());
     for (int i = 0; i < n; ++i) {
         TreeNode& node = tree_.nodes[i];
-        const Value* ch = node.fields.find("children");
+        // Read through const: a non-const find would unshare the fields from the document's.
+        const Value* ch = std::as_const(node.fields).find("children");
         if (!isControl(node.type)) {
             if (ch && ch->isList() && !ch->items().empty())
                 diags_.warning(ch->loc, "`" + node.name + "` is a " + std::string(nodeTypeName(node.type)) +

@@ -344,6 +344,7 @@ class ExprCompiler {
 
     CompiledExpr take() {
         CompiledExpr e;
+        code_.shrink_to_fit(); // kept for the whole run, one per expression of the tree
         e.code_ = std::move(code_);
         e.maxStack_ = maxStack_;
         return e;

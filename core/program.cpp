@@ -5,6 +5,7 @@
 #include "js_scan.h"
 #include "samples_reader.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -468,9 +469,17 @@ Program Compiler::run() {
     p_.initial.reserve(slots);
     p_.slotScope.reserve(slots);
     p_.childIndex.reserve(nodes.size());
+    // About one rule and one expression per leaf: no doubling of the biggest vectors while they fill.
+    std::size_t leaves = 0;
+    for (const auto& n : nodes) leaves += isControl(n.type) ? 0 : 1;
+    p_.exprs.reserve(leaves);
+    p_.rules.reserve(leaves);
     for (const auto& n : nodes) slotFor("__STATE__" + n.name);
     for (std::size_t i = 0; i < nodes.size(); ++i) p_.initial[i] = static_cast<double>(State::Undefined);
-    std::vector<std::vector<RawAssign>> assigns(nodes.size());
+    // Only actions have assignments: no slot for every node when there are none (a tree of conditions).
+    const bool anyAction =
+        std::any_of(nodes.begin(), nodes.end(), [](const TreeNode& n) { return n.type == NodeType::Action; });
+    std::vector<std::vector<RawAssign>> assigns(anyAction ? nodes.size() : 0);
     if (js()) {
         declareJsVariables();
         p_.js.scripts = opt_.scripts;

@@ -27,7 +27,6 @@ namespace {
 
 constexpr std::uint32_t kSeed = 20240611;
 
-
 // `count` latches under one parallel root: root -> l<K> (t/latch) -> c<K> (a condition on x).
 std::string latchText(int count) {
     std::mt19937 rng(kSeed);
@@ -137,7 +136,6 @@ struct Inputs {
     }
 };
 
-
 // ---- Loading --------------------------------------------------------------------------------------------
 
 void BM_BuildLatches(benchmark::State& state) {
@@ -158,6 +156,33 @@ void BM_BuildLatches(benchmark::State& state) {
         benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
     state.SetLabel(cat("load+expand+compile, ", thousands(count), " latches (",
                        thousands(static_cast<long long>(nodes)), " nodes, ",
+                       thousands(static_cast<long long>(text.size() / 1024)), " KiB)"));
+}
+
+// One sequence over `count` conditions, as test_hostile_input's million-node test and
+// `tests/gen_big_trees.py flat N` write it (issue 11: 999,999 of them load in under 10 s and 1 GB).
+std::string flatText(int count) {
+    std::string text = "vars: {x: 0}\nnodes:\n  root: {type: sequence, children: [";
+    for (int i = 0; i < count; ++i) text += cat(i ? ", c" : "c", std::to_string(i));
+    text += "]}\n";
+    for (int i = 0; i < count; ++i) text += cat("  c", std::to_string(i), ": {type: condition, S: x = 0}\n");
+    return text;
+}
+
+void BM_BuildFlat(benchmark::State& state) {
+    const int count = static_cast<int>(state.range(0));
+    const std::string text = flatText(count);
+    for (auto _ : state) {
+        auto b = tp::buildFromText(text, "flat.yaml");
+        if (!b->runnable()) {
+            state.SkipWithError(cat("not runnable: ", b->diags.formatAll()).c_str());
+            break;
+        }
+        benchmark::DoNotOptimize(b);
+    }
+    state.counters["builds/s"] =
+        benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+    state.SetLabel(cat("load+expand+compile, one sequence of ", thousands(count), " conditions (",
                        thousands(static_cast<long long>(text.size() / 1024)), " KiB)"));
 }
 
@@ -323,6 +348,7 @@ void BM_TraceMemoryAt(benchmark::State& state) {
 // out of the figure.
 BENCHMARK(BM_ParseLatches)->Arg(10000)->MinWarmUpTime(0.5)->MinTime(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BuildLatches)->Arg(10000)->MinWarmUpTime(0.5)->MinTime(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BuildFlat)->Arg(100000)->MinWarmUpTime(0.5)->MinTime(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BuildRandom)->Arg(8192)->Arg(65536)->MinWarmUpTime(0.5)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TickRandom)->Arg(1024)->Arg(8192)->Arg(65536)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TickRandomNoTrace)->Arg(1024)->Arg(8192)->Arg(65536)->Unit(benchmark::kMicrosecond);
