@@ -109,11 +109,11 @@ class Expander {
     Diagnostics& diags_;
     ExpandOptions opt_;
     Tree tree_;
-    std::vector<std::vector<Value>> pendingViewChildren_; // per instance, names before resolution
-    std::unordered_set<std::string> failed_;              // nodes that could not be built (no cascades)
+    std::vector<std::vector<Value>> pendingViewChildren_;    // per instance, names before resolution
+    std::unordered_set<std::string> failed_;                 // nodes that could not be built (no cascades)
     std::unordered_map<std::string, std::string> failedWhy_; // ... and the error that said why
-    std::unordered_set<std::string> duplicated_;          // names made twice (the first one is kept)
-    std::set<int> inCycle_;                               // nodes of a reported cycle (not root candidates)
+    std::unordered_set<std::string> duplicated_;             // names made twice (the first one is kept)
+    std::set<int> inCycle_; // nodes of a reported cycle (not root candidates)
     std::set<std::string> usedTemplates_;
     // Set by the first error that says the expansion runs away (too many nodes, too much text, too deep):
     // nothing more is expanded, so there is one message rather than one per branch of a growing tree.
@@ -562,10 +562,9 @@ void Expander::link(const Document& doc) {
                                  "child `" + item.text() + "` of `" + node.name + "` does not exist");
                 if (!tooLarge_) {
                     auto why = failedWhy_.find(item.text());
-                    tree_.broken.push_back({static_cast<int>(i), static_cast<int>(node.children.size()),
-                                            item.text(), item.loc,
-                                            why != failedWhy_.end() ? why->second
-                                                                    : "`" + item.text() + "` is not declared"});
+                    tree_.broken.push_back(
+                        {static_cast<int>(i), static_cast<int>(node.children.size()), item.text(), item.loc,
+                         why != failedWhy_.end() ? why->second : "`" + item.text() + "` is not declared"});
                 }
                 continue;
             }
@@ -682,7 +681,8 @@ void Expander::checkCycles() {
 
 const SourceLoc& Expander::declaredAt(int node) const {
     const TreeNode& n = tree_.nodes[node];
-    if (n.instance >= 0 && tree_.instances[n.instance].rootNode == node) return tree_.instances[n.instance].loc;
+    if (n.instance >= 0 && tree_.instances[n.instance].rootNode == node)
+        return tree_.instances[n.instance].loc;
     return n.loc;
 }
 
@@ -710,8 +710,9 @@ Tree Expander::run(const Document& doc) {
         }
         for (std::size_t i = 0; i < reached.size(); ++i)
             if (!reached[i] && tree_.nodes[i].parent < 0 && !inCycle_.count(static_cast<int>(i)))
-                diags_.warning(declaredAt(static_cast<int>(i)), "node `" + tree_.nodes[i].name +
-                                                       "` is not reachable from the root and never runs");
+                diags_.warning(declaredAt(static_cast<int>(i)),
+                               "node `" + tree_.nodes[i].name +
+                                   "` is not reachable from the root and never runs");
     }
     for (const auto& t : doc.templates)
         if (!usedTemplates_.count(t.name)) checkUnusedTemplate(t);

@@ -7,7 +7,8 @@ namespace tp {
 namespace {
 
 // Every part is laid out in a frame of its own (one layoutTree or layoutTidy call, or one wide node's block);
-// a frame sits at an offset in its parent frame. Offsets are summed once at the end, so nesting costs nothing.
+// a frame sits at an offset in its parent frame. Offsets are summed once at the end, so nesting costs
+// nothing.
 struct Frame {
     int parent = -1;
     double x = 0, y = 0;
@@ -40,7 +41,8 @@ class Wrapper {
         edgeInto_.assign(n_, {});
         blocks_.resize(n_);
         placeholderHeight_ = 0;
-        for (const LayoutInput::Node& node : in_.nodes) placeholderHeight_ = std::max(placeholderHeight_, node.height);
+        for (const LayoutInput::Node& node : in_.nodes)
+            placeholderHeight_ = std::max(placeholderHeight_, node.height);
         if (placeholderHeight_ <= 0) placeholderHeight_ = 1;
 
         std::vector<int> roots, preorder;
@@ -62,7 +64,7 @@ class Wrapper {
     bool ok_ = true;
     std::string error_;
     std::vector<Frame> frames_;
-    std::vector<int> frameOf_, edgeFrame_;          // per node: the frame of its centre, of the edge into it
+    std::vector<int> frameOf_, edgeFrame_;           // per node: the frame of its centre, of the edge into it
     std::vector<LayoutPoint> local_;                 // per node: its centre in its frame
     std::vector<std::vector<LayoutPoint>> edgeInto_; // per node: the edge from its parent, in edgeFrame_
     std::vector<Block> blocks_;                      // per wide node
@@ -74,7 +76,8 @@ class Wrapper {
         return static_cast<size_t>(v) < in_.children.size() ? in_.children[v] : none;
     }
     bool isWide(int v) const {
-        return wide_.mode != WideNodes::Mode::Strip && static_cast<int>(kids(v).size()) > std::max(1, wide_.threshold);
+        return wide_.mode != WideNodes::Mode::Strip &&
+               static_cast<int>(kids(v).size()) > std::max(1, wide_.threshold);
     }
 
     LayoutResult failure() const {
@@ -109,7 +112,7 @@ class Wrapper {
         LayoutInput sub;
         sub.rankSep = in_.rankSep;
         sub.nodeSep = in_.nodeSep;
-        std::vector<int> original; // by local index; -1 for a placeholder
+        std::vector<int> original;               // by local index; -1 for a placeholder
         std::vector<std::pair<int, int>> placed; // (wide node, its first placeholder), local indices
         auto add = [&](int v, double w, double h) {
             sub.nodes.push_back({w, h});
@@ -171,8 +174,9 @@ class Wrapper {
         return part;
     }
 
-    // Packs wide node w's children's subtrees: rows of at most `threshold` (balanced, so the last row is not a
-    // stub), or one column; left-aligned, so equal children form a grid. A lane at the left carries the bus.
+    // Packs wide node w's children's subtrees: rows of at most `threshold` (balanced, so the last row is not
+    // a stub), or one column; left-aligned, so equal children form a grid. A lane at the left carries the
+    // bus.
     void packBlock(int w) {
         Block& b = blocks_[w];
         b.frame = newFrame();
@@ -269,7 +273,8 @@ class Wrapper {
         };
         for (int v = 0; v < n_; ++v)
             for (int c : kids(v)) r.edges.push_back(moved(std::move(edgeInto_[c]), edgeFrame_[c]));
-        for (std::size_t i = 0; i < buses_.size(); ++i) r.buses.push_back(moved(std::move(buses_[i]), busFrame_[i]));
+        for (std::size_t i = 0; i < buses_.size(); ++i)
+            r.buses.push_back(moved(std::move(buses_[i]), busFrame_[i]));
         return r;
     }
 };
@@ -279,7 +284,8 @@ class Wrapper {
 LayoutResult layoutWrapped(const LayoutInput& in, const WideNodes& wide, int dotLimit) {
     bool anyWide = false;
     if (wide.mode != WideNodes::Mode::Strip)
-        for (const std::vector<int>& c : in.children) anyWide |= static_cast<int>(c.size()) > std::max(1, wide.threshold);
+        for (const std::vector<int>& c : in.children)
+            anyWide |= static_cast<int>(c.size()) > std::max(1, wide.threshold);
     if (!anyWide) return layoutTree(in, dotLimit);
     if (std::string error = checkLayoutInput(in); !error.empty()) {
         LayoutResult r;

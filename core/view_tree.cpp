@@ -19,7 +19,8 @@ class Builder {
     Builder(const Tree& t, const ViewOptions& o, const std::vector<double>* m)
         : tree_(t), opt_(o), memory_(m), onPath_(t.nodes.size(), 0) {
         if (opt_.showBroken)
-            for (int b = 0; b < static_cast<int>(t.broken.size()); ++b) brokenOf_[t.broken[b].parent].push_back(b);
+            for (int b = 0; b < static_cast<int>(t.broken.size()); ++b)
+                brokenOf_[t.broken[b].parent].push_back(b);
     }
 
     int visit(int node, int parent) {

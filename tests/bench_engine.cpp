@@ -169,11 +169,10 @@ std::string flatText(int count) {
     return text;
 }
 
-void BM_BuildFlat(benchmark::State& state) {
-    const int count = static_cast<int>(state.range(0));
-    const std::string text = flatText(count);
+// Builds `text` (load, expand, compile) once an iteration; stops with the diagnostics when it cannot run.
+void buildEach(benchmark::State& state, const std::string& text, const char* file) {
     for (auto _ : state) {
-        auto b = tp::buildFromText(text, "flat.yaml");
+        auto b = tp::buildFromText(text, file);
         if (!b->runnable()) {
             state.SkipWithError(cat("not runnable: ", b->diags.formatAll()).c_str());
             break;
@@ -182,6 +181,12 @@ void BM_BuildFlat(benchmark::State& state) {
     }
     state.counters["builds/s"] =
         benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void BM_BuildFlat(benchmark::State& state) {
+    const int count = static_cast<int>(state.range(0));
+    const std::string text = flatText(count);
+    buildEach(state, text, "flat.yaml");
     state.SetLabel(cat("load+expand+compile, one sequence of ", thousands(count), " conditions (",
                        thousands(static_cast<long long>(text.size() / 1024)), " KiB)"));
 }
@@ -205,16 +210,7 @@ void BM_ParseLatches(benchmark::State& state) {
 
 void BM_BuildRandom(benchmark::State& state) {
     const RandomTree tree = TreeWriter(kSeed).make(static_cast<int>(state.range(0)));
-    for (auto _ : state) {
-        auto b = tp::buildFromText(tree.text, "random.yaml");
-        if (!b->runnable()) {
-            state.SkipWithError(cat("not runnable: ", b->diags.formatAll()).c_str());
-            break;
-        }
-        benchmark::DoNotOptimize(b);
-    }
-    state.counters["builds/s"] =
-        benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+    buildEach(state, tree.text, "random.yaml");
     state.SetLabel(cat("load+compile, random tree of ", thousands(tree.nodes), " nodes"));
 }
 

@@ -121,8 +121,8 @@ void TestGuiBigTrees::fitKeepsNodesReadable() {
     QVERIFY(inSight("root"));
     QVERIFY2(itemsInSight() >= 20, qPrintable(QString::number(itemsInSight())));
     QVERIFY(canvas()->overview()->isVisible());
-    QVERIFY(canvas()->viewport()->rect().contains(canvas()->overview()->geometry().translated(
-        -canvas()->viewport()->pos())));
+    QVERIFY(canvas()->viewport()->rect().contains(
+        canvas()->overview()->geometry().translated(-canvas()->viewport()->pos())));
     // Ctrl+0 does the same; zooming out by hand is still possible.
     QTest::keyClick(canvas(), Qt::Key_Minus, Qt::ControlModifier);
     QVERIFY(canvas()->zoom() < TreeCanvas::kReadableZoom);
@@ -187,8 +187,8 @@ void TestGuiBigTrees::outlineFilterAndClickSelect() {
     QTest::mouseClick(filter, Qt::LeftButton);
     QTest::keyClicks(filter, "l1500");
     const QAbstractItemModel* m = outline()->model();
-    QCOMPARE(m->rowCount(), 1);                    // the root
-    QCOMPARE(m->rowCount(m->index(0, 0)), 1);      // l1500 alone
+    QCOMPARE(m->rowCount(), 1);               // the root
+    QCOMPARE(m->rowCount(m->index(0, 0)), 1); // l1500 alone
     const QModelIndex row = outlineRow("l1500");
     QVERIFY(row.isValid());
     QCOMPARE(row.siblingAtColumn(OutlineModel::Kind).data().toString(), QString("<latch>"));
@@ -219,7 +219,8 @@ void TestGuiBigTrees::canvasSelectionShowsInOutline() {
     QVERIFY(outline()->viewport()->rect().intersects(outline()->visualRect(outline()->currentIndex())));
     // The canvas did not move for a click on it.
     QCOMPARE(canvas()->zoom(), zoom);
-    QCOMPARE(QPoint(canvas()->horizontalScrollBar()->value(), canvas()->verticalScrollBar()->value()), scroll);
+    QCOMPARE(QPoint(canvas()->horizontalScrollBar()->value(), canvas()->verticalScrollBar()->value()),
+             scroll);
 }
 
 // Expanding l2 on the canvas (E) gives its row the members; F10 colours the marks with the shown tick.
@@ -276,7 +277,8 @@ void TestGuiBigTrees::overviewClickMovesTheCanvas() {
     const QPointF wanted = map->toScene(target);
     const QPointF centre = canvas()->mapToScene(canvas()->viewport()->rect().center());
     QVERIFY2(std::abs(centre.x() - wanted.x()) < 5 && std::abs(centre.y() - wanted.y()) < 5,
-             qPrintable(QString("%1,%2 vs %3,%4").arg(centre.x()).arg(centre.y()).arg(wanted.x()).arg(wanted.y())));
+             qPrintable(
+                 QString("%1,%2 vs %3,%4").arg(centre.x()).arg(centre.y()).arg(wanted.x()).arg(wanted.y())));
     QVERIFY(map->frameRect().contains(target));
     // Off in View ▸ Overview.
     w_->findChild<QAction*>("showOverview")->trigger();
@@ -298,8 +300,11 @@ void TestGuiBigTrees::editKeepsTheTreeInView() {
     QVERIFY(w_->openFile(path));
     QTRY_COMPARE(canvas()->treeScene()->nodeItems().size(), std::size_t(4));
     auto treeShown = [&] {
-        return canvas()->viewport()->rect().adjusted(-3, -3, 3, 3).contains(
-            canvas()->mapFromScene(canvas()->treeScene()->contentRect()).boundingRect());
+        return canvas()
+            ->viewport()
+            ->rect()
+            .adjusted(-3, -3, 3, 3)
+            .contains(canvas()->mapFromScene(canvas()->treeScene()->contentRect()).boundingRect());
     };
     QTRY_VERIFY(treeShown());
     QTest::mouseClick(canvas()->viewport(), Qt::LeftButton, {}, onScreen("c0").center());

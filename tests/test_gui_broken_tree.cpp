@@ -89,7 +89,8 @@ void TestGuiBrokenTree::brokenChildrenAreDrawnInPlace() {
     QVERIFY(ghost->isBroken() && c->isBroken());
     QCOMPARE(ghost->fillColor(), colors::brokenFill());
     QCOMPARE(c->fillColor(), colors::brokenFill());
-    QVERIFY(a->pos().x() < ghost->pos().x() && ghost->pos().x() < b->pos().x() && b->pos().x() < c->pos().x());
+    QVERIFY(a->pos().x() < ghost->pos().x() && ghost->pos().x() < b->pos().x() &&
+            b->pos().x() < c->pos().x());
     QCOMPARE(ghost->pos().y(), a->pos().y());
     QVERIFY(w_->canvas()->treeScene()->edgeTo(ghost));
     QVERIFY(w_->canvas()->treeScene()->edgeTo(c));

@@ -166,7 +166,8 @@ std::string checkLayout(const LayoutInput& in, const LayoutResult& r) {
 
 // A wide node's children in reading order: row by row (top to bottom), left to right in a row, at most
 // `perRow` to a row; `rows` gets the number of rows.
-std::string findWrapDisorder(const LayoutInput& in, const LayoutResult& r, int parent, int perRow, int& rows) {
+std::string findWrapDisorder(const LayoutInput& in, const LayoutResult& r, int parent, int perRow,
+                             int& rows) {
     const std::vector<int>& c = in.children[parent];
     rows = c.empty() ? 0 : 1;
     int inRow = 1;
@@ -174,11 +175,13 @@ std::string findWrapDisorder(const LayoutInput& in, const LayoutResult& r, int p
         const LayoutPoint a = r.centers[c[k - 1]], b = r.centers[c[k]];
         const double topA = rectOf(in, r, c[k - 1]).top, topB = rectOf(in, r, c[k]).top;
         if (std::abs(topA - topB) < kTolerance && b.x > a.x) {
-            if (++inRow > perRow) return "row " + std::to_string(rows) + " has more than " + std::to_string(perRow);
+            if (++inRow > perRow)
+                return "row " + std::to_string(rows) + " has more than " + std::to_string(perRow);
         } else if (topB > topA && b.x < a.x) {
             ++rows, inRow = 1;
         } else {
-            return "children " + std::to_string(c[k - 1]) + " and " + std::to_string(c[k]) + " are not in reading order";
+            return "children " + std::to_string(c[k - 1]) + " and " + std::to_string(c[k]) +
+                   " are not in reading order";
         }
     }
     return {};
@@ -199,7 +202,8 @@ std::string findEdgeThroughBox(const LayoutInput& in, const LayoutResult& r, siz
                     const Rect box = rectOf(in, r, v);
                     const double l = std::min(a.x, b.x), rt = std::max(a.x, b.x);
                     const double t = std::min(a.y, b.y), bt = std::max(a.y, b.y);
-                    if (rt > box.left + 0.5 && l < box.right - 0.5 && bt > box.top + 0.5 && t < box.bottom - 0.5)
+                    if (rt > box.left + 0.5 && l < box.right - 0.5 && bt > box.top + 0.5 &&
+                        t < box.bottom - 0.5)
                         return "edge " + std::to_string(p) + "->" + std::to_string(c) + " crosses node " +
                                std::to_string(v);
                 }
@@ -208,8 +212,10 @@ std::string findEdgeThroughBox(const LayoutInput& in, const LayoutResult& r, siz
     for (const std::vector<LayoutPoint>& bus : r.buses)
         for (int v = 0; v < static_cast<int>(in.nodes.size()); ++v) {
             const Rect box = rectOf(in, r, v);
-            const double l = std::min(bus.front().x, bus.back().x), rt = std::max(bus.front().x, bus.back().x);
-            const double t = std::min(bus.front().y, bus.back().y), bt = std::max(bus.front().y, bus.back().y);
+            const double l = std::min(bus.front().x, bus.back().x),
+                         rt = std::max(bus.front().x, bus.back().x);
+            const double t = std::min(bus.front().y, bus.back().y),
+                         bt = std::max(bus.front().y, bus.back().y);
             if (rt > box.left + 0.5 && l < box.right - 0.5 && bt > box.top + 0.5 && t < box.bottom - 0.5)
                 return "a bus line crosses node " + std::to_string(v);
         }
@@ -245,7 +251,8 @@ std::string findBadWrappedEdge(const LayoutInput& in, const LayoutResult& r, siz
             if (!isWide) {
                 if (distance(e.front(), {r.centers[p].x, rectOf(in, r, p).bottom}) > kTolerance)
                     return name + " does not start at the parent's bottom";
-            } else if (std::abs(e.front().x - to.x) > kTolerance || e.front().y >= to.y || !onBus(e.front(), true)) {
+            } else if (std::abs(e.front().x - to.x) > kTolerance || e.front().y >= to.y ||
+                       !onBus(e.front(), true)) {
                 return name + " does not drop from a bus line";
             }
         }
@@ -612,10 +619,10 @@ class TestLayout : public QObject {
                 in.children[parent].push_back(static_cast<int>(in.nodes.size()) - 1);
             }
         };
-        addKids(0, 45, 60);   // the root, wide
-        addKids(7, 40, 80);   // a node in the middle, wide
+        addKids(0, 45, 60); // the root, wide
+        addKids(7, 40, 80); // a node in the middle, wide
         const int inner = in.children[0].back();
-        addKids(inner, 35, 50); // a wide child of the root's block
+        addKids(inner, 35, 50);                                        // a wide child of the root's block
         for (int i = 0; i < 6; ++i) addKids(in.children[7][i], 3, 70); // subtrees inside a block
         const LayoutResult r = tp::layoutWrapped(in, {tp::WideNodes::Mode::Rows, 30}, dotLimit);
         const std::string error = checkWrapped(in, r);
@@ -655,7 +662,7 @@ class TestLayout : public QObject {
         QVERIFY(a.centers == b.centers);
         QVERIFY(a.edges == b.edges);
         LayoutInput bad = in;
-        bad.children[5].push_back(0); // a cycle through the root
+        bad.children[5].push_back(0);                              // a cycle through the root
         for (int i = 0; i < 40; ++i) bad.children[1].push_back(2); // wide, and 2 has parents twice over
         QVERIFY(!tp::layoutWrapped(bad, {}).ok);
     }

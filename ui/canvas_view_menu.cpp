@@ -50,9 +50,10 @@ void addCanvasViewActions(QMenu* view, TreeCanvas* canvas) {
         WideNodes::Mode mode;
         const char* text;
     };
-    for (const Choice& c : {Choice{"wideRows", "rows", WideNodes::Mode::Rows, "Children in &Wrapped Rows"},
-                            Choice{"wideColumn", "column", WideNodes::Mode::Column, "Children in One &Column"},
-                            Choice{"wideStrip", "strip", WideNodes::Mode::Strip, "Children in One &Row"}}) {
+    for (const Choice& c :
+         {Choice{"wideRows", "rows", WideNodes::Mode::Rows, "Children in &Wrapped Rows"},
+          Choice{"wideColumn", "column", WideNodes::Mode::Column, "Children in One &Column"},
+          Choice{"wideStrip", "strip", WideNodes::Mode::Strip, "Children in One &Row"}}) {
         QAction* a = wide->addAction(QMenu::tr(c.text));
         a->setObjectName(c.name);
         a->setCheckable(true);

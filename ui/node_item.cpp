@@ -50,7 +50,8 @@ NodeStyle::NodeStyle(const QFont& base)
       templ(derived(base, 0.9, false, true)), namePen(colors::text()), detailPen(colors::detailText()),
       templatePen(colors::templateAccent().darker(130)), highlightPen(colors::selection(), 2.5),
       badgePen(Qt::white, 1.8), placeholderPen(colors::placeholderText(), 1.6, Qt::DashLine),
-      placeholderTextPen(colors::placeholderText()), brokenPen(colors::state(State::Failure), 2.0, Qt::DashLine) {
+      placeholderTextPen(colors::placeholderText()),
+      brokenPen(colors::state(State::Failure), 2.0, Qt::DashLine) {
     badgePen.setCapStyle(Qt::RoundCap);
     for (int i = 0; i < 8; ++i) {
         QPen& p = borderPens[i];

@@ -72,7 +72,8 @@ void OutlineModel::reset() {
 
 QModelIndex OutlineModel::index(int row, int column, const QModelIndex& parent) const {
     if (row < 0 || column < 0 || column >= ColumnCount) return {};
-    const std::vector<int>& rows = parent.isValid() ? session_->viewTree().items[itemOf(parent)].children : top_;
+    const std::vector<int>& rows =
+        parent.isValid() ? session_->viewTree().items[itemOf(parent)].children : top_;
     if (row >= static_cast<int>(rows.size())) return {};
     return createIndex(row, column, static_cast<quintptr>(rows[row]));
 }
@@ -141,8 +142,10 @@ QVariant OutlineModel::data(const QModelIndex& index, int role) const {
                                    stateWords(session_->shownState(node)))
                               .arg(session_->shownTick())
                               .arg(session_->tickedInShownTick(node) ? QString() : tr(" (not ticked)"));
-            if (inst) tip += tr("\nin templated node %1 (template %2)")
-                                 .arg(QString::fromStdString(inst->name), QString::fromStdString(inst->templateName));
+            if (inst)
+                tip +=
+                    tr("\nin templated node %1 (template %2)")
+                        .arg(QString::fromStdString(inst->name), QString::fromStdString(inst->templateName));
             return tip;
         }
         break;
@@ -170,7 +173,8 @@ QModelIndex OutlineModel::indexForNode(int treeNode) const {
     const Tree& tree = session_->tree();
     // A member of a hidden templated node, or a node below a collapsed one, shows as its drawn ancestor.
     for (int v = treeNode; v >= 0 && v < static_cast<int>(byNode_.size()); v = tree.nodes[v].parent)
-        if (const int item = byNode_[v]; item >= 0) return createIndex(row_[item], 0, static_cast<quintptr>(item));
+        if (const int item = byNode_[v]; item >= 0)
+            return createIndex(row_[item], 0, static_cast<quintptr>(item));
     return {};
 }
 

@@ -48,8 +48,9 @@ void OverviewMap::treeChanged() {
     // Every node at least a pixel, so that a wide row of them reads as a row.
     for (const NodeItem* n : scene->nodeItems()) {
         const QRectF r = n->mapRectToScene(n->rect());
-        const QRectF d(target.left() + (r.left() - scene_.left()) * s, target.top() + (r.top() - scene_.top()) * s,
-                       std::max(1.0, r.width() * s), std::max(1.0, r.height() * s));
+        const QRectF d(target.left() + (r.left() - scene_.left()) * s,
+                       target.top() + (r.top() - scene_.top()) * s, std::max(1.0, r.width() * s),
+                       std::max(1.0, r.height() * s));
         p.fillRect(d, n->fillColor().darker(115));
     }
     place();
@@ -89,8 +90,8 @@ QRectF OverviewMap::frameRect() const {
     if (scene_.isEmpty()) return {};
     const double s = m.width() / scene_.width();
     const QRectF visible = canvas_->mapToScene(canvas_->viewport()->rect()).boundingRect();
-    return QRectF(m.left() + (visible.left() - scene_.left()) * s, m.top() + (visible.top() - scene_.top()) * s,
-                  visible.width() * s, visible.height() * s)
+    return QRectF(m.left() + (visible.left() - scene_.left()) * s,
+                  m.top() + (visible.top() - scene_.top()) * s, visible.width() * s, visible.height() * s)
         .intersected(QRectF(rect()));
 }
 

@@ -70,10 +70,11 @@ NodeItem::Content contentOf(const Tree& tree, const ViewItem& v, int viewIndex) 
         c.broken = true;
         c.type = NodeType::Condition;
         c.name = qs(b.name);
-        c.details = {b.problem.rfind("unknown template", 0) == 0 ? QObject::tr("unknown template")
+        c.details = {b.problem.rfind("unknown template", 0) == 0    ? QObject::tr("unknown template")
                      : b.problem.rfind("unknown node type", 0) == 0 ? QObject::tr("unknown type")
-                     : b.problem.find("is not declared") != std::string::npos ? QObject::tr("not declared")
-                                                                                : QObject::tr("not made: see Errors")};
+                     : b.problem.find("is not declared") != std::string::npos
+                         ? QObject::tr("not declared")
+                         : QObject::tr("not made: see Errors")};
         return c;
     }
     const TreeNode& n = tree.nodes[v.node];
