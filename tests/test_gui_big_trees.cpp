@@ -5,6 +5,7 @@
 #include "canvas_view_menu.h"
 #include "colors.h"
 #include "document_session.h"
+#include "errors_panel.h"
 #include "find_bar.h"
 #include "gui_test_util.h"
 #include "main_window.h"
@@ -25,6 +26,7 @@
 #include <QTemporaryDir>
 #include <QTextBlock>
 #include <QTreeView>
+#include <QTreeWidget>
 #include <QtTest>
 
 using namespace tp;
@@ -45,6 +47,9 @@ class TestGuiBigTrees : public QObject {
     void textCursorBringsNodeIntoView();
     void overviewClickMovesTheCanvas();
     void editKeepsTheTreeInView();
+    void errorsPanelBringsItsNodeIntoView();
+    void breakpointStopBringsItsNodeIntoView();
+    void overviewDragMovesTheCanvas();
 
   private:
     TreeCanvas* canvas() const { return w_->canvas(); }
@@ -319,6 +324,71 @@ void TestGuiBigTrees::editKeepsTheTreeInView() {
     }
     QTRY_VERIFY(treeShown());
     QVERIFY(inSight("c0"));
+}
+
+// A warning about c1900 in the Errors panel (a condition's children are ignored): activating its row
+// (double-click) selects c1900 and the canvas goes there at a readable size.
+void TestGuiBigTrees::errorsPanelBringsItsNodeIntoView() {
+    QString text = testutil::latchesYaml(2000);
+    text.replace("  c1900: {type: condition, S: x = 1900, R: default}",
+                 "  c1900: {type: condition, S: x = 1900, R: default, children: [c0]}");
+    const QString path = dir_.filePath("warned.yaml");
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(text.toUtf8());
+    f.close();
+    QVERIFY(w_->openFile(path));
+    QTRY_VERIFY(!canvas()->treeScene()->nodeItems().empty());
+    QVERIFY(!inSight("c1900"));
+    QTreeWidget* list = w_->errorsPanel()->list();
+    auto* dock = w_->findChild<QDockWidget*>("errorsDock");
+    dock->show();
+    dock->raise();
+    QTRY_VERIFY(list->isVisible());
+    QTreeWidgetItem* row = nullptr;
+    for (int i = 0; i < list->topLevelItemCount() && !row; ++i)
+        for (int c = 0; c < list->columnCount(); ++c)
+            if (list->topLevelItem(i)->text(c).contains("children are ignored")) row = list->topLevelItem(i);
+    QVERIFY2(row, "no row about c1900's children");
+    list->scrollToItem(row);
+    const QRect r = list->visualItemRect(row);
+    QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, r.center());
+    QTest::mouseDClick(list->viewport(), Qt::LeftButton, {}, r.center());
+    QTRY_COMPARE(w_->session()->selectedNode(), node("c1900"));
+    QVERIFY(inSight("c1900"));
+    QVERIFY(canvas()->zoom() >= TreeCanvas::kReadableZoom - 1e-9);
+}
+
+// Zoomed out to a grey band, Run (F5) stops at a breakpoint on c2 (S at tick 3): the canvas shows c2 at a
+// readable size.
+void TestGuiBigTrees::breakpointStopBringsItsNodeIntoView() {
+    QTest::keyClick(canvas(), Qt::Key_F, Qt::ShiftModifier);
+    QVERIFY(canvas()->zoom() < TreeCanvas::kReadableZoom / 4);
+    Breakpoint b;
+    b.node = node("c2");
+    b.kind = Breakpoint::Kind::BecomesSuccess;
+    w_->session()->addBreakpoint(b);
+    w_->session()->setRate(0);
+    canvas()->setFocus();
+    QTest::keyClick(w_, Qt::Key_F5);
+    QTRY_VERIFY(!w_->session()->isRunning());
+    QCOMPARE(w_->session()->shownState(node("c2")), State::Success);
+    QVERIFY(inSight("c2"));
+    QVERIFY(canvas()->zoom() >= TreeCanvas::kReadableZoom - 1e-9);
+}
+
+// Dragging in the overview moves the canvas along with the mouse.
+void TestGuiBigTrees::overviewDragMovesTheCanvas() {
+    OverviewMap* map = canvas()->overview();
+    QVERIFY(map->isVisible());
+    const QPoint from(map->width() / 2, map->height() / 3), to(map->width() / 2, map->height() * 2 / 3);
+    QTest::mousePress(map, Qt::LeftButton, {}, from);
+    QTest::mouseMove(map, to);
+    QTest::mouseRelease(map, Qt::LeftButton, {}, to);
+    const QPointF wanted = map->toScene(to);
+    const QPointF centre = canvas()->mapToScene(canvas()->viewport()->rect().center());
+    QVERIFY2(std::abs(centre.y() - wanted.y()) < 5,
+             qPrintable(QString("%1 vs %2").arg(centre.y()).arg(wanted.y())));
 }
 
 QTEST_MAIN(TestGuiBigTrees)
