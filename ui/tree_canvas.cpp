@@ -55,7 +55,11 @@ TreeCanvas::TreeCanvas(DocumentSession* session, QWidget* parent)
     if (scene_->contentRect().isValid()) setSceneRect(scene_->contentRect());
 }
 
-TreeCanvas::~TreeCanvas() = default;
+TreeCanvas::~TreeCanvas() {
+    // The legend watches the viewport and the overview: it goes first, before the view's own parts are
+    // destroyed and its children hidden (a Hide it filtered then would call into a half-destroyed view).
+    delete legend_;
+}
 
 double TreeCanvas::zoom() const {
     return transform().m11();
