@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <set>
+#include <utility>
 
 namespace tp {
 
@@ -21,7 +22,13 @@ void finish(Build& b, const BuildOptions& opt) {
     // The samples file is compiled as it is read; the tree's own samples do not run.
     if (!opt.samplesFile.empty()) b.tree.samples = Value();
     b.memory = chooseMemory(*b.document, b.library.memoryImport, b.tree, opt.memory);
-    if (!opt.keepNodeDecls) std::vector<NodeDecl>().swap(b.document->nodes); // the tree shares their fields
+    if (!opt.keepNodeDecls) {
+        std::vector<NodeDecl>().swap(b.document->nodes); // the tree shares their fields
+        // Nor are the child lists read again (TreeNode::children has them): a flat sequence of a million
+        // nodes frees a million names here, before the program is compiled.
+        for (TreeNode& n : b.tree.nodes)
+            if (std::as_const(n.fields).find("children")) n.fields.remove("children");
+    }
     CompileOptions copt;
     copt.strict = opt.strict;
     copt.memory = b.memory.kind;

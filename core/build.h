@@ -25,7 +25,8 @@ struct BuildOptions {
     std::optional<MemoryKind> memory;  // overrides the document's choice (the CLI's --memory)
     BuildProgress* progress = nullptr; // reading progress and Cancel, for a build off the UI thread
     // False: the document's node declarations are dropped once the tree is expanded, before it compiles
-    // (the CLI's validate and run never read them again; a million-node file is then not held twice).
+    // (the CLI's validate and run never read them again; a million-node file is then not held twice), and
+    // so are the `children` lists in the tree's node fields (TreeNode::children has them).
     // Build::document keeps everything else.
     bool keepNodeDecls = true;
 };

@@ -173,8 +173,8 @@ void Expander::addNode(const std::string& name, const SourceLoc& loc, const Valu
         fail(name);
         return;
     }
-    if (auto it = tree_.byName.find(name); it != tree_.byName.end()) {
-        const TreeNode& other = tree_.nodes[it->second];
+    if (const int found = tree_.find(name); found >= 0) {
+        const TreeNode& other = tree_.nodes[found];
         std::string where =
             other.loc.known() ? " at " + other.loc.fileName() + ":" + std::to_string(other.loc.line) : "";
         diags_.error(loc, "duplicate node name `" + name + "`: made by " + describe(instance) +
@@ -203,8 +203,8 @@ void Expander::addNode(const std::string& name, const SourceLoc& loc, const Valu
     n.instance = instance;
     if (const Value* h = body.find("hide"); h && h->isScalar())
         n.hide = !(h->text() == "0" || h->text() == "false" || h->text() == "no" || h->text().empty());
-    tree_.byName.emplace(name, static_cast<int>(tree_.nodes.size()));
     tree_.nodes.push_back(std::move(n));
+    tree_.indexLastNode();
 }
 
 bool Expander::readArgSpec(const TemplateDecl& t, ArgSpec& spec, bool report) {

@@ -2,11 +2,13 @@
 // (template, arguments as written, members, view children) for the hidden and expanded views.
 #pragma once
 
+#include "name_index.h"
 #include "node_type.h"
 #include "source_loc.h"
 #include "value.h"
 
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -49,8 +51,8 @@ struct VariableDecl {
 // unknown type or template, bad arguments). The tree leaves it out; the GUI draws it, marked, where it
 // would be, so that a broken tree keeps its shape.
 struct BrokenChild {
-    int parent = -1;   // the node whose `children` names it
-    int position = 0;  // how many of the parent's (good) children come before it
+    int parent = -1;  // the node whose `children` names it
+    int position = 0; // how many of the parent's (good) children come before it
     std::string name;
     SourceLoc loc;       // of the name in the `children` list
     std::string problem; // the error that left it out
@@ -63,12 +65,17 @@ struct Tree {
     std::vector<VariableDecl> variables; // file, imports and template `vars`, in declaration order
     Value samples;                       // list of {variable: value}
     int root = -1;
-    std::unordered_map<std::string, int> byName; // primary node name -> index
+    NameIndex byName; // primary node name -> index into nodes
     std::unordered_map<std::string, int> instanceByName;
 
-    int find(const std::string& name) const {
-        auto it = byName.find(name);
-        return it == byName.end() ? -1 : it->second;
+    int find(std::string_view name) const {
+        return static_cast<int>(
+            byName.find(name, [this](std::size_t k) -> const std::string& { return nodes[k].name; }));
+    }
+    // nodes.back() was just added: it can be found by its name.
+    void indexLastNode() {
+        byName.add(static_cast<std::uint32_t>(nodes.size() - 1),
+                   [this](std::size_t k) -> const std::string& { return nodes[k].name; });
     }
     // The instances whose `$name` node is `node`, outermost first.
     std::vector<int> instancesRootedAt(int node) const;

@@ -5,6 +5,9 @@
 
 namespace tp {
 
+// A million-node file holds about five million of them while it is read (see the class comment).
+static_assert(sizeof(Value) <= 64);
+
 const Value::Entry* Value::findEntry(std::string_view key) const {
     for (const auto& e : entries())
         if (e.key == key) return &e;
@@ -102,7 +105,7 @@ void TextMapBuilder::addFrom(std::uint32_t at, const Value& src, std::uint32_t f
 
 SourceLoc Value::locate(int offset) const {
     if (offset < 0) offset = 0;
-    const std::span<const TextSpan> m = textMap_.spans();
+    const std::span<const TextSpan> m = textMap().spans();
     if (m.empty()) return loc.shifted(offset + (quoted ? 1 : 0));
     // The last span that starts at or before `offset` (of spans at the same offset, the last one).
     auto it = std::upper_bound(m.begin(), m.end(), static_cast<std::uint32_t>(offset),
@@ -124,9 +127,9 @@ bool Value::operator==(const Value& o) const {
     case Kind::Scalar:
         return text_ == o.text_;
     case Kind::List:
-        return items_ == o.items_ || items() == o.items();
+        return (blockPtr_ && blockPtr_ == o.blockPtr_) || items() == o.items();
     case Kind::Map:
-        return items_ == o.items_ || entries() == o.entries();
+        return (blockPtr_ && blockPtr_ == o.blockPtr_) || entries() == o.entries();
     }
     return false;
 }

@@ -5,6 +5,7 @@
 #include "source_loc.h"
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -67,6 +68,8 @@ class TextMapBuilder {
 // file is not held twice. A Value that handed out a non-const reference into its items (items(),
 // entries(), find(), as std::vector would) copies them when it is copied itself, so that such a reference
 // never writes into another Value; forgetReferences() ends that.
+// A Value is 64 bytes: its items (list, map) or its text's position map (scalar) are one counted block
+// behind one pointer, as a file of a million nodes holds about five million Values while it is read.
 class Value {
   public:
     enum class Kind : std::uint8_t { Null, Scalar, List, Map };
@@ -74,10 +77,10 @@ class Value {
 
     Value() = default;
     Value(const Value& o);
-    Value(Value&& o) noexcept = default;
+    Value(Value&& o) noexcept;
     Value& operator=(const Value& o);
-    Value& operator=(Value&& o) noexcept = default;
-    ~Value() = default;
+    Value& operator=(Value&& o) noexcept;
+    ~Value() { release(); }
     // These and push are defined below Entry: making, moving or destroying a Value instantiates the
     // members of std::vector<Entry>, which need Entry complete (clang instantiates them at once).
     static Value null(SourceLoc loc = {});
@@ -96,14 +99,11 @@ class Value {
     // Replaces the text; the old text's position map no longer applies and is dropped.
     void setText(std::string t) {
         text_ = std::move(t);
-        textMap_ = {};
+        if (block_ == Block::Spans) release();
     }
     // Replaces the text and says where its characters were written (empty: the plain rule, see locate).
-    void setText(std::string t, TextMap map) {
-        text_ = std::move(t);
-        textMap_ = std::move(map);
-    }
-    const TextMap& textMap() const { return textMap_; }
+    void setText(std::string t, TextMap map);
+    const TextMap& textMap() const;
     // Where the character at `offset` of the text was written (offset == size: just after the last one).
     // Without a map: `offset` columns after the scalar's first character (after the quote if quoted).
     SourceLoc locate(int offset) const;
@@ -135,14 +135,20 @@ class Value {
 
   private:
     struct Items;
+    struct Spans;
+    enum class Block : std::uint8_t { None, Items, Spans }; // what block_ points to
     // The items, this Value's alone (copied first if another Value shares them), for changing them.
     Items& own();
+    const Items* itemsBlock() const;
+    // Another reference to the block, or a copy of it when `copy`.
+    void* share(bool copy) const;
+    void release() noexcept;
 
     Kind kind_ = Kind::Null;
-    bool lent_ = false; // a non-const reference into items_ was handed out: copies copy the items
+    Block block_ = Block::None;
+    bool lent_ = false; // a non-const reference into the items was handed out: copies copy the items
     std::string text_;
-    std::shared_ptr<Items> items_; // null while there are none
-    TextMap textMap_;
+    void* blockPtr_ = nullptr; // Items or Spans, each with its count of the Values that share it
 };
 
 struct Value::Entry {
@@ -153,26 +159,109 @@ struct Value::Entry {
 };
 
 struct Value::Items {
+    std::atomic<std::uint32_t> refs{1};
     std::vector<Value> items;
     std::vector<Entry> entries;
+    Items() = default;
+    Items(const Items& o) : items(o.items), entries(o.entries) {}
 };
 
+struct Value::Spans {
+    std::atomic<std::uint32_t> refs{1};
+    TextMap map;
+};
+
+inline const Value::Items* Value::itemsBlock() const {
+    return block_ == Block::Items ? static_cast<const Items*>(blockPtr_) : nullptr;
+}
+
+inline void* Value::share(bool copy) const {
+    if (!blockPtr_) return nullptr;
+    if (block_ == Block::Items) {
+        auto* b = static_cast<Items*>(blockPtr_);
+        if (copy) return new Items(*b);
+        b->refs.fetch_add(1, std::memory_order_relaxed);
+        return b;
+    }
+    static_cast<Spans*>(blockPtr_)->refs.fetch_add(1, std::memory_order_relaxed);
+    return blockPtr_;
+}
+
+inline void Value::release() noexcept {
+    if (!blockPtr_) return;
+    if (block_ == Block::Items) {
+        auto* b = static_cast<Items*>(blockPtr_);
+        if (b->refs.fetch_sub(1, std::memory_order_acq_rel) == 1) delete b;
+    } else {
+        auto* b = static_cast<Spans*>(blockPtr_);
+        if (b->refs.fetch_sub(1, std::memory_order_acq_rel) == 1) delete b;
+    }
+    blockPtr_ = nullptr;
+    block_ = Block::None;
+}
+
 inline Value::Value(const Value& o)
-    : loc(o.loc), quoted(o.quoted), kind_(o.kind_), text_(o.text_),
-      items_(o.lent_ && o.items_ ? std::make_shared<Items>(*o.items_) : o.items_), textMap_(o.textMap_) {}
+    : loc(o.loc), quoted(o.quoted), kind_(o.kind_), block_(o.block_), text_(o.text_),
+      blockPtr_(o.share(o.lent_ && o.block_ == Block::Items)) {}
+
+inline Value::Value(Value&& o) noexcept
+    : loc(o.loc), quoted(o.quoted), kind_(o.kind_), block_(o.block_), lent_(o.lent_),
+      text_(std::move(o.text_)), blockPtr_(o.blockPtr_) {
+    o.blockPtr_ = nullptr;
+    o.block_ = Block::None;
+    o.lent_ = false;
+}
 
 inline Value& Value::operator=(const Value& o) {
     if (this != &o) *this = Value(o);
     return *this;
 }
 
+inline Value& Value::operator=(Value&& o) noexcept {
+    if (this == &o) return *this;
+    release();
+    loc = o.loc;
+    quoted = o.quoted;
+    kind_ = o.kind_;
+    block_ = o.block_;
+    lent_ = o.lent_;
+    text_ = std::move(o.text_);
+    blockPtr_ = o.blockPtr_;
+    o.blockPtr_ = nullptr;
+    o.block_ = Block::None;
+    o.lent_ = false;
+    return *this;
+}
+
 inline Value::Items& Value::own() {
-    if (!items_)
-        items_ = std::make_shared<Items>();
-    else if (items_.use_count() > 1)
-        items_ = std::make_shared<Items>(*items_);
+    if (block_ != Block::Items) {
+        release(); // a scalar's position map does not outlive its becoming a list or map
+        blockPtr_ = new Items();
+        block_ = Block::Items;
+    } else if (static_cast<Items*>(blockPtr_)->refs.load(std::memory_order_acquire) > 1) {
+        void* copy = share(true);
+        release();
+        blockPtr_ = copy;
+        block_ = Block::Items;
+    }
     lent_ = true;
-    return *items_;
+    return *static_cast<Items*>(blockPtr_);
+}
+
+inline void Value::setText(std::string t, TextMap map) {
+    text_ = std::move(t);
+    if (block_ == Block::Spans) release();
+    if (map.empty() || kind_ == Kind::List || kind_ == Kind::Map) return; // a list or map keeps its items
+    release();
+    auto* b = new Spans();
+    b->map = std::move(map);
+    blockPtr_ = b;
+    block_ = Block::Spans;
+}
+
+inline const TextMap& Value::textMap() const {
+    static const TextMap none;
+    return block_ == Block::Spans ? static_cast<const Spans*>(blockPtr_)->map : none;
 }
 
 inline std::vector<Value>& Value::items() {
@@ -183,11 +272,13 @@ inline std::vector<Value::Entry>& Value::entries() {
 }
 inline const std::vector<Value>& Value::items() const {
     static const std::vector<Value> none;
-    return items_ ? items_->items : none;
+    const Items* b = itemsBlock();
+    return b ? b->items : none;
 }
 inline const std::vector<Value::Entry>& Value::entries() const {
     static const std::vector<Entry> none;
-    return items_ ? items_->entries : none;
+    const Items* b = itemsBlock();
+    return b ? b->entries : none;
 }
 
 inline Value Value::null(SourceLoc loc) {

@@ -2,6 +2,7 @@
 
 #include "build_progress.h"
 #include "input_limits.h"
+#include "name_index.h"
 
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/exceptions.h>
@@ -331,55 +332,37 @@ TextMap alignValue(const std::string& value, SourceCursor& cur) {
 // ---- Building the Value tree from yaml-cpp's events
 
 // The keys of one map being read, for the duplicate check: a linear scan while the map is small, then an
-// open-addressing table of entry indices (the keys themselves stay in the entries).
+// index of entry positions (the keys themselves stay in the entries).
 class KeyIndex {
+    struct KeyAt {
+        const std::vector<Value::Entry>& entries;
+        const std::string& operator()(std::size_t k) const { return entries[k].key; }
+    };
+
   public:
     static constexpr std::size_t kLinearLimit = 16;
 
     // The index of the entry whose key is `key`, or -1.
     long find(const std::vector<Value::Entry>& entries, std::string_view key) {
-        if (slots_.empty()) {
+        if (index_.size() == 0) {
             if (entries.size() < kLinearLimit) {
                 for (std::size_t k = 0; k < entries.size(); ++k)
                     if (entries[k].key == key) return static_cast<long>(k);
                 return -1;
             }
-            rebuild(entries, 64);
+            for (std::size_t k = 0; k < entries.size(); ++k)
+                index_.add(static_cast<std::uint32_t>(k), KeyAt{entries});
         }
-        const std::size_t mask = slots_.size() - 1;
-        for (std::size_t s = hash(key) & mask;; s = (s + 1) & mask) {
-            if (slots_[s] == 0) return -1;
-            const std::uint32_t k = slots_[s] - 1;
-            if (entries[k].key == key) return static_cast<long>(k);
-        }
+        return index_.find(key, KeyAt{entries});
     }
 
     // The last entry was just added.
     void added(const std::vector<Value::Entry>& entries) {
-        if (slots_.empty()) return;
-        if (entries.size() * 2 > slots_.size()) {
-            rebuild(entries, slots_.size() * 2);
-            return;
-        }
-        insert(static_cast<std::uint32_t>(entries.size() - 1), entries.back().key);
+        if (index_.size() > 0) index_.add(static_cast<std::uint32_t>(entries.size() - 1), KeyAt{entries});
     }
 
   private:
-    static std::size_t hash(std::string_view key) { return std::hash<std::string_view>{}(key); }
-    void insert(std::uint32_t k, std::string_view key) {
-        const std::size_t mask = slots_.size() - 1;
-        std::size_t s = hash(key) & mask;
-        while (slots_[s] != 0) s = (s + 1) & mask;
-        slots_[s] = k + 1;
-    }
-    void rebuild(const std::vector<Value::Entry>& entries, std::size_t size) {
-        while (size < entries.size() * 2) size *= 2;
-        slots_.assign(size, 0);
-        for (std::size_t k = 0; k < entries.size(); ++k)
-            insert(static_cast<std::uint32_t>(k), entries[k].key);
-    }
-
-    std::vector<std::uint32_t> slots_; // entry index + 1; 0 = free
+    NameIndex index_;
 };
 
 class Builder : public YAML::EventHandler {
