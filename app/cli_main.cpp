@@ -8,6 +8,7 @@
 #include "js_heap.h"
 #include "samples_reader.h"
 #include "text_patch.h"
+#include "version_info.h"
 #include "view_tree.h"
 
 #include <algorithm>
@@ -42,7 +43,8 @@ Commands:
   rename FILE OLD NEW   rename a node (--template: a template) and every reference to it
   delete FILE NODE      delete a node and its subtree (--keep-children: only the node)
 
-Run `treeplate-cli COMMAND --help` for a command's options.
+Run `treeplate-cli COMMAND --help` for a command's options; `treeplate-cli --version` prints the
+version and the libraries'.
 
 Limits (every command; a file that passes one is refused with a message naming it; sizes take K, M, G):
   --max-file-size SIZE      largest file, import or samples file read (default 256M)
@@ -218,7 +220,7 @@ std::optional<int> parseArgs(int argc, char** argv, Args& a) {
         return std::nullopt;
     }
     if (v[0] == "--version") {
-        std::cout << "treeplate-cli 0.1.0\n";
+        std::cout << "treeplate-cli " << treeplateVersion() << "\n" << engineLibraryVersions() << "\n";
         return 0;
     }
     a.command = v[0];

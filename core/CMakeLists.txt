@@ -14,6 +14,9 @@ add_custom_command(
 
 add_subdirectory(duktape)
 
+# The version header (version_info.cpp reads it): the project's version and the libraries' versions.
+configure_file(treeplate_version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/treeplate_version.h @ONLY)
+
 add_library(treeplate_core STATIC ${CORE_SOURCES} ${BUILTIN_CPP})
-target_include_directories(treeplate_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(treeplate_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(treeplate_core PUBLIC yaml-cpp PRIVATE PkgConfig::GV treeplate_duktape)
