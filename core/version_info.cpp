@@ -15,8 +15,8 @@ std::string engineLibraryVersions() {
     const long duk = DUK_VERSION;
     const std::string duktape =
         std::to_string(duk / 10000) + "." + std::to_string(duk / 100 % 100) + "." + std::to_string(duk % 100);
-    return std::string("yaml-cpp ") + TREEPLATE_YAML_CPP_VERSION + ", Graphviz " + TREEPLATE_GRAPHVIZ_VERSION +
-           ", Duktape " + duktape;
+    return std::string("yaml-cpp ") + TREEPLATE_YAML_CPP_VERSION + ", Graphviz " +
+           TREEPLATE_GRAPHVIZ_VERSION + ", Duktape " + duktape;
 }
 
 } // namespace tp

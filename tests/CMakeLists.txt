@@ -26,6 +26,7 @@ foreach(src ${TEST_SOURCES})
     set_property(TEST ${name} APPEND PROPERTY ENVIRONMENT ${TREEPLATE_SANITIZER_ENV})
   endif()
 endforeach()
+target_compile_definitions(test_gui_about PRIVATE TREEPLATE_PROJECT_VERSION="${PROJECT_VERSION}")
 target_compile_definitions(test_abtm2_load PRIVATE TREEPLATE_SHARED_EXAMPLES="${CMAKE_SOURCE_DIR}/../shared/examples")
 target_compile_definitions(test_patch_corpus PRIVATE
   TREEPLATE_SHARED_EXAMPLES="${CMAKE_SOURCE_DIR}/../shared/examples"
@@ -57,3 +58,10 @@ endif()
 if(TREEPLATE_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# The install tree and the .deb (packaging/): shell scripts over the built programs, so they need the app
+# built (not part of the sanitizer stage's core and gui labels).
+add_test(NAME test_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh ${CMAKE_BINARY_DIR}
+                                   ${CMAKE_SOURCE_DIR} ${PROJECT_VERSION})
+add_test(NAME test_deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_deb.sh ${CMAKE_BINARY_DIR} ${PROJECT_VERSION})
+set_tests_properties(test_install test_deb PROPERTIES LABELS package TIMEOUT 300)

@@ -1,5 +1,7 @@
 #include "main_window.h"
 
+#include "about_dialog.h"
+#include "app_icon.h"
 #include "atomic_file.h"
 #include "autosave_store.h"
 #include "background_open.h"
@@ -67,6 +69,7 @@ const char* kRecentKey = "recentFiles";
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), session_(new DocumentSession(this)) {
     setAcceptDrops(true);
+    setWindowIcon(appIcon());
     resize(1280, 820);
     auto* central = new QWidget(this);
     auto* layout = new QVBoxLayout(central);
@@ -293,6 +296,12 @@ void MainWindow::createActions() {
         MakeTemplateDialog d(session_, root, this);
         d.exec();
     });
+    make("about", tr("&About Treeplate"), QKeySequence(), [this] {
+        auto* d = findChild<AboutDialog*>();
+        if (!d) d = new AboutDialog(this);
+        d->open();
+    });
+    make("aboutQt", tr("About &Qt"), QKeySequence(), [this] { QMessageBox::aboutQt(this); });
     make("shortcuts", tr("&Keyboard Shortcuts"), QKeySequence(), [this] {
         auto* d = findChild<ShortcutsDialog*>();
         if (!d) d = new ShortcutsDialog(this);
@@ -354,13 +363,9 @@ void MainWindow::createMenus() {
     debug->addMenu(makeMemoryMenu(session_, this));
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(action("shortcuts"));
-    help->addAction(tr("&About Treeplate"), this, [this] {
-        QMessageBox::about(this, tr("About Treeplate"),
-                           tr("<b>Treeplate</b> %1<br>Editor and step-by-step "
-                              "debugger for behavior trees "
-                              "with memory and node templates.")
-                               .arg(QApplication::applicationVersion()));
-    });
+    help->addSeparator();
+    help->addAction(action("about"));
+    help->addAction(action("aboutQt"));
 }
 
 void MainWindow::createToolBar() {
