@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `cmake --install` into a temporary prefix, as a user or a packager would: every file is where the desktop
 # looks for it, the desktop entry, AppStream file and man pages are valid (with the validators this machine
-# has), the man page of treeplate-cli names every option its --help does, and the installed programs run
+# has), each man page names every option its program's --help does, and the installed programs run
 # from there: the CLI on the installed example, the app's --version (which says where it found its data)
 # and the app itself by its desktop entry's command.
 # Usage: test_install.sh BUILD_DIR SOURCE_DIR VERSION
@@ -95,6 +95,12 @@ out=$("$cli" --version)
 echo "$out" | grep -Eq "^yaml-cpp [0-9.]+, Graphviz [0-9.]+, Duktape [0-9.]+$" || fail "treeplate-cli --version: $out"
 run=$("$cli" run "$prefix/share/treeplate/examples/latch.yaml") || fail "treeplate-cli run latch.yaml: $run"
 echo "$run" | head -1 | grep -q "^tick 1: " || fail "treeplate-cli run latch.yaml printed: $run"
+
+# treeplate.1 names every option of the app's --help too.
+app_page=$(sed 's/\\-/-/g' "$prefix/share/man/man1/treeplate.1")
+for opt in $("$prefix/bin/treeplate" --help 2> /dev/null | grep -o -- '--[a-z][a-z-]*' | sort -u); do
+  echo "$app_page" | grep -q -- "$opt" || fail "treeplate.1 does not mention $opt (treeplate --help does)"
+done
 
 out=$("$prefix/bin/treeplate" --version)
 [ "$(echo "$out" | head -1)" = "treeplate $version" ] || fail "treeplate --version: $out"
