@@ -15,6 +15,10 @@ add_custom_command(
 add_subdirectory(duktape)
 
 # The version header (version_info.cpp reads it): the project's version and the libraries' versions.
+if(NOT yaml-cpp_VERSION) # an install without yaml-cpp's CMake version file: its pkg-config file says
+  pkg_check_modules(YAML_CPP_PC QUIET yaml-cpp)
+  set(yaml-cpp_VERSION "${YAML_CPP_PC_VERSION}")
+endif()
 configure_file(treeplate_version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/treeplate_version.h @ONLY)
 
 add_library(treeplate_core STATIC ${CORE_SOURCES} ${BUILTIN_CPP})

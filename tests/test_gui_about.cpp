@@ -31,21 +31,29 @@ QMenu* popupOtherThan(QWidget* other) {
     return nullptr;
 }
 
-// Calls `check` on the modal box `trigger` opens, then closes the box (`trigger` returns only then).
+// Calls `check` on the modal box `trigger` opens, then closes the box (`trigger` returns only then). The box
+// is closed even when a check fails, so a failure never leaves the test waiting on it.
 void onModalBox(const std::function<void()>& trigger, const std::function<void(QMessageBox*)>& check) {
-    bool seen = false;
+    bool seen = false, done = false;
     QTimer::singleShot(0, [&] {
         QMessageBox* box = nullptr;
         for (int i = 0; i < 100 && !box; ++i) {
             box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
             if (!box) QTest::qWait(20);
         }
-        if (!box) return;
-        seen = true;
-        check(box);
-        box->close();
+        struct Close {
+            QMessageBox* box;
+            bool& done;
+            ~Close() {
+                if (box) box->close();
+                done = true;
+            }
+        } close{box, done};
+        seen = box != nullptr;
+        if (box) check(box);
     });
     trigger();
+    QTRY_VERIFY(done);
     QVERIFY2(seen, "no message box opened");
 }
 
