@@ -1,6 +1,6 @@
 cmake_minimum_required(VERSION 3.21)
 project(Treeplate VERSION 0.1.0 LANGUAGES CXX C)
-# The date of this version, for the AppStream release entry (packaging/): change it with the version.
+# The date of this version, for the AppStream release entry (resources/packaging/): change it with the version.
 set(TREEPLATE_RELEASE_DATE 2026-12-21)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -33,4 +33,4 @@ add_subdirectory(core)
 add_subdirectory(ui)
 add_subdirectory(app)
 add_subdirectory(tests)
-add_subdirectory(packaging)
+add_subdirectory(resources/packaging)

@@ -59,7 +59,7 @@ if(TREEPLATE_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
-# The install tree and the .deb (packaging/): shell scripts over the built programs, so they need the app
+# The install tree and the .deb (resources/packaging/): shell scripts over the built programs, so they need the app
 # built (not part of the sanitizer stage's core and gui labels).
 add_test(NAME test_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh ${CMAKE_BINARY_DIR}
                                    ${CMAKE_SOURCE_DIR} ${PROJECT_VERSION})

@@ -6,7 +6,7 @@
 
 namespace tp::ui {
 
-// The reverse-DNS id of the desktop entry and AppStream file (packaging/), so the task bar matches the
+// The reverse-DNS id of the desktop entry and AppStream file (resources/packaging/), so the task bar matches the
 // window with its entry.
 inline const QString kDesktopId = QStringLiteral("io.github.treeplate.Treeplate");
 
