@@ -26,6 +26,10 @@
 #include <tuple>
 #include <vector>
 
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
 using namespace tp;
 
 namespace {
@@ -361,15 +365,21 @@ int emit(const Args& a, const std::string& text) {
     return 0;
 }
 
+// The command's build lives to the end of the process and is never destroyed: the operating system takes
+// a million-node tree back at once, where destroying it costs a few million frees (5 % of `validate`).
+// It stays reachable from here, so a leak checker does not count it.
+Build* g_build = nullptr;
+
 // `keepNodeDecls` false: the command never reads the document's node declarations after the build.
-std::unique_ptr<Build> load(const Args& a, bool keepNodeDecls = true) {
+Build* load(const Args& a, bool keepNodeDecls = true) {
     g_doing = "reading " + a.file + (a.samples.empty() ? "" : " and the samples file " + a.samples);
     BuildOptions opt;
     opt.strict = a.strict;
     opt.samplesFile = a.samples;
     opt.memory = a.memory;
     opt.keepNodeDecls = keepNodeDecls;
-    return buildFromFile(a.file, opt);
+    g_build = buildFromFile(a.file, opt).release();
+    return g_build;
 }
 
 // A file with only `samples:` (or a plain list) is an input file, such as ABTM-1's flight_input.yaml.
@@ -392,9 +402,8 @@ int cmdValidate(const Args& a) {
         Diagnostics d;
         const SampleRows samples =
             compileSamplesFile(a.file, p, d, [&p](const std::string& key, const SourceLoc&) {
-                auto [it, fresh] = p.slotByName.emplace(key, static_cast<std::int32_t>(p.slotNames.size()));
-                if (fresh) p.slotNames.push_back(key);
-                return it->second;
+                const std::int32_t s = p.slot(key);
+                return s >= 0 ? s : p.appendSlotName(key);
             });
         printDiagnostics(d, std::cout);
         std::cout << a.file << ": " << d.errorCount() << (d.errorCount() == 1 ? " error" : " errors")
@@ -654,9 +663,20 @@ int cmdDot(const Args& a) {
     return emit(a, writeDot(b->tree, view, dopt));
 }
 
+// A big file is millions of small allocations and a few big vectors: the heap grows 64 MB at a time (fewer
+// brk calls), and vectors up to 32 MB come from the heap, where a freed one is used again, rather than
+// from fresh pages of their own (fewer page faults). About 8 % of `validate` on a million nodes.
+void tuneAllocator() {
+#ifdef __GLIBC__
+    mallopt(M_TOP_PAD, 64 << 20);
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+#endif
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
+    tuneAllocator();
     Args a;
     if (std::optional<int> rc = parseArgs(argc, argv, a)) return *rc;
     if (a.help) {

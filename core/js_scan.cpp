@@ -28,6 +28,7 @@ constexpr std::array<std::string_view, 27> kPuncts = {
 
 std::vector<Token> tokenize(std::string_view s) {
     std::vector<Token> out;
+    out.reserve(s.size() / 2 + 1); // one allocation: every expression of a file is tokenized once
     std::size_t i = 0;
     while (i < s.size()) {
         const char c = s[i];
@@ -61,7 +62,7 @@ std::vector<Token> tokenize(std::string_view s) {
         } else {
             std::size_t len = 1;
             for (std::string_view p : kPuncts)
-                if (s.substr(i, p.size()) == p) {
+                if (p[0] == c && s.substr(i, p.size()) == p) {
                     len = p.size();
                     break;
                 }

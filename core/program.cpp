@@ -119,22 +119,21 @@ class Compiler {
 };
 
 std::int32_t Compiler::slotFor(const std::string& name, const std::string& scope) {
-    auto [it, fresh] = p_.slotByName.emplace(name, static_cast<std::int32_t>(p_.slotNames.size()));
-    if (fresh) {
-        p_.slotNames.push_back(name);
+    std::int32_t s = p_.slot(name);
+    if (s < 0) {
+        s = p_.appendSlotName(name);
         p_.initial.push_back(0.0);
         p_.slotScope.push_back(scope);
-    } else if (!scope.empty() && p_.slotScope[it->second].empty()) {
-        p_.slotScope[it->second] = scope;
+    } else if (!scope.empty() && p_.slotScope[s].empty()) {
+        p_.slotScope[s] = scope;
     }
-    return it->second;
+    return s;
 }
 
 std::int32_t Compiler::compile(const Value& v, const std::string& text, int offset) {
     ExprResult r = compileExpression(text, [&](std::string_view name, int column) {
+        if (const std::int32_t s = p_.slot(name); s >= 0) return s;
         std::string n(name);
-        auto it = p_.slotByName.find(n);
-        if (it != p_.slotByName.end()) return it->second;
         SourceLoc at = locate(v, offset + column - 1);
         std::string msg = "variable `" + n + "` is read but declared nowhere (it starts at 0)";
         if (opt_.strict) {
@@ -464,7 +463,7 @@ Program Compiler::run() {
     p_.memory = opt_.memory;
     // Slot i is __STATE__ of node i: a node's state is its memory slot, nothing is kept twice.
     const std::size_t slots = nodes.size() + tree_.variables.size();
-    p_.slotByName.reserve(slots);
+    p_.slotIndex.reserve(slots);
     p_.slotNames.reserve(slots);
     p_.initial.reserve(slots);
     p_.slotScope.reserve(slots);
@@ -606,9 +605,7 @@ SampleRows compileSamples(const Value& samples, Program& p, Diagnostics& diags) 
     SampleCompiler c(p, diags, [&](const std::string& key, const SourceLoc& keyLoc) {
         std::int32_t slot = p.slot(key);
         if (slot >= 0) return slot;
-        slot = static_cast<std::int32_t>(p.slotNames.size());
-        p.slotByName.emplace(key, slot);
-        p.slotNames.push_back(key);
+        slot = p.appendSlotName(key);
         p.initial.push_back(0.0);
         p.slotScope.push_back("input");
         if (js) {

@@ -6,6 +6,7 @@
 #include "expression.h"
 #include "js_program.h"
 #include "memory_choice.h"
+#include "name_index.h"
 #include "node_type.h"
 #include "sample_rows.h"
 #include "state.h"
@@ -42,7 +43,7 @@ struct Program {
     // Memory: one slot per variable; __STATE__N slots included. On the JavaScript memory the variables'
     // values live in the heap (js_memory.h) and `initial`/`samples` hold only the node states'.
     std::vector<std::string> slotNames;
-    std::unordered_map<std::string, std::int32_t> slotByName;
+    NameIndex slotIndex; // finds a slot by its name in slotNames (a million `__STATE__` names not twice)
     std::vector<double> initial;
     std::vector<std::string> slotScope; // ABTM-1 scope per slot ("" if none)
 
@@ -57,9 +58,17 @@ struct Program {
     // Samples: one row of (slot, value) per tick (the JavaScript memory's variables: js.samples).
     SampleRows samples;
 
-    std::int32_t slot(const std::string& name) const {
-        auto it = slotByName.find(name);
-        return it == slotByName.end() ? -1 : it->second;
+    // The slot named `name`, or -1.
+    std::int32_t slot(std::string_view name) const {
+        return static_cast<std::int32_t>(
+            slotIndex.find(name, [this](std::size_t k) -> const std::string& { return slotNames[k]; }));
+    }
+    // Adds `name` as the next slot and returns it; the caller extends the other per-slot vectors.
+    std::int32_t appendSlotName(std::string name) {
+        slotNames.push_back(std::move(name));
+        slotIndex.add(static_cast<std::uint32_t>(slotNames.size() - 1),
+                      [this](std::size_t k) -> const std::string& { return slotNames[k]; });
+        return static_cast<std::int32_t>(slotNames.size() - 1);
     }
     bool runnable() const { return root >= 0; }
 };

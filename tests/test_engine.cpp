@@ -61,9 +61,8 @@ std::vector<std::vector<std::pair<std::int32_t, std::string>>> rows(const Sample
 // A sample's variable gets the next slot: a program of nothing but samples.
 SampleCompiler::SlotFor newSlots(Program& p) {
     return [&p](const std::string& key, const SourceLoc&) {
-        auto [it, fresh] = p.slotByName.emplace(key, static_cast<std::int32_t>(p.slotNames.size()));
-        if (fresh) p.slotNames.push_back(key);
-        return it->second;
+        const std::int32_t s = p.slot(key);
+        return s >= 0 ? s : p.appendSlotName(key);
     };
 }
 

@@ -153,6 +153,10 @@ const std::vector<std::string>& corpus() {
         std::string many = "m:\n";
         for (int i = 0; i < 40; ++i) many += "  k" + std::to_string(i % 33) + ": " + std::to_string(i) + "\n";
         v.push_back(many);
+        // Past several growths of the key index, duplicates among them.
+        std::string more = "m: {";
+        for (int i = 0; i < 300; ++i) more += (i ? ", k" : "k") + std::to_string(i % 257) + ": " + std::to_string(i);
+        v.push_back(more + "}\n");
         for (const char* f : {"templates/latch.yaml", "templates/node_star.yaml", "examples/latch.yaml",
                               "examples/sequence_star.yaml", "../../shared/examples/abtm/flight_test.yaml",
                               "../../shared/examples/abtm/flight_input.yaml", "../../shared/examples/abtm/test_template_parser.yaml"}) {
