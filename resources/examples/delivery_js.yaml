@@ -1,8 +1,18 @@
-# A delivery robot on ABTM-2's JavaScript memory: variables are JavaScript values (numbers, strings,
-# arrays, objects, ROS messages), conditions are JavaScript expressions, actions JavaScript statements.
-# Try: Step (F10) and watch `pose` and `goal` in the Memory panel (expand them: pose ▸ position ▸ x);
-# Step Back (Shift+F10) gives the objects back as they were; double-click the value of `pedestrian` in the
-# Memory panel and type true: the robot waits at the next tick. The samples set `pedestrian` per tick.
+# A delivery robot on JavaScript memory, in ABTM-2's style
+#
+# Variables are JavaScript values (numbers, strings, arrays, objects, ROS messages), conditions are
+# JavaScript expressions, actions JavaScript statements (`memory: javascript`, ABTM-2's Duktape memory).
+# `reach` is a template with an optional argument and a `view:` (what its hidden node shows);
+# `deliver` is a Sequence* and `report` a Latch from the built-in library.
+#
+# Try:
+# - Step (F10) and watch `pose` and `goal` in the Memory panel (expand them: pose > position > x).
+#   At tick 2 a pedestrian is in the way (the samples set `pedestrian`): the robot waits, `pose` does not
+#   change. `to_shelf` is SUCCESS at tick 3, `to_desk` (half speed) at tick 6, and at tick 7 `mission` is
+#   SUCCESS with mode "delivered" and a line in `log`.
+# - Step Back (Shift+F10) gives the objects back as they were.
+# - Double-click the value of `pedestrian` in the Memory panel and type true: the robot waits at the next
+#   tick.
 # From the command line: treeplate-cli run delivery_js.yaml --ticks 12
 memory: javascript
 
