@@ -19,7 +19,7 @@ include(tests/sanitizers.cmake)
 find_package(PkgConfig REQUIRED)
 find_package(yaml-cpp REQUIRED)
 pkg_check_modules(GV REQUIRED IMPORTED_TARGET libgvc libcgraph)
-find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets Test)
+find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets Svg Test)
 
 set(CMAKE_AUTOMOC ON)
 enable_testing()

@@ -1,24 +1,29 @@
-// Canvas export and autosave: the SVG paint device on its own (every primitive it writes, parsed back), the
-// latch canvas exported as SVG and PNG after a few ticks (well-formed, the node names as text, the state
-// colours on borders and edges, the fills in the pixels), refused exports (extension, size, unwritable
-// place) that leave existing files alone, and the autosave store's round trip.
+// Canvas export and autosave: the latch canvas exported as SVG (through Qt Svg) and PNG after a few ticks
+// (well-formed, the node names as text in a font viewers know, the state colours on borders and edges,
+// the SVG drawn back by Qt Svg's renderer matching the canvas pixel for pixel where it paints its fills),
+// refused exports (extension, size, unwritable place) that leave existing files alone, and the autosave
+// store's round trip.
 #include "autosave_store.h"
 #include "canvas_export.h"
 #include "colors.h"
 #include "document_session.h"
+#include "frame_item.h"
 #include "gui_test_util.h"
 #include "node_item.h"
-#include "svg_paint_device.h"
 #include "tree_scene.h"
 
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QFontInfo>
 #include <QGraphicsRectItem>
 #include <QGraphicsScene>
+#include <QHash>
 #include <QImage>
+#include <QMap>
 #include <QPainter>
 #include <QRegularExpression>
+#include <QSvgRenderer>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QXmlStreamReader>
@@ -33,19 +38,30 @@ using namespace tp::testutil;
 
 namespace {
 
+// An element of the SVG with the presentation attributes it inherits from its groups (Qt Svg writes the
+// painter's state on a <g> around the shapes drawn in it): what a viewer applies to it.
 struct SvgElement {
     QString name;
-    QXmlStreamAttributes attributes;
-    QString text; // <text> only
-    QString attr(const char* a) const { return attributes.value(QLatin1String(a)).toString(); }
+    QXmlStreamAttributes attributes;  // its own
+    QMap<QString, QString> inherited; // presentation attributes, its own over its ancestors'
+    double opacity = 1;               // the product of the `opacity` of it and its groups
+    bool transformed = false;         // it or a group has a transform other than the identity
+    QString text;                     // <text> only
+    QString attr(const char* a) const { return inherited.value(QLatin1String(a)); }
     double number(const char* a) const { return attr(a).toDouble(); }
+    // The effective opacity of its fill (stroke): the colour's alpha times the groups' opacity.
+    double fillOpacity() const {
+        return (attr("fill-opacity").isEmpty() ? 1 : number("fill-opacity")) * opacity;
+    }
+    double strokeOpacity() const {
+        return (attr("stroke-opacity").isEmpty() ? 1 : number("stroke-opacity")) * opacity;
+    }
 };
 
 struct SvgDocument {
     QString error; // "" when well-formed
-    QString viewBox, title;
-    double width = 0, height = 0;
-    std::vector<SvgElement> elements; // below the root, in document order
+    QString viewBox, title, description, width, height;
+    std::vector<SvgElement> elements; // below the root, in document order, groups left out
 
     std::vector<SvgElement> all(const char* name) const {
         std::vector<SvgElement> out;
@@ -53,40 +69,76 @@ struct SvgDocument {
             if (e.name == QLatin1String(name)) out.push_back(e);
         return out;
     }
-    // The shapes (paths and rects) whose `attribute` is `color`.
+    // The shapes whose `attribute` is `color`.
     int countShapes(const char* attribute, const QColor& color) const {
         int n = 0;
         for (const SvgElement& e : elements)
-            if ((e.name == QLatin1String("path") || e.name == QLatin1String("rect")) &&
-                e.attr(attribute) == color.name())
-                ++n;
+            if (e.name != QLatin1String("text") && e.attr(attribute) == color.name()) ++n;
         return n;
     }
 };
 
+bool isIdentity(const QString& transform) {
+    static const QRegularExpression identity(
+        QStringLiteral(R"(^\s*matrix\(\s*1[ ,]+0[ ,]+0[ ,]+1[ ,]+0[ ,]+0\s*\)\s*$)"));
+    return transform.isEmpty() || identity.match(transform).hasMatch();
+}
+
 SvgDocument parseSvg(const QByteArray& data) {
+    static const QStringList presentation{
+        "fill",         "fill-opacity",     "fill-rule",         "stroke",         "stroke-opacity",
+        "stroke-width", "stroke-dasharray", "stroke-dashoffset", "stroke-linecap", "stroke-linejoin",
+        "font-family",  "font-size",        "font-weight",       "font-style",     "vector-effect"};
+    struct Scope {
+        QMap<QString, QString> inherited;
+        double opacity = 1;
+        bool transformed = false;
+    };
     SvgDocument doc;
     QXmlStreamReader r(data);
+    std::vector<Scope> scopes{Scope{}};
     bool root = true;
     while (!r.atEnd()) {
-        if (r.readNext() != QXmlStreamReader::StartElement) continue;
+        const QXmlStreamReader::TokenType token = r.readNext();
+        if (token == QXmlStreamReader::EndElement) {
+            scopes.pop_back();
+            continue;
+        }
+        if (token != QXmlStreamReader::StartElement) continue;
         if (root) {
             root = false;
             if (r.name() != QLatin1String("svg") ||
                 r.namespaceUri() != QLatin1String("http://www.w3.org/2000/svg"))
                 doc.error = QStringLiteral("the root is not <svg>");
             doc.viewBox = r.attributes().value(QLatin1String("viewBox")).toString();
-            doc.width = r.attributes().value(QLatin1String("width")).toDouble();
-            doc.height = r.attributes().value(QLatin1String("height")).toDouble();
+            doc.width = r.attributes().value(QLatin1String("width")).toString();
+            doc.height = r.attributes().value(QLatin1String("height")).toString();
+            scopes.push_back(scopes.back());
             continue;
         }
-        if (r.name() == QLatin1String("title")) {
-            doc.title = r.readElementText();
+        if (r.name() == QLatin1String("title") || r.name() == QLatin1String("desc")) {
+            (r.name() == QLatin1String("title") ? doc.title : doc.description) = r.readElementText();
+            continue; // readElementText consumed the end element
+        }
+        Scope scope = scopes.back();
+        const QXmlStreamAttributes attributes = r.attributes();
+        for (const QString& a : presentation)
+            if (attributes.hasAttribute(a)) scope.inherited[a] = attributes.value(a).toString();
+        if (attributes.hasAttribute(QLatin1String("opacity")))
+            scope.opacity *= attributes.value(QLatin1String("opacity")).toDouble();
+        scope.transformed |= !isIdentity(attributes.value(QLatin1String("transform")).toString());
+        if (r.name() == QLatin1String("g")) {
+            scopes.push_back(scope);
             continue;
         }
-        SvgElement e{r.name().toString(), r.attributes(), {}};
-        if (e.name == QLatin1String("text")) e.text = r.readElementText();
+        SvgElement e{r.name().toString(), attributes, scope.inherited, scope.opacity, scope.transformed, {}};
+        if (e.name == QLatin1String("text")) {
+            e.text = r.readElementText(QXmlStreamReader::IncludeChildElements);
+            doc.elements.push_back(e);
+            continue;
+        }
         doc.elements.push_back(e);
+        scopes.push_back(scope);
     }
     if (r.hasError()) doc.error = r.errorString();
     return doc;
@@ -157,133 +209,6 @@ class TestGuiExport : public QObject {
         session.reset();
     }
 
-    // Each primitive the engine writes, read back from the XML.
-    void svgDevicePrimitives() {
-        SvgPaintDevice device(QSize(200, 100), 96);
-        device.setTitle(QStringLiteral("a & b"));
-        QCOMPARE(device.width(), 200);
-        QCOMPARE(device.logicalDpiY(), 96);
-        QPainter p(&device);
-        QVERIFY(p.isActive());
-        p.setRenderHint(QPainter::Antialiasing);
-        p.setPen(QPen(QColor(10, 20, 30, 51), 2, Qt::DashLine, Qt::RoundCap, Qt::MiterJoin));
-        p.setBrush(QColor(200, 0, 0));
-        p.drawRect(QRectF(1, 2, 30, 40));
-        p.setPen(Qt::NoPen);
-        p.setOpacity(0.5);
-        p.drawEllipse(QRectF(50, 10, 20, 10));
-        p.setOpacity(1);
-        QPainterPath closed;
-        closed.addRoundedRect(QRectF(100, 10, 40, 20), 5, 5);
-        p.setPen(QPen(Qt::green, 3));
-        p.drawPath(closed);
-        p.save();
-        p.translate(10, 5);
-        p.rotate(90);
-        p.drawLine(QPointF(0, 0), QPointF(10, 0));
-        p.scale(2, 2);
-        p.setPen(QPen(Qt::blue, 0)); // cosmetic: one pixel whatever the scale
-        const QPointF pts[] = {{0, 0}, {5, 5}, {10, 0}};
-        p.drawPolyline(pts, 3);
-        p.restore();
-        QFont font(QStringLiteral("DejaVu Sans"));
-        font.setPixelSize(12);
-        font.setBold(true);
-        p.setFont(font);
-        p.setPen(Qt::black);
-        p.drawText(QPointF(5, 90), QStringLiteral("a < b & \"c\"  d"));
-        QImage red(4, 4, QImage::Format_ARGB32);
-        red.fill(Qt::red);
-        p.drawImage(QRectF(150, 50, 8, 8), red);
-        p.end();
-
-        const QByteArray data = device.data();
-        {
-            QFile f(artifactsDir() + QStringLiteral("/export_primitives.svg"));
-            if (f.open(QIODevice::WriteOnly)) f.write(data);
-        }
-        const SvgDocument svg = parseSvg(data);
-        QVERIFY2(svg.error.isEmpty(), qPrintable(svg.error));
-        QCOMPARE(svg.viewBox, QStringLiteral("0 0 200 100"));
-        QCOMPARE(svg.width, 200.0);
-        QCOMPARE(svg.title, QStringLiteral("a & b"));
-
-        const auto rects = svg.all("rect");
-        QCOMPARE(rects.size(), std::size_t(1));
-        const SvgElement& r = rects[0];
-        QCOMPARE(r.number("x"), 1.0);
-        QCOMPARE(r.number("height"), 40.0);
-        QCOMPARE(r.attr("fill"), QStringLiteral("#c80000"));
-        QCOMPARE(r.attr("stroke"), QStringLiteral("#0a141e"));
-        QCOMPARE(r.number("stroke-opacity"), 0.2);
-        QCOMPARE(r.number("stroke-width"), 2.0);
-        QCOMPARE(r.attr("stroke-dasharray"), QStringLiteral("8 4")); // Qt's 4, 2 in pen widths
-        QCOMPARE(r.attr("stroke-linecap"), QStringLiteral("round"));
-        QCOMPARE(r.number("stroke-miterlimit"), 4.0);
-        QVERIFY(r.attr("transform").isEmpty());
-        QVERIFY(r.attr("shape-rendering").isEmpty()); // antialiased
-
-        const auto ellipses = svg.all("ellipse");
-        QCOMPARE(ellipses.size(), std::size_t(1));
-        QCOMPARE(ellipses[0].number("cx"), 60.0);
-        QCOMPARE(ellipses[0].number("ry"), 5.0);
-        QCOMPARE(ellipses[0].number("fill-opacity"), 0.5);
-        QCOMPARE(ellipses[0].attr("stroke"), QStringLiteral("none"));
-
-        const auto paths = svg.all("path");
-        QCOMPARE(paths.size(), std::size_t(1));
-        QVERIFY(paths[0].attr("d").startsWith(QLatin1Char('M')));
-        QVERIFY(paths[0].attr("d").contains(QLatin1Char('C')));
-        QVERIFY(paths[0].attr("d").endsWith(QLatin1Char('Z'))); // joined where it closes, not capped
-        QCOMPARE(paths[0].attr("stroke"), QStringLiteral("#00ff00"));
-        QCOMPARE(paths[0].attr("stroke-linejoin"), QStringLiteral("bevel")); // Qt's default
-
-        const auto lines = svg.all("line");
-        QCOMPARE(lines.size(), std::size_t(1));
-        QCOMPARE(lines[0].attr("transform"), QStringLiteral("matrix(0 1 -1 0 10 5)"));
-        QCOMPARE(lines[0].attr("fill"), QStringLiteral("none"));
-        QCOMPARE(lines[0].number("x2"), 10.0);
-
-        const auto polylines = svg.all("polyline");
-        QCOMPARE(polylines.size(), std::size_t(1));
-        QCOMPARE(polylines[0].attr("points"), QStringLiteral("0,0 5,5 10,0"));
-        QCOMPARE(polylines[0].attr("transform"), QStringLiteral("matrix(0 2 -2 0 10 5)"));
-        QCOMPARE(polylines[0].number("stroke-width"), 0.5); // one pixel at scale 2
-        QCOMPARE(polylines[0].attr("fill"), QStringLiteral("none"));
-
-        const auto texts = svg.all("text");
-        QCOMPARE(texts.size(), std::size_t(1));
-        const SvgElement& t = texts[0];
-        QCOMPARE(t.text, QStringLiteral("a < b & \"c\"  d"));
-        QCOMPARE(t.number("x"), 5.0);
-        QCOMPARE(t.number("y"), 90.0); // the baseline
-        QCOMPARE(t.number("font-size"), 12.0);
-        QCOMPARE(t.attr("font-weight"), QStringLiteral("700"));
-        QVERIFY(t.attr("font-family").contains(QStringLiteral("DejaVu Sans")));
-        QCOMPARE(t.attr("fill"), QStringLiteral("#000000"));
-        QCOMPARE(
-            t.attributes.value(QLatin1String("http://www.w3.org/XML/1998/namespace"), QLatin1String("space")),
-            QLatin1String("preserve"));
-
-        const auto images = svg.all("image");
-        QCOMPARE(images.size(), std::size_t(1));
-        QCOMPARE(images[0].number("width"), 8.0);
-        const QString href =
-            images[0]
-                .attributes.value(QLatin1String("http://www.w3.org/1999/xlink"), QLatin1String("href"))
-                .toString();
-        QVERIFY(href.startsWith(QStringLiteral("data:image/png;base64,")));
-        const QImage decoded = QImage::fromData(QByteArray::fromBase64(href.mid(22).toLatin1()), "PNG");
-        QCOMPARE(decoded.size(), QSize(4, 4));
-        QCOMPARE(decoded.pixelColor(2, 2), QColor(Qt::red));
-
-        // A new painter starts a new document.
-        QPainter again(&device);
-        again.end();
-        const SvgDocument empty = parseSvg(device.data());
-        QVERIFY(empty.error.isEmpty() && empty.elements.empty() && empty.title == QStringLiteral("a & b"));
-    }
-
     void svgOfLatch() {
         openLatch();
         QTemporaryDir dir;
@@ -294,18 +219,26 @@ class TestGuiExport : public QObject {
         keepArtifact(path, QStringLiteral("export_latch.svg"));
         const SvgDocument svg = parseSvg(data);
         QVERIFY2(svg.error.isEmpty(), qPrintable(svg.error));
+        // The whole picture, one user unit a scene unit; width and height in mm at the screen's resolution
+        // (96 dpi offscreen: as many CSS pixels as the viewBox has units).
         const QSize size = exportSize(*scene);
         QCOMPARE(svg.viewBox, QStringLiteral("0 0 %1 %2").arg(size.width()).arg(size.height()));
-        QCOMPARE(svg.width, double(size.width()));
-        QCOMPARE(svg.height, double(size.height()));
+        QVERIFY2(svg.width.endsWith(QLatin1String("mm")), qPrintable(svg.width));
+        QVERIFY(std::abs(svg.width.chopped(2).toDouble() / 25.4 * 96 - size.width()) < 0.01);
+        QVERIFY(std::abs(svg.height.chopped(2).toDouble() / 25.4 * 96 - size.height()) < 0.01);
         QCOMPARE(svg.title, QStringLiteral("latch"));
-        // The white background first, covering everything.
-        QVERIFY(!svg.elements.empty());
-        QCOMPARE(svg.elements.front().name, QStringLiteral("rect"));
-        QCOMPARE(svg.elements.front().attr("fill"), QStringLiteral("#ffffff"));
-        QCOMPARE(svg.elements.front().number("width"), double(size.width()));
+        QVERIFY(!svg.description.isEmpty());
+        // The white background first (after the empty <defs>), covering everything.
+        const auto drawnFirst =
+            std::find_if(svg.elements.begin(), svg.elements.end(),
+                         [](const SvgElement& e) { return e.name != QLatin1String("defs"); });
+        QVERIFY(drawnFirst != svg.elements.end());
+        QCOMPARE(drawnFirst->name, QStringLiteral("rect"));
+        QCOMPARE(drawnFirst->attr("fill"), QStringLiteral("#ffffff"));
+        QCOMPARE(drawnFirst->attributes.value(QLatin1String("width")).toDouble(), double(size.width()));
 
-        // The node names as text: the expanded `example`, the mask, `c` and the frame's label.
+        // The node names as text (searchable, selectable): the expanded `example`, the mask, `c`, the
+        // frame's label and c's expression; in a font a viewer knows, with a generic fallback.
         QStringList texts;
         for (const SvgElement& t : svg.all("text")) texts << t.text;
         const QString all = texts.join(QLatin1Char('|'));
@@ -314,9 +247,13 @@ class TestGuiExport : public QObject {
         QVERIFY2(texts.contains(QStringLiteral("c")), qPrintable(all));
         QVERIFY2(all.contains(QStringLiteral("latch")), qPrintable(all));
         QVERIFY2(all.contains(QStringLiteral("x = 1")), qPrintable(all));
+        const QString measuredIn = QFontInfo(scene->font()).family();
         for (const SvgElement& t : svg.all("text")) {
             QVERIFY(t.number("font-size") > 4);
-            QVERIFY(!t.attr("font-family").isEmpty());
+            const QString family = t.attr("font-family");
+            QVERIFY2(family.startsWith(QLatin1Char('\'') + measuredIn + QLatin1Char('\'')) &&
+                         family.endsWith(QLatin1String(", sans-serif")),
+                     qPrintable(family));
         }
 
         // Borders in the state colours (two succeeded, one running), edges likewise, fills by kind.
@@ -330,12 +267,11 @@ class TestGuiExport : public QObject {
         bool frame = false;
         for (const SvgElement& e : svg.all("path"))
             frame |= e.attr("fill") == colors::templateAccent().name() &&
-                     std::abs(e.number("fill-opacity") - colors::frameFill().alphaF()) < 0.002;
+                     std::abs(e.fillOpacity() - colors::frameFill().alphaF()) < 0.002;
         QVERIFY(frame);
-        // Nodes carry their position as a transform; edges are in scene coordinates shifted into the image.
+        // Nodes carry their position as a transform.
         bool transformed = false;
-        for (const SvgElement& e : svg.all("path"))
-            transformed |= e.attr("transform").startsWith(QLatin1String("matrix("));
+        for (const SvgElement& e : svg.all("path")) transformed |= e.transformed;
         QVERIFY(transformed);
 
         // After a tick back the colours follow (the export draws what the scene shows).
@@ -344,6 +280,118 @@ class TestGuiExport : public QObject {
         const SvgDocument before = parseSvg(readAll(path));
         QVERIFY(before.error.isEmpty());
         QCOMPARE(before.countShapes("stroke", success), 0);
+    }
+
+    // What a viewer shows: the SVG drawn by Qt Svg's renderer has the canvas's colours where the canvas
+    // has them: each node's fill, the frame's translucent tint, the borders, the white around.
+    void svgLooksLikeTheCanvas() {
+        openLatch();
+        session->step(); // tick 4: `c` dimmed, its border dashed
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("latch.svg"));
+        QString error;
+        QVERIFY2(exportSceneImage(*scene, path, &error), qPrintable(error));
+        const QSize size = exportSize(*scene);
+        QRectF source = scene->itemsBoundingRect().adjusted(-kExportMargin, -kExportMargin, 0, 0);
+        source.setSize(QSizeF(size));
+
+        QImage canvas(size, QImage::Format_RGB32);
+        canvas.fill(Qt::white);
+        {
+            QPainter p(&canvas);
+            p.setRenderHints(QPainter::Antialiasing | QPainter::TextAntialiasing);
+            scene->render(&p, QRectF(QPointF(), QSizeF(size)), source, Qt::IgnoreAspectRatio);
+        }
+        QSvgRenderer renderer(path);
+        QVERIFY(renderer.isValid());
+        QCOMPARE(renderer.viewBox(), QRect(QPoint(), size));
+        QImage drawn(size, QImage::Format_RGB32);
+        drawn.fill(Qt::black); // the SVG's own background must cover it
+        // Qt Svg's renderer reads a font-size as points where SVG (and every browser) means pixels: at
+        // 72 dpi the two are the same.
+        drawn.setDotsPerMeterX(qRound(72 / 0.0254));
+        drawn.setDotsPerMeterY(qRound(72 / 0.0254));
+        {
+            QPainter p(&drawn);
+            p.setRenderHints(QPainter::Antialiasing | QPainter::TextAntialiasing);
+            renderer.render(&p, QRectF(QPointF(), QSizeF(size)));
+        }
+        canvas.save(artifactsDir() + QStringLiteral("/export_latch_canvas.png"));
+        drawn.save(artifactsDir() + QStringLiteral("/export_latch_svg_rendered.png"));
+
+        auto close = [](QColor a, QColor b) {
+            return std::abs(a.red() - b.red()) <= 12 && std::abs(a.green() - b.green()) <= 12 &&
+                   std::abs(a.blue() - b.blue()) <= 12;
+        };
+        // Where the canvas is flat (a pixel and the 5 x 5 around it of one colour: fills, tints, the
+        // background, thick borders; not the glyphs' and curves' antialiased edges, which move by a
+        // fraction of a pixel), the SVG has the same colour.
+        auto flat = [&](int x, int y) {
+            const QRgb c = canvas.pixel(x, y);
+            for (int dy = -2; dy <= 2; ++dy)
+                for (int dx = -2; dx <= 2; ++dx)
+                    if (!canvas.valid(x + dx, y + dy) || canvas.pixel(x + dx, y + dy) != c) return false;
+            return true;
+        };
+        auto compare = [&](const QRect& r, QRgb only, int* n, int* same) {
+            for (int y = r.top(); y <= r.bottom(); ++y)
+                for (int x = r.left(); x <= r.right(); ++x)
+                    if ((!only || canvas.pixel(x, y) == only) && flat(x, y)) {
+                        ++*n;
+                        *same += close(drawn.pixelColor(x, y), canvas.pixelColor(x, y));
+                    }
+        };
+        // Each box's fill (its most frequent colour but white; for `c` dimmed, for the frame its
+        // translucent tint) is there, and in the SVG too. Not all of it: the renderer lays text out a few
+        // per cent narrower than the canvas did, so a glyph may fall between two of the canvas's words.
+        auto compareBox = [&](const QRectF& sceneRect, const char* what) {
+            const QRect r = sceneRect.translated(-source.topLeft()).toAlignedRect() & canvas.rect();
+            QVERIFY2(!r.isEmpty(), what);
+            QHash<QRgb, int> counts;
+            for (int y = r.top(); y <= r.bottom(); ++y)
+                for (int x = r.left(); x <= r.right(); ++x) ++counts[canvas.pixel(x, y)];
+            QRgb fill = 0;
+            for (auto it = counts.cbegin(); it != counts.cend(); ++it)
+                if (it.key() != QColor(Qt::white).rgb() && (!fill || it.value() > counts[fill]))
+                    fill = it.key();
+            int n = 0, same = 0;
+            compare(r, fill, &n, &same);
+            QVERIFY2(n > 50 && same > n * 97 / 100, qPrintable(QStringLiteral("%1 (%2): %3 of %4 pixels")
+                                                                   .arg(what, QColor(fill).name())
+                                                                   .arg(same)
+                                                                   .arg(n)));
+        };
+        for (const char* n : {"example", "_example_mask", "c"}) compareBox(item(n)->sceneBoundingRect(), n);
+        QVERIFY(!scene->frameItems().empty());
+        const QRectF frame = scene->frameItems().front()->sceneBoundingRect();
+        compareBox(frame, "frame");
+        // The tint is translucent: lighter than the accent colour, not white.
+        const QPoint inFrame =
+            (frame.topLeft() + QPointF(5, frame.height() / 2) - source.topLeft()).toPoint();
+        QVERIFY2(close(drawn.pixelColor(inFrame), canvas.pixelColor(inFrame)),
+                 qPrintable(drawn.pixelColor(inFrame).name() + canvas.pixelColor(inFrame).name()));
+        QVERIFY(canvas.pixelColor(inFrame) != QColor(Qt::white));
+        QVERIFY(canvas.pixelColor(inFrame) != colors::templateAccent());
+        // The whole picture.
+        int n = 0, same = 0;
+        compare(canvas.rect(), 0, &n, &same);
+        QVERIFY2(n > size.width() * size.height() / 2 && same > n * 99 / 100,
+                 qPrintable(QStringLiteral("%1 of %2 flat pixels").arg(same).arg(n)));
+        QCOMPARE(drawn.pixelColor(0, 0), QColor(Qt::white));
+        QCOMPARE(drawn.pixelColor(size.width() - 1, size.height() - 1), QColor(Qt::white));
+    }
+
+    // A title with markup characters (from the file name) still makes a well-formed document.
+    void svgTitleFromAnyFileName() {
+        openLatch();
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("R&D <tree> \"1\".svg"));
+        QString error;
+        QVERIFY2(exportSceneImage(*scene, path, &error), qPrintable(error));
+        const SvgDocument svg = parseSvg(readAll(path));
+        QVERIFY2(svg.error.isEmpty(), qPrintable(svg.error));
+        QCOMPARE(svg.title, QStringLiteral("R&D <tree> \"1\""));
+        QVERIFY(QSvgRenderer(path).isValid());
     }
 
     // Tick 4: `c` was not ticked (dimmed: translucent, dashed border); then collapsed (counts with dots).
@@ -359,18 +407,20 @@ class TestGuiExport : public QObject {
         SvgDocument svg = parseSvg(readAll(path));
         QVERIFY2(svg.error.isEmpty(), qPrintable(svg.error));
         const QString success = colors::state(State::Success).name();
+        auto near = [](double a, double b) { return std::abs(a - b) < 0.002; };
         bool dashedBorder = false, dimmedEdge = false, dimmedText = false;
-        for (const SvgElement& e : svg.all("path")) {
-            if (e.attr("stroke") != success) continue;
-            dashedBorder |= e.attr("stroke-dasharray") == QStringLiteral("6 4.5") && // {2, 1.5} x 3 px
-                            e.number("stroke-opacity") == colors::kDimmedOpacity &&
+        for (const SvgElement& e : svg.elements) {
+            if (e.name == QLatin1String("text") || e.attr("stroke") != success) continue;
+            dashedBorder |= e.attr("stroke-dasharray") == QStringLiteral("6,4.5") && // {2, 1.5} x 3 px
+                            near(e.strokeOpacity(), colors::kDimmedOpacity) &&
                             e.attr("fill") == colors::viewChildFill().name() &&
-                            e.number("fill-opacity") == colors::kDimmedOpacity;
-            dimmedEdge |= e.attr("fill") == QStringLiteral("none") && e.attr("stroke-dasharray").isEmpty() &&
-                          e.number("stroke-opacity") == colors::kDimmedOpacity;
+                            near(e.fillOpacity(), colors::kDimmedOpacity);
+            dimmedEdge |= e.attr("fill") == QStringLiteral("none") &&
+                          (e.attr("stroke-dasharray").isEmpty() || e.attr("stroke-dasharray") == "none") &&
+                          near(e.strokeOpacity(), colors::kDimmedOpacity);
         }
         for (const SvgElement& t : svg.all("text"))
-            dimmedText |= t.text == QStringLiteral("c") && t.number("fill-opacity") == 0.7;
+            dimmedText |= t.text == QStringLiteral("c") && near(t.fillOpacity(), 0.7);
         QVERIFY(dashedBorder);
         QVERIFY(dimmedEdge);
         QVERIFY(dimmedText);
@@ -380,12 +430,12 @@ class TestGuiExport : public QObject {
         keepArtifact(path, QStringLiteral("export_latch_collapsed.svg"));
         svg = parseSvg(readAll(path));
         QVERIFY2(svg.error.isEmpty(), qPrintable(svg.error));
-        const auto dots = svg.all("ellipse");
+        const auto dots = svg.all("circle"); // Qt Svg writes an ellipse as round as this one as a circle
         QVERIFY(!dots.empty());
         for (const SvgElement& d : dots) {
             QVERIFY(d.attr("fill") == colors::state(State::Running).name() || d.attr("fill") == success);
             QCOMPARE(d.attr("stroke"), QStringLiteral("none"));
-            QCOMPARE(d.number("rx"), 4.0);
+            QCOMPARE(d.attributes.value(QLatin1String("r")).toDouble(), 4.0);
         }
         QStringList texts;
         for (const SvgElement& t : svg.all("text")) texts << t.text;

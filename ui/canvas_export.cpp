@@ -2,15 +2,19 @@
 
 #include "atomic_file.h"
 
-#include "svg_paint_device.h"
-
+#include <QBuffer>
 #include <QDir>
 #include <QFileInfo>
+#include <QFont>
+#include <QFontInfo>
 #include <QGraphicsScene>
 #include <QGuiApplication>
+#include <QHash>
 #include <QImage>
 #include <QPainter>
+#include <QRegularExpression>
 #include <QScreen>
+#include <QSvgGenerator>
 
 #include <cmath>
 
@@ -42,13 +46,54 @@ void render(QGraphicsScene& scene, QPainter& p, QSize target, const QRectF& sour
     scene.render(&p, QRectF(QPointF(), QSizeF(target)), source, Qt::IgnoreAspectRatio);
 }
 
+// Qt Svg writes each font's family as the items asked for it. That may be a fontconfig alias ("Sans
+// Serif", the default where no desktop sets a font) that browsers and image viewers do not know, and
+// there is no generic fallback: they draw the names in their default font, often a serif one wider than
+// the boxes. So each family becomes a list: the family the text was measured in, the one asked for, and
+// the generic family.
+QByteArray withFontFallbacks(const QByteArray& svg) {
+    static const QRegularExpression family(QStringLiteral("font-family=\"([^\"]*)\""));
+    QHash<QString, QString> lists; // an SVG holds few fonts
+    QString text = QString::fromUtf8(svg), out;
+    out.reserve(text.size() + text.size() / 8);
+    qsizetype from = 0;
+    for (auto it = family.globalMatch(text); it.hasNext();) {
+        const QRegularExpressionMatch m = it.next();
+        const QString asked = m.captured(1);
+        QString& list = lists[asked];
+        if (list.isEmpty()) {
+            const QFontInfo info{QFont(asked)};
+            QStringList names{info.family().toHtmlEscaped(), asked}; // `asked` as Qt wrote it
+            names.removeDuplicates();
+            for (QString& n : names)
+                n = QLatin1Char('\'') + QString(n).remove(QLatin1Char('\'')) + QLatin1Char('\'');
+            list = names.join(QStringLiteral(", ")) +
+                   (info.fixedPitch() ? QStringLiteral(", monospace") : QStringLiteral(", sans-serif"));
+        }
+        out += QStringView(text).mid(from, m.capturedStart() - from);
+        out += QStringLiteral("font-family=\"%1\"").arg(list);
+        from = m.capturedEnd();
+    }
+    out += QStringView(text).mid(from);
+    return out.toUtf8();
+}
+
 QByteArray renderSvg(QGraphicsScene& scene, QSize size, const QRectF& source, const QString& title) {
-    SvgPaintDevice device(size);
-    device.setTitle(title);
-    QPainter p(&device);
+    QBuffer buffer;
+    QSvgGenerator generator;
+    generator.setOutputDevice(&buffer);
+    // Fonts resolve at the screen's resolution, so that text measures as it did where the items laid it
+    // out; width and height are written in mm from it, the viewBox in pixels.
+    generator.setResolution(screenDpi());
+    generator.setSize(size);
+    generator.setViewBox(QRect(QPoint(), size));
+    // Qt 6.4 writes the title as it is: a file named "R&D.svg" would not read as XML.
+    generator.setTitle(title.toHtmlEscaped());
+    generator.setDescription(QStringLiteral("A behavior tree drawn by Treeplate"));
+    QPainter p(&generator);
     render(scene, p, size, source);
     p.end();
-    return device.data();
+    return withFontFallbacks(buffer.data());
 }
 
 // The commit either replaces the file whole or leaves the old one.

@@ -11,6 +11,7 @@
 #include "document_session.h"
 #include "edit_actions.h"
 #include "errors_panel.h"
+#include "example_files.h"
 #include "find_bar.h"
 #include "inspector_panel.h"
 #include "library_panel.h"
@@ -311,6 +312,15 @@ void MainWindow::createMenus() {
     file->addAction(action("new"));
     file->addAction(action("open"));
     recentMenu_ = file->addMenu(tr("Open &Recent"));
+    // The bundled examples, each by the title its first comment line gives; openFile asks about unsaved
+    // changes first, as File > Open does.
+    QMenu* examples = file->addMenu(tr("Open E&xample"));
+    examples->setObjectName("examplesMenu");
+    for (const ExampleFile& e : exampleFiles())
+        examples->addAction(QString(e.title).replace(QLatin1Char('&'), QLatin1String("&&")), this,
+                            [this, path = e.path] { openFile(path); })
+            ->setToolTip(QDir::toNativeSeparators(e.path));
+    examples->setEnabled(!examples->isEmpty());
     file->addAction(action("reload"));
     file->addAction(action("openSamples"));
     file->addSeparator();
