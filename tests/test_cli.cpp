@@ -403,7 +403,8 @@ void TestCli::validateExamples_data() {
     while (it.hasNext()) files << it.next();
     files.sort();
     for (const QString& f : files)
-        QTest::newRow(qPrintable(QDir(resource("examples")).relativeFilePath(f))) << f;
+        if (!f.endsWith(QLatin1String("/errors.yaml"))) // wrong on purpose: test_examples checks its errors
+            QTest::newRow(qPrintable(QDir(resource("examples")).relativeFilePath(f))) << f;
 }
 
 void TestCli::validateExamples() {
@@ -744,7 +745,8 @@ void TestCli::renameChangesOnlyTheNamesLines() {
         if (before[i] != after[i]) changed << QString::fromUtf8(after[i]);
     QCOMPARE(changed, (QStringList{"  example: {type: t/latch, child: ready}",
                                    "  ready: {type: condition, S: x = 1, F: x = 2, R: default}"}));
-    QVERIFY(after[0].startsWith("# The paper's Latch") && after[2].contains("# remembers the first S or F"));
+    QVERIFY(after[0].startsWith("# Latch, the paper's") &&
+            after.contains("  latch:                       # remembers the first S or F of its child"));
     RUN_OK(run, {"run", file});
     QVERIFY2(run.out.contains("tick 4: example = SUCCESS"), qPrintable(describe(run)));
     const Result refused = cli({"rename", file, "ready", "example"});

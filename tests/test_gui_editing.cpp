@@ -436,7 +436,7 @@ void TestGuiEditing::renameAndSaveChangeOnlyTheLinesOfTheName() {
     }
     QVERIFY(now.join('\n').contains(
         "  latch:                       # remembers the first S or F of its child\n"));
-    QVERIFY(now.join('\n').startsWith("# The paper's Latch"));
+    QVERIFY(now.join('\n').startsWith("# Latch, the paper's first node template\n"));
 }
 
 void TestGuiEditing::cutAndPasteCarryTheComments() {

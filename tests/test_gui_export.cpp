@@ -22,7 +22,9 @@
 #include <QImage>
 #include <QMap>
 #include <QPainter>
+#include <QProcess>
 #include <QRegularExpression>
+#include <QStandardPaths>
 #include <QSvgRenderer>
 #include <QTemporaryDir>
 #include <QTest>
@@ -173,6 +175,36 @@ int countPixels(const QImage& image, const QColor& color) {
     return n;
 }
 
+// `source` of the scene as the canvas draws it, at scale 1, on white.
+QImage canvasImage(QGraphicsScene& scene, const QRectF& source) {
+    QImage canvas(source.size().toSize(), QImage::Format_RGB32);
+    canvas.fill(Qt::white);
+    QPainter p(&canvas);
+    p.setRenderHints(QPainter::Antialiasing | QPainter::TextAntialiasing);
+    scene.render(&p, QRectF(canvas.rect()), source, Qt::IgnoreAspectRatio);
+    return canvas;
+}
+
+// The share (in per cent) of the canvas's flat pixels (of one colour with the 5 x 5 around them) that
+// `other` has in nearly the same colour.
+int flatAgreement(const QImage& canvas, const QImage& other) {
+    if (other.size() != canvas.size()) return 0;
+    int n = 0, same = 0;
+    for (int y = 2; y < canvas.height() - 2; ++y)
+        for (int x = 2; x < canvas.width() - 2; ++x) {
+            const QRgb c = canvas.pixel(x, y);
+            bool flat = true;
+            for (int dy = -2; dy <= 2 && flat; ++dy)
+                for (int dx = -2; dx <= 2 && flat; ++dx) flat = canvas.pixel(x + dx, y + dy) == c;
+            if (!flat) continue;
+            ++n;
+            const QRgb o = other.pixel(x, y);
+            same += std::abs(qRed(o) - qRed(c)) <= 12 && std::abs(qGreen(o) - qGreen(c)) <= 12 &&
+                    std::abs(qBlue(o) - qBlue(c)) <= 12;
+        }
+    return n ? same * 100 / n : 0;
+}
+
 // The size exportSceneImage gives a scene at scale 1.
 QSize exportSize(const QGraphicsScene& scene) {
     const QRectF r = scene.itemsBoundingRect();
@@ -295,22 +327,12 @@ class TestGuiExport : public QObject {
         QRectF source = scene->itemsBoundingRect().adjusted(-kExportMargin, -kExportMargin, 0, 0);
         source.setSize(QSizeF(size));
 
-        QImage canvas(size, QImage::Format_RGB32);
-        canvas.fill(Qt::white);
-        {
-            QPainter p(&canvas);
-            p.setRenderHints(QPainter::Antialiasing | QPainter::TextAntialiasing);
-            scene->render(&p, QRectF(QPointF(), QSizeF(size)), source, Qt::IgnoreAspectRatio);
-        }
+        const QImage canvas = canvasImage(*scene, source);
         QSvgRenderer renderer(path);
         QVERIFY(renderer.isValid());
         QCOMPARE(renderer.viewBox(), QRect(QPoint(), size));
         QImage drawn(size, QImage::Format_RGB32);
         drawn.fill(Qt::black); // the SVG's own background must cover it
-        // Qt Svg's renderer reads a font-size as points where SVG (and every browser) means pixels: at
-        // 72 dpi the two are the same.
-        drawn.setDotsPerMeterX(qRound(72 / 0.0254));
-        drawn.setDotsPerMeterY(qRound(72 / 0.0254));
         {
             QPainter p(&drawn);
             p.setRenderHints(QPainter::Antialiasing | QPainter::TextAntialiasing);
@@ -379,6 +401,28 @@ class TestGuiExport : public QObject {
                  qPrintable(QStringLiteral("%1 of %2 flat pixels").arg(same).arg(n)));
         QCOMPARE(drawn.pixelColor(0, 0), QColor(Qt::white));
         QCOMPARE(drawn.pixelColor(size.width() - 1, size.height() - 1), QColor(Qt::white));
+    }
+
+    // What GNOME's image viewer and other librsvg users show (where rsvg-convert is installed): the same
+    // size in pixels, and the canvas's colours where it is flat.
+    void svgInLibrsvg() {
+        const QString rsvg = QStandardPaths::findExecutable(QStringLiteral("rsvg-convert"));
+        if (rsvg.isEmpty()) QSKIP("rsvg-convert (Debian librsvg2-bin) is not installed");
+        openLatch();
+        QTemporaryDir dir;
+        const QString svg = dir.filePath(QStringLiteral("latch.svg")),
+                      png = dir.filePath(QStringLiteral("l.png"));
+        QString error;
+        QVERIFY2(exportSceneImage(*scene, svg, &error), qPrintable(error));
+        QCOMPARE(QProcess::execute(rsvg, {svg, QStringLiteral("-o"), png}), 0);
+        const QImage shown = QImage(png).convertToFormat(QImage::Format_RGB32);
+        shown.save(artifactsDir() + QStringLiteral("/export_latch_librsvg.png"));
+        const QSize size = exportSize(*scene);
+        QCOMPARE(shown.size(), size); // width and height in mm, at 96 dpi
+        QRectF source = scene->itemsBoundingRect().adjusted(-kExportMargin, -kExportMargin, 0, 0);
+        source.setSize(QSizeF(size));
+        const int agree = flatAgreement(canvasImage(*scene, source), shown);
+        QVERIFY2(agree >= 97, qPrintable(QStringLiteral("%1 %").arg(agree)));
     }
 
     // A title with markup characters (from the file name) still makes a well-formed document.
