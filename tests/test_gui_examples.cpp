@@ -120,6 +120,7 @@ void TestGuiExamples::listsTheBundledExamples() {
     QMenu* menu = openExamplesMenu();
     QVERIFY(menu);
     QCOMPARE(texts(menu), titles);
+    tp::testutil::savePng(menu, QStringLiteral("open-example-menu"));
     QTest::keyClick(menu, Qt::Key_Escape);
     QTest::keyClick(QApplication::activePopupWidget(), Qt::Key_Escape);
     QVERIFY(menusClosed(w_));

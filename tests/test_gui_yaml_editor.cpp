@@ -35,6 +35,15 @@ QString readFile(const QString& path) {
     return QString::fromUtf8(f.readAll());
 }
 
+// The Latch example with only the first line of its comment header: the lines of the paper's listing
+// (the template from line 2, `example` on line 10, `c` on 11), as the tests below address them.
+QString latchListing() {
+    QStringList lines =
+        readFile(QStringLiteral(TREEPLATE_RESOURCES "/examples/latch.yaml")).split(QLatin1Char('\n'));
+    while (lines.size() > 1 && lines[1].startsWith(QLatin1Char('#'))) lines.removeAt(1);
+    return lines.join(QLatin1Char('\n'));
+}
+
 QString artifactsDir() {
     QString dir = qEnvironmentVariable("TREEPLATE_ARTIFACTS", QDir::tempPath() + "/treeplate-artifacts");
     QDir().mkpath(dir);
@@ -237,7 +246,7 @@ void TestGuiYamlEditor::setTextKeepingViewIsSilentAndKeepsTheView() {
 void TestGuiYamlEditor::diagnosticsAreUnderlinedWithTooltips() {
     YamlEditor e;
     showSized(&e, 560, 360);
-    const QString latch = readFile(resource("examples/latch.yaml"));
+    const QString latch = latchListing();
     QVERIFY(!latch.isEmpty());
     e.setTextKeepingView(latch);
     const QString example = lineText(e, 10);
@@ -437,7 +446,7 @@ void TestGuiYamlEditor::tabAndBackspaceWorkInTwoSpaces() {
 
 void TestGuiYamlEditor::highlighterTellsTokensApart() {
     YamlEditor e;
-    const QString latch = readFile(resource("examples/latch.yaml"));
+    const QString latch = latchListing();
     e.setTextKeepingView(latch);
     const YamlHighlighter* h = e.highlighter();
     using K = YamlHighlighter;
@@ -630,7 +639,7 @@ void TestGuiYamlEditor::largeFileStaysResponsive() {
 void TestGuiYamlEditor::renderWithDiagnostics() {
     YamlEditor e;
     showSized(&e, 720, 340);
-    const QString latch = readFile(resource("examples/latch.yaml"));
+    const QString latch = latchListing();
     e.setTextKeepingView(latch);
     const int templ = static_cast<int>(lineText(e, 10).indexOf(QStringLiteral("t/latch"))) + 1;
     const int x2 = static_cast<int>(lineText(e, 11).indexOf(QStringLiteral("x = 2"))) + 1;
