@@ -205,7 +205,8 @@ void TestGuiTemplateTab::addChildRenameAndDelete() {
     edit()->action("rename")->trigger();
     QVERIFY2(text().contains("      $name: {type: skipper, children: [~gate, $child]}\n      ~gate: {type: condition, "),
              qPrintable(text()));
-    QVERIFY(!text().contains("mask"));
+    // Below the comment header, which names the mask and stays as written.
+    QVERIFY(!text().mid(text().indexOf("\ntemplates:")).contains("mask"));
     QVERIFY(main_->tree().find("_example_gate") >= 0);
     QCOMPARE(main_->tree().find("_example_mask"), -1);
     QCOMPARE(edit()->selectedDeclaration(), std::string("~gate"));

@@ -1,4 +1,4 @@
-# A patrol that uses a template library: import
+# A patrol built from an imported template library
 #
 # `import: [skills_library.yaml]` brings in the templates `when`, `visit` and `wait` from the file beside
 # this one; the tree below is written with them only. `round` is a Sequence* from the built-in library.
