@@ -1,8 +1,8 @@
 // Canvas export and autosave: the latch canvas exported as SVG (through Qt Svg) and PNG after a few ticks
-// (well-formed, the node names as text in a font viewers know, the state colours on borders and edges,
-// the SVG drawn back by Qt Svg's renderer matching the canvas pixel for pixel where it paints its fills),
-// refused exports (extension, size, unwritable place) that leave existing files alone, and the autosave
-// store's round trip.
+// (well-formed whatever the file's name, the node names as text in a font viewers know, the state colours
+// on borders and edges, the SVG drawn back by Qt Svg's renderer and by librsvg matching the canvas where
+// it is flat), refused exports (extension, size, unwritable place) that leave existing files alone, and
+// the autosave store's round trip.
 #include "autosave_store.h"
 #include "canvas_export.h"
 #include "colors.h"

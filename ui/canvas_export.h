@@ -1,6 +1,7 @@
-// Export of the canvas as an image file: SVG (vector, text stays text; Qt Svg's QSvgGenerator) or PNG (raster, at
-// twice the scene's scale so that it stays crisp when zoomed or printed), on a white background, drawn as
-// the scene draws itself. The file is written atomically: a failed export leaves an existing file as it was.
+// Export of the canvas as an image file: SVG (vector, text stays text; Qt Svg's QSvgGenerator) or PNG
+// (raster, at twice the scene's scale so that it stays crisp when zoomed or printed), on a white
+// background, drawn as the scene draws itself. The file is written atomically: a failed export leaves an
+// existing file as it was.
 #pragma once
 
 #include <QRectF>
