@@ -181,6 +181,7 @@ class TestCli : public QObject {
     void longRunsInSmallMemory();
     void tickCountsUpTo10e18();
     void outOfMemoryIsAClearMessage();
+    void bigInputRestartKeepsArgumentsAndResults();
 };
 
 void TestCli::initTestCase() {
@@ -1064,6 +1065,48 @@ void TestCli::outOfMemoryIsAClearMessage() {
                                   .toUtf8()),
              qPrintable(describe(r)));
     QVERIFY(!r.err.contains("internal error"));
+}
+
+// A file of 16 MB or more makes the CLI start itself again with glibc's huge pages (app/cli_main.cpp): the
+// second start sees the same arguments, prints the same and ends with the same status as a CLI told not to
+// restart (GLIBC_TUNABLES names hugetlb), for a tree that runs and for one with a located error.
+void TestCli::bigInputRestartKeepsArgumentsAndResults() {
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const std::string padding = "# " + std::string(16u << 20, 'x') + "\n";
+    const QString good = dir.filePath(QStringLiteral("big good.yaml"));
+    const QString bad = dir.filePath(QStringLiteral("big-bad.yaml"));
+    QVERIFY(writeFile(good, QByteArray::fromStdString(padding) +
+                                "vars: {x: 0}\nnodes:\n  c: {type: condition, S: x = 0, F: x = 1}\n"));
+    QVERIFY(
+        writeFile(bad, QByteArray::fromStdString(padding) + "nodes:\n  c: {type: condition, S: x = = 0}\n"));
+    auto withEnv = [](const QStringList& args, const QString& tunables) {
+        QProcess p;
+        p.setProgram(QStringLiteral(TREEPLATE_CLI));
+        p.setArguments(args);
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        if (tunables.isEmpty())
+            env.remove(QStringLiteral("GLIBC_TUNABLES"));
+        else
+            env.insert(QStringLiteral("GLIBC_TUNABLES"), tunables);
+        p.setProcessEnvironment(env);
+        return finish(p);
+    };
+    for (const QStringList& args : {QStringList{"validate", good}, QStringList{"run", good, "--ticks", "3"},
+                                    QStringList{"validate", bad}}) {
+        const Result restarted = withEnv(args, {});
+        const Result plain = withEnv(args, QStringLiteral("glibc.malloc.hugetlb=0"));
+        QVERIFY(restarted.finished && plain.finished);
+        QCOMPARE(restarted.code, plain.code);
+        QCOMPARE(restarted.out, plain.out);
+        QCOMPARE(restarted.err, plain.err);
+    }
+    const Result v = withEnv({"validate", bad}, {});
+    QCOMPARE(v.code, 1);
+    QVERIFY2(v.out.contains((bad + ":3:").toUtf8()), v.out.constData());
+    const Result r = withEnv({"run", good, "--ticks", "3"}, {});
+    QCOMPARE(r.code, 0);
+    QVERIFY2(r.out.contains("tick 3"), r.out.constData());
 }
 
 QTEST_GUILESS_MAIN(TestCli)
