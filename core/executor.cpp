@@ -8,6 +8,14 @@
 namespace tp {
 
 Executor::Executor(const Program& program) : program_(program) {
+    assignedByCode_.assign(program_.initial.size(), 0);
+    const auto mark = [&](std::int32_t slot) {
+        if (slot >= 0 && static_cast<std::size_t>(slot) < assignedByCode_.size())
+            assignedByCode_[static_cast<std::size_t>(slot)] = 1;
+    };
+    for (const Assignment& a : program_.assigns) mark(a.slot);
+    for (const auto& f : program_.js.functions)
+        for (std::int32_t slot : f.stateSlots) mark(slot);
     reset();
 }
 
@@ -74,6 +82,9 @@ void Executor::rewindTo(std::size_t tick) {
         errorTotal_ -= before - errors_.size();
     }
     tickCount_ = tick;
+    // Stamps of the forgotten ticks would make the next tick's first writes look like second ones (and
+    // their changes go unrecorded) for slots last written in tick + 1 of the old history.
+    std::fill(stamp_.begin(), stamp_.end(), 0);
     queued_.clear();
     changes_ = trace_.changesAt(tick);
     textChanges_ = js_ ? textTrace_.changesAt(tick) : std::vector<TextTrace::Change>();

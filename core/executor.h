@@ -7,6 +7,7 @@
 #include "text_trace.h"
 #include "trace.h"
 
+#include <bit>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -69,9 +70,18 @@ class Executor {
   private:
     State tickNode(std::uint32_t node);
     void write(std::int32_t slot, double value);
+    // A node's state is written only when it changes (most stay the same tick after tick). Skipping the
+    // write keeps the record exact when nothing else writes that slot later in the tick: samples and queued
+    // writes come first, and a node is ticked once a tick. A state slot that actions or JavaScript code also
+    // assign takes every write, so that its change keeps its place (first write) in the tick's changes.
     State finish(std::uint32_t node, State s) {
-        write(program_.nodes[node].stateSlot, static_cast<double>(s));
-        if (js_) mirrorState(program_.nodes[node].stateSlot);
+        const std::int32_t slot = program_.nodes[node].stateSlot;
+        const double value = static_cast<double>(s);
+        if (!assignedByCode_[static_cast<std::size_t>(slot)] &&
+            std::bit_cast<std::uint64_t>(memory_[slot]) == std::bit_cast<std::uint64_t>(value))
+            return s;
+        write(slot, value);
+        if (js_) mirrorState(slot);
         return s;
     }
     // JavaScript memory: calls a function, keeps the node states it assigned, records what it threw.
@@ -86,9 +96,10 @@ class Executor {
 
     const Program& program_;
     std::vector<double> memory_;
-    std::vector<double> before_;       // value of a slot at its first write in this tick
-    std::vector<std::uint64_t> stamp_; // tick of a slot's first write
-    std::vector<std::int32_t> dirty_;  // slots written in this tick
+    std::vector<double> before_;               // value of a slot at its first write in this tick
+    std::vector<std::uint64_t> stamp_;         // tick of a slot's first write
+    std::vector<std::int32_t> dirty_;          // slots written in this tick
+    std::vector<std::uint8_t> assignedByCode_; // per slot: an action or a JavaScript function assigns it
     std::vector<std::uint64_t> ticked_;
     std::vector<Trace::Change> changes_; // the last tick's
     std::vector<TextTrace::Change> textChanges_;

@@ -1,5 +1,7 @@
 #include "expression.h"
 
+#include "expression_lowering.h"
+
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -346,6 +348,7 @@ class ExprCompiler {
         CompiledExpr e;
         code_.shrink_to_fit(); // kept for the whole run, one per expression of the tree
         e.code_ = std::move(code_);
+        e.fast_ = lowerExpression(e.code_);
         e.maxStack_ = maxStack_;
         return e;
     }
@@ -489,7 +492,7 @@ class ExprCompiler {
 };
 
 double CompiledExpr::eval(const double* memory) const {
-    return run(code_.data(), code_.data() + code_.size(), memory);
+    return fast_.empty() ? 0.0 : runLowered(fast_.data(), memory);
 }
 
 std::optional<double> CompiledExpr::constant() const {

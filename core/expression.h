@@ -36,10 +36,23 @@ struct Instr {
     double value = 0;      // Const
 };
 
+// The form eval runs (expression_lowering.h): `code()` lowered to fused instructions with short-circuit
+// jumps; it computes exactly what `code()` does.
+struct FastInstr {
+    std::uint8_t op = 0;
+    std::int32_t a = 0; // a slot, or a jump's target
+    union {
+        double k = 0;   // a constant
+        std::int32_t b; // a second slot
+    };
+};
+
 class CompiledExpr {
   public:
     double eval(const double* memory) const;
+    // The postfix program as parsed (constants folded); eval runs its lowered form.
     const std::vector<Instr>& code() const { return code_; }
+    const std::vector<FastInstr>& lowered() const { return fast_; }
     int maxStack() const { return maxStack_; }
     // The constant value when the expression reads no variable.
     std::optional<double> constant() const;
@@ -47,6 +60,7 @@ class CompiledExpr {
   private:
     friend class ExprCompiler;
     std::vector<Instr> code_;
+    std::vector<FastInstr> fast_;
     int maxStack_ = 0;
 };
 

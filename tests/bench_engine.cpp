@@ -53,9 +53,13 @@ struct RandomTree {
     int nodes = 0;
 };
 
+// The shape of TreeWriter's trees: ABTM-1's mix, or the issue 13 trees whose every leaf is a condition
+// of 4 comparisons under only parallels (every leaf ticked every tick) or only sequences and selectors.
+enum class Shape { Mixed, DenseParallel, SequencesSelectors };
+
 class TreeWriter {
   public:
-    explicit TreeWriter(std::uint32_t seed) : rng_(seed) {}
+    explicit TreeWriter(std::uint32_t seed, Shape shape = Shape::Mixed) : rng_(seed), shape_(shape) {}
 
     RandomTree make(int leaves) {
         out_ = "vars: {x1: 0, x2: 0, x3: 0, x4: 0}\nnodes:\n";
@@ -78,7 +82,10 @@ class TreeWriter {
             return name;
         }
         static constexpr std::array<const char*, 4> kControl{"sequence", "selector", "skipper", "parallel"};
-        const char* type = kControl[std::uniform_int_distribution<std::size_t>(0, 3)(rng_)];
+        const char* type = shape_ == Shape::DenseParallel ? "parallel"
+                           : shape_ == Shape::SequencesSelectors
+                               ? kControl[std::uniform_int_distribution<std::size_t>(0, 1)(rng_)]
+                               : kControl[std::uniform_int_distribution<std::size_t>(0, 3)(rng_)];
         const int branching = std::uniform_int_distribution<int>(2, std::min(4, leaves))(rng_);
         // Split `leaves` into `branching` positive parts at random cut points.
         std::vector<int> parts(static_cast<std::size_t>(branching), 1);
@@ -94,6 +101,7 @@ class TreeWriter {
 
     // The random draws are made one statement at a time: the order of a call's arguments is unspecified.
     std::string leaf() {
+        if (shape_ != Shape::Mixed) return fourComparisons();
         const int kind = std::uniform_int_distribution<int>(0, 9)(rng_);
         if (kind < 2) return "{type: action, assign: {x4: x4 + 1}}";
         const std::string a = var(), b = var(), c = var();
@@ -106,7 +114,15 @@ class TreeWriter {
         return cat("{type: condition, S: \"", a, " + ", b, " > 1\", R: default}");
     }
 
+    std::string fourComparisons() {
+        const std::string a = var(), b = var(), c = var(), d = var();
+        const std::string t = threshold(), u = threshold(), v = threshold(), w = threshold();
+        return cat("{type: condition, S: \"", a, " > ", t, " & ", b, " < ", u, " & ", c, " > ", v, " & ", d,
+                   " < ", w, "\", F: default}");
+    }
+
     std::mt19937 rng_;
+    Shape shape_;
     std::string out_;
     int count_ = 0;
 };
@@ -253,15 +269,19 @@ void tickLoop(benchmark::State& state, const tp::Program& program, const Inputs&
             static_cast<double>(ex->trace().memoryBytes()) / static_cast<double>(ex->trace().tickCount());
 }
 
-void tickRandom(benchmark::State& state, bool recording) {
+void tickRandom(benchmark::State& state, bool recording, Shape shape = Shape::Mixed) {
     const int leaves = static_cast<int>(state.range(0));
-    const RandomTree tree = TreeWriter(kSeed).make(leaves);
+    const RandomTree tree = TreeWriter(kSeed, shape).make(leaves);
     auto b = build(tree.text, state);
     if (!b->runnable()) return;
     tickLoop(state, b->program, Inputs(b->program, kSeed + 1), recording);
     state.counters["nodes"] = static_cast<double>(tree.nodes);
-    state.SetLabel(cat("tick, random tree of ", thousands(leaves), " leaves (", thousands(tree.nodes),
-                       " nodes)", recording ? "" : ", trace off"));
+    const char* kind = shape == Shape::DenseParallel        ? "all parallel, "
+                       : shape == Shape::SequencesSelectors ? "sequences/selectors, "
+                                                            : "";
+    state.SetLabel(cat("tick, random tree of ", thousands(leaves), " leaves (", kind, thousands(tree.nodes),
+                       " nodes)", shape == Shape::Mixed ? "" : ", conditions of 4 comparisons",
+                       recording ? "" : ", trace off"));
 }
 
 void BM_TickRandom(benchmark::State& state) {
@@ -269,6 +289,15 @@ void BM_TickRandom(benchmark::State& state) {
 }
 void BM_TickRandomNoTrace(benchmark::State& state) {
     tickRandom(state, false);
+}
+
+// Every leaf ticked every tick: parallels only, each leaf a condition of 4 comparisons (issue 13's dense
+// tree), and the same conditions under sequences and selectors (a typical tree, few leaves ticked).
+void BM_TickDense(benchmark::State& state) {
+    tickRandom(state, true, Shape::DenseParallel);
+}
+void BM_TickTypical(benchmark::State& state) {
+    tickRandom(state, true, Shape::SequencesSelectors);
 }
 
 // The latch tree: every tick visits every latch (a parallel root), most of them already latched.
@@ -348,6 +377,8 @@ BENCHMARK(BM_BuildFlat)->Arg(100000)->MinWarmUpTime(0.5)->MinTime(2)->Unit(bench
 BENCHMARK(BM_BuildRandom)->Arg(8192)->Arg(65536)->MinWarmUpTime(0.5)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TickRandom)->Arg(1024)->Arg(8192)->Arg(65536)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TickRandomNoTrace)->Arg(1024)->Arg(8192)->Arg(65536)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TickDense)->Arg(1024)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TickTypical)->Arg(1024)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TickLatches)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TraceMemory)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TraceMemoryAt)->Unit(benchmark::kMicrosecond);

@@ -41,6 +41,9 @@ template <tp::LayoutResult (*Layout)(const tp::LayoutInput&)> void layoutBench(b
         if (!r.ok) state.SkipWithError(r.error.c_str());
         benchmark::DoNotOptimize(r);
     }
+    // Linear time shows as the same rate at every size.
+    state.counters["nodes/s"] = benchmark::Counter(static_cast<double>(state.iterations() * state.range(0)),
+                                                   benchmark::Counter::kIsRate);
 }
 
 void BM_Dot(benchmark::State& state) {
@@ -53,6 +56,6 @@ void BM_Tidy(benchmark::State& state) {
 } // namespace
 
 BENCHMARK(BM_Dot)->Arg(500)->Arg(2000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Tidy)->Arg(500)->Arg(2000)->Arg(20000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Tidy)->Arg(500)->Arg(2000)->Arg(20000)->Arg(100000)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -1,0 +1,21 @@
+// The form of a compiled expression that eval runs: the postfix program (expression.h) rebuilt as a tree
+// and emitted again as fused instructions. A comparison or arithmetic operation reads its variable and
+// constant operands itself (x > 0.5 is one instruction, not three), & and | skip their right side when the
+// left one decides (numeric evaluation has no side effects and no errors, so skipping changes nothing), and
+// & or | with a constant operand is folded. Every instruction computes what the postfix one did, in the
+// same C++ expression on the same values, so results are bit-identical.
+#pragma once
+
+#include "expression.h"
+
+#include <vector>
+
+namespace tp {
+
+// `code` lowered, ending with an End instruction; its stack is never deeper than `code`'s.
+std::vector<FastInstr> lowerExpression(const std::vector<Instr>& code);
+
+// Runs a lowered program (at most 64 values deep, as the postfix programs compileExpression accepts).
+double runLowered(const FastInstr* code, const double* memory);
+
+} // namespace tp
