@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <mutex>
+#include <span>
 
 namespace tp {
 namespace {
@@ -45,10 +46,11 @@ std::string checkParents(const LayoutInput& in, Forest& f) {
     f.parent.assign(n, -1);
     for (int i = 0; i < static_cast<int>(in.children.size()); ++i) {
         for (int c : in.children[i]) {
-            const std::string where = "node " + std::to_string(i) + ": child " + std::to_string(c);
-            if (c < 0 || c >= n) return where + " is out of range";
-            if (c == i) return where + " is the node itself";
-            if (f.parent[c] != -1) return where + " already has the parent " + std::to_string(f.parent[c]);
+            // The message is built only for a bad child: this loop runs over every edge of large trees.
+            const auto where = [&] { return "node " + std::to_string(i) + ": child " + std::to_string(c); };
+            if (c < 0 || c >= n) return where() + " is out of range";
+            if (c == i) return where() + " is the node itself";
+            if (f.parent[c] != -1) return where() + " already has the parent " + std::to_string(f.parent[c]);
             f.parent[c] = i;
         }
     }
@@ -308,16 +310,30 @@ LayoutResult runDot(GVC_t* gvc, const LayoutInput& in, const Forest& f) {
 // preorder (children before parents when read backwards), because trees may be chains of tens of thousands of
 // nodes.
 //
-// A virtual root (index n, width 0) sits above the forest's roots, so that separate trees are packed by their
+// A virtual root (width 0) sits above the forest's roots, so that separate trees are packed by their
 // contours like siblings. It is dropped from the result.
+//
+// The walks run on the nodes renumbered in preorder (the virtual root is 0), with every child list in one
+// array: the first walk then reads its arrays backwards in order and the contour walks stay near each other,
+// where the input's numbering and its list per node would make most reads of a large tree a cache miss.
+// Every value is computed as on the input's numbering, by the same operations in the same order.
+// The walks' arrays, kept from one layout to the next on the thread: relaying out a large tree after an edit
+// then reuses their memory instead of faulting in ~100 bytes a node again (on this project's VMs, page faults
+// of fresh memory cost more than the walks themselves).
+struct TidyScratch {
+    std::vector<int> node, childStart, childList, position, parent, number, depth, thread, ancestor, counts,
+        stack;
+    std::vector<double> width, prelim, mod, shift, change, x, sum;
+};
+
 class TidyLayout {
   public:
-    TidyLayout(const LayoutInput& in, const Forest& f)
-        : in_(in), f_(f), n_(static_cast<int>(in.nodes.size())) {}
+    TidyLayout(const LayoutInput& in, const Forest& f, TidyScratch& s)
+        : in_(in), f_(f), n_(static_cast<int>(in.nodes.size())), s_(s) {}
 
     LayoutResult run() {
         init();
-        for (auto it = preorder_.rbegin(); it != preorder_.rend(); ++it) firstWalk(*it);
+        for (int v = n_; v >= 0; --v) firstWalk(v);
         secondWalk();
         return result();
     }
@@ -326,13 +342,21 @@ class TidyLayout {
     const LayoutInput& in_;
     const Forest& f_;
     const int n_;
-    std::vector<int> parent_, number_, depth_, preorder_;
-    std::vector<int> thread_, ancestor_;
-    std::vector<double> prelim_, mod_, shift_, change_, x_;
+    TidyScratch& s_;
+    // By preorder position: the input node (n_ for the virtual root), its children's positions; by input
+    // node: its position.
+    std::vector<int>&node_ = s_.node, &childStart_ = s_.childStart, &childList_ = s_.childList,
+    &position_ = s_.position;
+    std::vector<int>&parent_ = s_.parent, &number_ = s_.number, &depth_ = s_.depth;
+    std::vector<int>&thread_ = s_.thread, &ancestor_ = s_.ancestor;
+    std::vector<double>&width_ = s_.width, &prelim_ = s_.prelim, &mod_ = s_.mod, &shift_ = s_.shift,
+    &change_ = s_.change, &x_ = s_.x;
 
-    const std::vector<int>& kids(int v) const { return v == n_ ? f_.roots : childrenOf(in_, v); }
-    bool isLeaf(int v) const { return kids(v).empty(); }
-    double width(int v) const { return v == n_ ? 0.0 : in_.nodes[v].width; }
+    std::span<const int> kids(int v) const {
+        return {childList_.data() + childStart_[v], static_cast<size_t>(childStart_[v + 1] - childStart_[v])};
+    }
+    bool isLeaf(int v) const { return childStart_[v] == childStart_[v + 1]; }
+    double width(int v) const { return width_[v]; }
     double distance(int left, int right) const { return (width(left) + width(right)) / 2 + in_.nodeSep; }
     int leftSibling(int v) const { return number_[v] > 0 ? kids(parent_[v])[number_[v] - 1] : -1; }
     int leftmostSibling(int v) const { return kids(parent_[v]).front(); }
@@ -341,9 +365,7 @@ class TidyLayout {
 
     void init() {
         const int total = n_ + 1;
-        parent_.assign(total, -1);
-        number_.assign(total, 0);
-        depth_.assign(total, -1);
+        buildPreorder();
         thread_.assign(total, -1);
         ancestor_.resize(total);
         for (int v = 0; v < total; ++v) ancestor_[v] = v;
@@ -352,23 +374,47 @@ class TidyLayout {
         shift_.assign(total, 0);
         change_.assign(total, 0);
         x_.assign(total, 0);
-        buildPreorder();
     }
 
+    const std::vector<int>& inputKids(int v) const { return v == n_ ? f_.roots : childrenOf(in_, v); }
+
+    // Positions in preorder; a node's children get theirs when it is numbered, so its list is contiguous.
     void buildPreorder() {
-        preorder_.clear();
-        preorder_.reserve(n_ + 1);
-        std::vector<int> stack{n_};
+        const int total = n_ + 1;
+        node_.assign(total, -1);
+        position_.assign(total, -1);
+        parent_.assign(total, -1);
+        number_.assign(total, 0);
+        depth_.assign(total, -1);
+        width_.assign(total, 0.0);
+        childStart_.assign(total + 1, 0);
+        std::vector<int>& counts = s_.counts;
+        counts.assign(total, 0);
+        std::vector<int>& stack = s_.stack;
+        stack.assign(1, n_);
+        int next = 0;
         while (!stack.empty()) {
             const int v = stack.back();
             stack.pop_back();
-            preorder_.push_back(v);
-            const std::vector<int>& c = kids(v);
-            for (int i = static_cast<int>(c.size()) - 1; i >= 0; --i) {
-                parent_[c[i]] = v;
-                number_[c[i]] = i;
-                depth_[c[i]] = depth_[v] + 1;
-                stack.push_back(c[i]);
+            const int p = next++;
+            node_[p] = v;
+            position_[v] = p;
+            width_[p] = v == n_ ? 0.0 : in_.nodes[v].width;
+            const std::vector<int>& c = inputKids(v);
+            counts[p] = static_cast<int>(c.size());
+            for (int i = static_cast<int>(c.size()) - 1; i >= 0; --i) stack.push_back(c[i]);
+        }
+        for (int p = 0; p < total; ++p) childStart_[p + 1] = childStart_[p] + counts[p];
+        childList_.assign(childStart_[total], 0);
+        depth_[0] = -1;
+        for (int p = 0; p < total; ++p) {
+            const std::vector<int>& c = inputKids(node_[p]);
+            for (size_t i = 0; i < c.size(); ++i) {
+                const int q = position_[c[i]];
+                childList_[childStart_[p] + static_cast<int>(i)] = q;
+                parent_[q] = p;
+                number_[q] = static_cast<int>(i);
+                depth_[q] = depth_[p] + 1;
             }
         }
     }
@@ -378,7 +424,7 @@ class TidyLayout {
     // sibling's final prelim, hence done here, in order, just before APPORTION).
     void firstWalk(int v) {
         if (isLeaf(v)) return; // prelim 0, placed by its parent
-        const std::vector<int>& c = kids(v);
+        const std::span<const int> c = kids(v);
         int defaultAncestor = c.front();
         for (size_t i = 0; i < c.size(); ++i) {
             if (i > 0) placeBeside(c[i - 1], c[i]);
@@ -448,7 +494,7 @@ class TidyLayout {
 
     void executeShifts(int v) {
         double shift = 0, change = 0;
-        const std::vector<int>& c = kids(v);
+        const std::span<const int> c = kids(v);
         for (auto it = c.rbegin(); it != c.rend(); ++it) {
             prelim_[*it] += shift;
             mod_[*it] += shift;
@@ -457,14 +503,14 @@ class TidyLayout {
         }
     }
 
-    // x = prelim + the sum of the ancestors' mods.
+    // x = prelim + the sum of the ancestors' mods, summed from the root down (a parent precedes its
+    // children).
     void secondWalk() {
-        std::vector<std::pair<int, double>> stack{{n_, 0.0}};
-        while (!stack.empty()) {
-            const auto [v, m] = stack.back();
-            stack.pop_back();
-            x_[v] = prelim_[v] + m;
-            for (int c : kids(v)) stack.push_back({c, m + mod_[v]});
+        std::vector<double>& sum = s_.sum;
+        sum.assign(static_cast<size_t>(n_) + 1, 0.0);
+        for (int v = 0; v <= n_; ++v) {
+            x_[v] = prelim_[v] + sum[v];
+            for (int c : kids(v)) sum[c] = sum[v] + mod_[v];
         }
     }
 
@@ -473,8 +519,9 @@ class TidyLayout {
     std::vector<double> levelCentres(double& bottom) const {
         std::vector<double> heights;
         for (int v = 0; v < n_; ++v) {
-            if (static_cast<size_t>(depth_[v]) >= heights.size()) heights.resize(depth_[v] + 1, 0.0);
-            heights[depth_[v]] = std::max(heights[depth_[v]], in_.nodes[v].height);
+            const int d = depth_[position_[v]];
+            if (static_cast<size_t>(d) >= heights.size()) heights.resize(d + 1, 0.0);
+            heights[d] = std::max(heights[d], in_.nodes[v].height);
         }
         std::vector<double> centres(heights.size());
         double top = 0;
@@ -490,15 +537,18 @@ class TidyLayout {
         LayoutResult r;
         r.ok = true;
         if (n_ == 0) return r;
-        double left = x_[0] - width(0) / 2, right = x_[0] + width(0) / 2;
+        const auto x = [&](int v) { return x_[position_[v]]; };
+        const auto w = [&](int v) { return in_.nodes[v].width; };
+        double left = x(0) - w(0) / 2, right = x(0) + w(0) / 2;
         for (int v = 1; v < n_; ++v) {
-            left = std::min(left, x_[v] - width(v) / 2);
-            right = std::max(right, x_[v] + width(v) / 2);
+            left = std::min(left, x(v) - w(v) / 2);
+            right = std::max(right, x(v) + w(v) / 2);
         }
         const std::vector<double> centres = levelCentres(r.height);
         r.width = right - left;
         r.centers.resize(n_);
-        for (int v = 0; v < n_; ++v) r.centers[v] = {x_[v] - left, centres[depth_[v]]};
+        for (int v = 0; v < n_; ++v) r.centers[v] = {x(v) - left, centres[depth_[position_[v]]]};
+        r.edges.reserve(static_cast<size_t>(n_ - static_cast<int>(f_.roots.size())));
         for (int v = 0; v < n_; ++v) {
             const LayoutPoint p = r.centers[v];
             for (int c : childrenOf(in_, v)) {
@@ -537,7 +587,8 @@ LayoutResult layoutWithDot(const LayoutInput& in) {
 LayoutResult layoutTidy(const LayoutInput& in) {
     Forest f;
     if (std::string error = checkForest(in, f); !error.empty()) return failure(std::move(error));
-    return TidyLayout(in, f).run();
+    thread_local TidyScratch scratch;
+    return TidyLayout(in, f, scratch).run();
 }
 
 std::string checkLayoutInput(const LayoutInput& in) {
