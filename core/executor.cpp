@@ -1,6 +1,7 @@
 #include "executor.h"
 
 #include "build.h" // formatNumber
+#include "expression_lowering.h"
 
 #include <algorithm>
 #include <cstring>
@@ -16,6 +17,9 @@ Executor::Executor(const Program& program) : program_(program) {
     for (const Assignment& a : program_.assigns) mark(a.slot);
     for (const auto& f : program_.js.functions)
         for (std::int32_t slot : f.stateSlots) mark(slot);
+    code_.reserve(program_.exprs.size());
+    for (const CompiledExpr& e : program_.exprs)
+        code_.push_back(e.lowered().empty() ? nullptr : e.lowered().data());
     reset();
 }
 
@@ -104,6 +108,11 @@ void Executor::write(std::int32_t slot, double value) {
     memory_[slot] = value;
 }
 
+double Executor::eval(std::int32_t expr) const {
+    const FastInstr* code = code_[static_cast<std::size_t>(expr)];
+    return code ? runLowered(code, memory_.data()) : 0.0;
+}
+
 State Executor::tickNode(std::uint32_t i) {
     const ExecNode& n = program_.nodes[i];
     ticked_[i / 64] |= std::uint64_t(1) << (i % 64);
@@ -137,8 +146,7 @@ State Executor::tickNode(std::uint32_t i) {
                 if (!callJs(i, a[k].expr, nullptr)) return finish(i, State::Failure);
             return finish(i, State::Success);
         }
-        for (std::uint32_t k = 0; k < n.count; ++k)
-            write(a[k].slot, program_.exprs[a[k].expr].eval(memory_.data()));
+        for (std::uint32_t k = 0; k < n.count; ++k) write(a[k].slot, eval(a[k].expr));
         return finish(i, State::Success);
     }
     case NodeType::Condition: {
@@ -152,7 +160,7 @@ State Executor::tickNode(std::uint32_t i) {
             return finish(i, n.fallback);
         }
         for (std::uint32_t k = 0; k < n.count; ++k)
-            if (program_.exprs[r[k].expr].eval(memory_.data()) != 0.0) return finish(i, r[k].state);
+            if (eval(r[k].expr) != 0.0) return finish(i, r[k].state);
         return finish(i, n.fallback);
     }
     }

@@ -69,6 +69,7 @@ class Executor {
 
   private:
     State tickNode(std::uint32_t node);
+    double eval(std::int32_t expr) const; // a numeric expression of the program on the memory now
     void write(std::int32_t slot, double value);
     // A node's state is written only when it changes (most stay the same tick after tick). Skipping the
     // write keeps the record exact when nothing else writes that slot later in the tick: samples and queued
@@ -100,6 +101,7 @@ class Executor {
     std::vector<std::uint64_t> stamp_;         // tick of a slot's first write
     std::vector<std::int32_t> dirty_;          // slots written in this tick
     std::vector<std::uint8_t> assignedByCode_; // per slot: an action or a JavaScript function assigns it
+    std::vector<const FastInstr*> code_;       // per expression: its lowered code (one read less a leaf)
     std::vector<std::uint64_t> ticked_;
     std::vector<Trace::Change> changes_; // the last tick's
     std::vector<TextTrace::Change> textChanges_;
