@@ -56,6 +56,9 @@ import sys
 TARGETS = {
     "BM_BuildLatches/10000": ("time", 0.5e9, "< 0.5 s"),
     "BM_TickRandom/1024": ("time", 10e3, "< 10 µs"),
+    "BM_TickDense/1024": ("time", 10e3, "<= 10 µs"),
+    "BM_TickTypical/1024": ("time", 0.7e3, "<= 0.7 µs"),
+    "BM_Tidy/100000": ("time", 60e6, "<= 60 ms"),
     "BM_TraceMemory": ("memory", 100e6, "< 100 MB"),
     "BM_JsTickCompiled/1000": ("time", 0.6e6, "< 0.6 ms, >= 20x eval"),
 }
