@@ -1,9 +1,12 @@
 // The form of a compiled expression that eval runs: the postfix program (expression.h) rebuilt as a tree
 // and emitted again as fused instructions. A comparison or arithmetic operation reads its variable and
-// constant operands itself (x > 0.5 is one instruction, not three), & and | skip their right side when the
-// left one decides (numeric evaluation has no side effects and no errors, so skipping changes nothing), and
-// & or | with a constant operand is folded. Every instruction computes what the postfix one did, in the
-// same C++ expression on the same values, so results are bit-identical.
+// constant operands itself (x > 0.5 is one instruction, not three), `top & (x < y)` and `top | (x < 1)` are
+// one instruction, and & or | with a constant side is folded. & and | skip their right side when the left
+// one decides only when that side is long (16 tree nodes or more): numeric evaluation has no side effects
+// and no errors, so skipping changes no result, but a branch on values that change every tick is
+// mispredicted about half the time and costs more than a few instructions (measured in bench_engine's
+// BM_TickDense). Every instruction computes what the postfix one did, in the same C++ expression on the
+// same values, so results are bit-identical.
 #pragma once
 
 #include "expression.h"
