@@ -1,6 +1,7 @@
 #include "executor.h"
 
 #include "build.h" // formatNumber
+#include "expression_lowering.h"
 
 #include <algorithm>
 #include <cstring>
@@ -8,6 +9,17 @@
 namespace tp {
 
 Executor::Executor(const Program& program) : program_(program) {
+    assignedByCode_.assign(program_.initial.size(), 0);
+    const auto mark = [&](std::int32_t slot) {
+        if (slot >= 0 && static_cast<std::size_t>(slot) < assignedByCode_.size())
+            assignedByCode_[static_cast<std::size_t>(slot)] = 1;
+    };
+    for (const Assignment& a : program_.assigns) mark(a.slot);
+    for (const auto& f : program_.js.functions)
+        for (std::int32_t slot : f.stateSlots) mark(slot);
+    code_.reserve(program_.exprs.size());
+    for (const CompiledExpr& e : program_.exprs)
+        code_.push_back(e.lowered().empty() ? nullptr : e.lowered().data());
     reset();
 }
 
@@ -74,6 +86,9 @@ void Executor::rewindTo(std::size_t tick) {
         errorTotal_ -= before - errors_.size();
     }
     tickCount_ = tick;
+    // Stamps of the forgotten ticks would make the next tick's first writes look like second ones (and
+    // their changes go unrecorded) for slots last written in tick + 1 of the old history.
+    std::fill(stamp_.begin(), stamp_.end(), 0);
     queued_.clear();
     changes_ = trace_.changesAt(tick);
     textChanges_ = js_ ? textTrace_.changesAt(tick) : std::vector<TextTrace::Change>();
@@ -91,6 +106,11 @@ void Executor::write(std::int32_t slot, double value) {
         dirty_.push_back(slot);
     }
     memory_[slot] = value;
+}
+
+double Executor::eval(std::int32_t expr) const {
+    const FastInstr* code = code_[static_cast<std::size_t>(expr)];
+    return code ? runLowered(code, memory_.data()) : 0.0;
 }
 
 State Executor::tickNode(std::uint32_t i) {
@@ -126,8 +146,7 @@ State Executor::tickNode(std::uint32_t i) {
                 if (!callJs(i, a[k].expr, nullptr)) return finish(i, State::Failure);
             return finish(i, State::Success);
         }
-        for (std::uint32_t k = 0; k < n.count; ++k)
-            write(a[k].slot, program_.exprs[a[k].expr].eval(memory_.data()));
+        for (std::uint32_t k = 0; k < n.count; ++k) write(a[k].slot, eval(a[k].expr));
         return finish(i, State::Success);
     }
     case NodeType::Condition: {
@@ -141,7 +160,7 @@ State Executor::tickNode(std::uint32_t i) {
             return finish(i, n.fallback);
         }
         for (std::uint32_t k = 0; k < n.count; ++k)
-            if (program_.exprs[r[k].expr].eval(memory_.data()) != 0.0) return finish(i, r[k].state);
+            if (eval(r[k].expr) != 0.0) return finish(i, r[k].state);
         return finish(i, n.fallback);
     }
     }
