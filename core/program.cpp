@@ -473,7 +473,12 @@ Program Compiler::run() {
     for (const auto& n : nodes) leaves += isControl(n.type) ? 0 : 1;
     p_.exprs.reserve(leaves);
     p_.rules.reserve(leaves);
-    for (const auto& n : nodes) slotFor("__STATE__" + n.name);
+    // Node names are unique, so their state slots are added without looking each one up first.
+    for (const auto& n : nodes) {
+        p_.appendSlotName("__STATE__" + n.name);
+        p_.initial.push_back(0.0);
+        p_.slotScope.emplace_back();
+    }
     for (std::size_t i = 0; i < nodes.size(); ++i) p_.initial[i] = static_cast<double>(State::Undefined);
     // Only actions have assignments: no slot for every node when there are none (a tree of conditions).
     const bool anyAction =

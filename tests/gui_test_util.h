@@ -1,11 +1,13 @@
-// Helpers shared by the GUI suites: the bundled examples, test trees, where pictures go, and a document's
-// trace to compare runs by.
+// Helpers shared by the GUI suites: menus opened by keys, the bundled examples, test trees, where pictures
+// go, and a document's trace to compare runs by.
 #pragma once
 
 #include "build.h"
 #include "executor.h"
 
 #include <QApplication>
+#include <QMenu>
+#include <QTest>
 #include <QDir>
 #include <QString>
 #include <QStringList>
@@ -15,6 +17,24 @@
 #include <vector>
 
 namespace tp::testutil {
+
+// The popup menu that opened other than `other` (a key or a click opens menus asynchronously).
+inline QMenu* popupOtherThan(QWidget* other) {
+    for (int i = 0; i < 100; ++i) {
+        if (auto* m = qobject_cast<QMenu*>(QApplication::activePopupWidget()); m && m != other) return m;
+        QTest::qWait(20);
+    }
+    return nullptr;
+}
+
+// All menus closed, and `window` active again: the offscreen platform leaves a closed menu the active
+// window (a window manager gives the activation back), and the window's keys need it.
+inline bool menusClosed(QWidget* window) {
+    for (int i = 0; i < 100 && QApplication::activePopupWidget(); ++i) QTest::qWait(20);
+    if (QApplication::activePopupWidget()) return false;
+    window->activateWindow();
+    return QTest::qWaitForWindowActive(window);
+}
 
 // A bundled example, by its path under resources/examples.
 inline QString example(const char* rel) {

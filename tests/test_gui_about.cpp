@@ -20,16 +20,9 @@
 using namespace tp;
 using namespace tp::ui;
 using tp::testutil::example;
+using tp::testutil::popupOtherThan;
 
 namespace {
-
-QMenu* popupOtherThan(QWidget* other) {
-    for (int i = 0; i < 100; ++i) {
-        if (auto* m = qobject_cast<QMenu*>(QApplication::activePopupWidget()); m && m != other) return m;
-        QTest::qWait(20);
-    }
-    return nullptr;
-}
 
 // Calls `check` on the modal box `trigger` opens, then closes the box (`trigger` returns only then). The box
 // is closed even when a check fails, so a failure never leaves the test waiting on it.

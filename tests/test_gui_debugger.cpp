@@ -27,26 +27,10 @@
 using namespace tp;
 using namespace tp::ui;
 using tp::testutil::example;
+using tp::testutil::popupOtherThan;
+using tp::testutil::menusClosed;
 
 namespace {
-
-// The popup menu that opened other than `other` (a key or a click opens menus asynchronously).
-QMenu* popupOtherThan(QWidget* other) {
-    for (int i = 0; i < 100; ++i) {
-        if (auto* m = qobject_cast<QMenu*>(QApplication::activePopupWidget()); m && m != other) return m;
-        QTest::qWait(20);
-    }
-    return nullptr;
-}
-
-// All menus closed, and `window` active again: the offscreen platform leaves a closed menu the active
-// window (a window manager gives the activation back), and the window's keys need it.
-bool menusClosed(QWidget* window) {
-    for (int i = 0; i < 100 && QApplication::activePopupWidget(); ++i) QTest::qWait(20);
-    if (QApplication::activePopupWidget()) return false;
-    window->activateWindow();
-    return QTest::qWaitForWindowActive(window);
-}
 
 QString readAll(const QString& path) {
     QFile f(path);

@@ -23,24 +23,10 @@
 using namespace tp;
 using namespace tp::ui;
 using tp::testutil::example;
+using tp::testutil::popupOtherThan;
+using tp::testutil::menusClosed;
 
 namespace {
-
-// The popup menu that opened other than `other` (a key or a click opens menus asynchronously).
-QMenu* popupOtherThan(QWidget* other) {
-    for (int i = 0; i < 100; ++i) {
-        if (auto* m = qobject_cast<QMenu*>(QApplication::activePopupWidget()); m && m != other) return m;
-        QTest::qWait(20);
-    }
-    return nullptr;
-}
-
-bool menusClosed(QWidget* window) {
-    for (int i = 0; i < 100 && QApplication::activePopupWidget(); ++i) QTest::qWait(20);
-    if (QApplication::activePopupWidget()) return false;
-    window->activateWindow();
-    return QTest::qWaitForWindowActive(window);
-}
 
 QStringList texts(const QMenu* menu) {
     QStringList out;

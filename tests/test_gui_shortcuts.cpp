@@ -21,6 +21,7 @@
 using namespace tp;
 using namespace tp::ui;
 using tp::testutil::example;
+using tp::testutil::popupOtherThan;
 
 class TestGuiShortcuts : public QObject {
     Q_OBJECT
@@ -101,19 +102,6 @@ void TestGuiShortcuts::formatUndoRedoByKeys() {
     QTest::keyClick(w_, Qt::Key_I, Qt::ControlModifier | Qt::ShiftModifier);
     QCOMPARE(s->undoStack()->count(), steps);
 }
-
-namespace {
-
-// The popup menu that opened other than `other` (keys open menus asynchronously).
-QMenu* popupOtherThan(QWidget* other) {
-    for (int i = 0; i < 100; ++i) {
-        if (auto* m = qobject_cast<QMenu*>(QApplication::activePopupWidget()); m && m != other) return m;
-        QTest::qWait(20);
-    }
-    return nullptr;
-}
-
-} // namespace
 
 void TestGuiShortcuts::stepStepBackAndRunByKeys() {
     QTest::failOnWarning(QRegularExpression(QStringLiteral("Ambiguous shortcut")));
