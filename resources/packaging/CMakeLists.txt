@@ -1,6 +1,6 @@
 # What `cmake --install` puts where, and the .deb `cpack -G DEB` makes of it:
 #   bin/treeplate, bin/treeplate-cli
-#   share/treeplate/examples/, share/treeplate/templates/   (ui/data_dirs finds them from bin/)
+#   share/treeplate/examples/, share/treeplate/templates/   (ui/session/data_dirs finds them from bin/)
 #   share/applications/ID.desktop, share/metainfo/ID.metainfo.xml, share/icons/hicolor/*/apps/ID.{png,svg}
 #   share/man/man1/treeplate.1, treeplate-cli.1
 # tests/test_install.sh and tests/test_deb.sh check both.

@@ -1,4 +1,4 @@
-// State colours and labels for the dock panels: the canvas palette (ui/colors.h, Groot's colours) plus
+// State colours and labels for the dock panels: the canvas palette (ui/canvas/colors.h, Groot's colours) plus
 // the text helpers the panels need.
 #pragma once
 
