@@ -120,20 +120,21 @@ State Executor::tickNode(std::uint32_t i) {
     switch (n.type) {
     case NodeType::Sequence:
         for (std::uint32_t k = 0; k < n.count; ++k)
-            if (State s = tickNode(child[k]); s != State::Success) return finish(i, s);
+            if (State s = tickChild(child[k]); s != State::Success) return finish(i, s);
         return finish(i, State::Success);
     case NodeType::Selector:
         for (std::uint32_t k = 0; k < n.count; ++k)
-            if (State s = tickNode(child[k]); s != State::Failure) return finish(i, s);
+            if (State s = tickChild(child[k]); s != State::Failure) return finish(i, s);
         return finish(i, State::Failure);
     case NodeType::Skipper:
         for (std::uint32_t k = 0; k < n.count; ++k)
-            if (State s = tickNode(child[k]); s == State::Success || s == State::Failure) return finish(i, s);
+            if (State s = tickChild(child[k]); s == State::Success || s == State::Failure)
+                return finish(i, s);
         return finish(i, State::Running);
     case NodeType::Parallel: {
         bool anyFailure = false, anyRunning = false;
         for (std::uint32_t k = 0; k < n.count; ++k) {
-            State s = tickNode(child[k]);
+            State s = tickChild(child[k]);
             anyFailure |= s == State::Failure;
             anyRunning |= s == State::Running;
         }
@@ -150,8 +151,8 @@ State Executor::tickNode(std::uint32_t i) {
         return finish(i, State::Success);
     }
     case NodeType::Condition: {
-        const ConditionRule* r = program_.rules.data() + n.first;
         if (js_) {
+            const ConditionRule* r = program_.rules.data() + n.first;
             for (std::uint32_t k = 0; k < n.count; ++k) {
                 bool truth = false;
                 if (!callJs(i, r[k].expr, &truth)) return finish(i, n.fallback); // its false state
@@ -159,9 +160,7 @@ State Executor::tickNode(std::uint32_t i) {
             }
             return finish(i, n.fallback);
         }
-        for (std::uint32_t k = 0; k < n.count; ++k)
-            if (eval(r[k].expr) != 0.0) return finish(i, r[k].state);
-        return finish(i, n.fallback);
+        return tickCondition(i, n);
     }
     }
     return State::Undefined;

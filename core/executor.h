@@ -69,6 +69,21 @@ class Executor {
 
   private:
     State tickNode(std::uint32_t node);
+    // A child is ticked here: a numeric condition (most leaves) inline, anything else through tickNode.
+    // Half or more of a tree's nodes are leaves, and a call of tickNode costs about as much as the
+    // condition's own evaluation (issue 13's dense tick).
+    State tickChild(std::uint32_t node) {
+        const ExecNode& n = program_.nodes[node];
+        if (n.type != NodeType::Condition || js_) return tickNode(node);
+        ticked_[node / 64] |= std::uint64_t(1) << (node % 64);
+        return tickCondition(node, n);
+    }
+    State tickCondition(std::uint32_t node, const ExecNode& n) {
+        const ConditionRule* r = program_.rules.data() + n.first;
+        for (std::uint32_t k = 0; k < n.count; ++k)
+            if (eval(r[k].expr) != 0.0) return finish(node, r[k].state);
+        return finish(node, n.fallback);
+    }
     double eval(std::int32_t expr) const; // a numeric expression of the program on the memory now
     void write(std::int32_t slot, double value);
     // A node's state is written only when it changes (most stay the same tick after tick). Skipping the

@@ -327,128 +327,222 @@ std::vector<FastInstr> lowerExpression(const std::vector<Instr>& code) {
     return Lowering(code).run();
 }
 
+// The interpreter. Under GCC and clang each instruction jumps straight to the next one's code through a
+// table of label addresses (threaded code: one indirect jump per instruction, each predicted on its own,
+// and no bounds check), elsewhere a switch in a loop does the same. TP_CASE names an instruction's code,
+// TP_NEXT goes on with the next instruction and TP_JUMP with the one `ip` points at.
+#if defined(__GNUC__)
+#define TP_THREADED 1
+#define TP_CASE(INDEX, LABEL)                                                                                \
+    LABEL:
+#define TP_JUMP goto* kTable[ip->op]
+#else
+#define TP_THREADED 0
+#define TP_CASE(INDEX, LABEL) case INDEX:
+#define TP_JUMP continue
+#endif
+#define TP_NEXT                                                                                              \
+    ++ip;                                                                                                    \
+    TP_JUMP
+
 // Each binary operation in its kForms forms; EXPR computes it from `l` and `r`.
 #define TP_BINARY_CASES(OP, EXPR)                                                                            \
-    case binary(OP, kStack): {                                                                               \
+    TP_CASE(binary(Op::OP, kStack), L_##OP##_kStack) {                                                       \
         const double l = *--sp, r = top;                                                                     \
         top = EXPR;                                                                                          \
-        break;                                                                                               \
+        TP_NEXT;                                                                                             \
     }                                                                                                        \
-    case binary(OP, kTopK): {                                                                                \
+    TP_CASE(binary(Op::OP, kTopK), L_##OP##_kTopK) {                                                         \
         const double l = top, r = ip->k;                                                                     \
         top = EXPR;                                                                                          \
-        break;                                                                                               \
+        TP_NEXT;                                                                                             \
     }                                                                                                        \
-    case binary(OP, kTopL): {                                                                                \
+    TP_CASE(binary(Op::OP, kTopL), L_##OP##_kTopL) {                                                         \
         const double l = top, r = memory[ip->a];                                                             \
         top = EXPR;                                                                                          \
-        break;                                                                                               \
+        TP_NEXT;                                                                                             \
     }                                                                                                        \
-    case binary(OP, kKTop): {                                                                                \
+    TP_CASE(binary(Op::OP, kKTop), L_##OP##_kKTop) {                                                         \
         const double l = ip->k, r = top;                                                                     \
         top = EXPR;                                                                                          \
-        break;                                                                                               \
+        TP_NEXT;                                                                                             \
     }                                                                                                        \
-    case binary(OP, kLK): {                                                                                  \
+    TP_CASE(binary(Op::OP, kLK), L_##OP##_kLK) {                                                             \
         const double l = memory[ip->a], r = ip->k;                                                           \
         *sp++ = top;                                                                                         \
         top = EXPR;                                                                                          \
-        break;                                                                                               \
+        TP_NEXT;                                                                                             \
     }                                                                                                        \
-    case binary(OP, kLL): {                                                                                  \
+    TP_CASE(binary(Op::OP, kLL), L_##OP##_kLL) {                                                             \
         const double l = memory[ip->a], r = memory[ip->b];                                                   \
         *sp++ = top;                                                                                         \
         top = EXPR;                                                                                          \
-        break;                                                                                               \
+        TP_NEXT;                                                                                             \
     }                                                                                                        \
-    case binary(OP, kKL): {                                                                                  \
+    TP_CASE(binary(Op::OP, kKL), L_##OP##_kKL) {                                                             \
         const double l = ip->k, r = memory[ip->a];                                                           \
         *sp++ = top;                                                                                         \
         top = EXPR;                                                                                          \
-        break;                                                                                               \
+        TP_NEXT;                                                                                             \
     }
 
 // `top & (l CMP r)` and `top | (l CMP r)`: as And and Or on the comparison's 0 or 1.
 #define TP_LOGIC_COMPARE_ONE(LOGIC, CMP, FORM, L, R, EXPR, OPERATOR)                                         \
-    case logicCompare(LOGIC, CMP, FORM): {                                                                   \
+    TP_CASE(logicCompare(Op::LOGIC, Op::CMP, FORM), L_##LOGIC##_##CMP##_##FORM) {                            \
         const double l = L, r = R;                                                                           \
         top = truth((top != 0) OPERATOR(EXPR));                                                              \
-        break;                                                                                               \
+        TP_NEXT;                                                                                             \
     }
 #define TP_LOGIC_COMPARE_CASES(CMP, EXPR)                                                                    \
-    TP_LOGIC_COMPARE_ONE(Op::And, CMP, kLK, memory[ip->a], ip->k, EXPR, &)                                   \
-    TP_LOGIC_COMPARE_ONE(Op::And, CMP, kLL, memory[ip->a], memory[ip->b], EXPR, &)                           \
-    TP_LOGIC_COMPARE_ONE(Op::And, CMP, kKL, ip->k, memory[ip->a], EXPR, &)                                   \
-    TP_LOGIC_COMPARE_ONE(Op::Or, CMP, kLK, memory[ip->a], ip->k, EXPR, |)                                    \
-    TP_LOGIC_COMPARE_ONE(Op::Or, CMP, kLL, memory[ip->a], memory[ip->b], EXPR, |)                            \
-    TP_LOGIC_COMPARE_ONE(Op::Or, CMP, kKL, ip->k, memory[ip->a], EXPR, |)
+    TP_LOGIC_COMPARE_ONE(And, CMP, kLK, memory[ip->a], ip->k, EXPR, &)                                       \
+    TP_LOGIC_COMPARE_ONE(And, CMP, kLL, memory[ip->a], memory[ip->b], EXPR, &)                               \
+    TP_LOGIC_COMPARE_ONE(And, CMP, kKL, ip->k, memory[ip->a], EXPR, &)                                       \
+    TP_LOGIC_COMPARE_ONE(Or, CMP, kLK, memory[ip->a], ip->k, EXPR, |)                                        \
+    TP_LOGIC_COMPARE_ONE(Or, CMP, kLL, memory[ip->a], memory[ip->b], EXPR, |)                                \
+    TP_LOGIC_COMPARE_ONE(Or, CMP, kKL, ip->k, memory[ip->a], EXPR, |)
+
+#if TP_THREADED
+// Label addresses and computed gotos are GNU extensions that -Wpedantic reports; they are used here only.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpedantic"
+// The table lists the labels in the order of the instruction codes: kConst..kEnd, then binary(op, form)
+// for op Add..Or and form kStack..kKL, then logicCompare(logic, cmp, form) for logic And, Or, cmp Eq..Ge
+// and form kLK, kLL, kKL (test_expression_lowering runs every one of them against the postfix program).
+#define TP_BINARY_LABELS(OP)                                                                                 \
+    &&L_##OP##_kStack, &&L_##OP##_kTopK, &&L_##OP##_kTopL, &&L_##OP##_kKTop, &&L_##OP##_kLK, &&L_##OP##_kLL, \
+        &&L_##OP##_kKL
+#define TP_LOGIC_COMPARE_LABELS(LOGIC)                                                                       \
+    &&L_##LOGIC##_Eq_kLK, &&L_##LOGIC##_Eq_kLL, &&L_##LOGIC##_Eq_kKL, &&L_##LOGIC##_Ne_kLK,                  \
+        &&L_##LOGIC##_Ne_kLL, &&L_##LOGIC##_Ne_kKL, &&L_##LOGIC##_Lt_kLK, &&L_##LOGIC##_Lt_kLL,              \
+        &&L_##LOGIC##_Lt_kKL, &&L_##LOGIC##_Gt_kLK, &&L_##LOGIC##_Gt_kLL, &&L_##LOGIC##_Gt_kKL,              \
+        &&L_##LOGIC##_Le_kLK, &&L_##LOGIC##_Le_kLL, &&L_##LOGIC##_Le_kKL, &&L_##LOGIC##_Ge_kLK,              \
+        &&L_##LOGIC##_Ge_kLL, &&L_##LOGIC##_Ge_kKL
+static_assert(binary(Op::Add, kStack) == kEnd + 1 && logicCompare(Op::And, Op::Eq, kLK) == kLogicCompare &&
+                  logicCompare(Op::Or, Op::Eq, kLK) == kLogicCompare + 3 * kCompareOps,
+              "the label table's order");
+#endif
 
 // The stack keeps its top in a register; a push first saves the old top (0 at the start) into the array.
 double runLowered(const FastInstr* code, const double* memory) {
+#if TP_THREADED
+    static void* const kTable[256] = {
+        &&L_Const,
+        &&L_Load,
+        &&L_Neg,
+        &&L_Not,
+        &&L_Truth,
+        &&L_Jz,
+        &&L_Jnz,
+        &&L_End,
+        TP_BINARY_LABELS(Add),
+        TP_BINARY_LABELS(Sub),
+        TP_BINARY_LABELS(Mul),
+        TP_BINARY_LABELS(Div),
+        TP_BINARY_LABELS(Eq),
+        TP_BINARY_LABELS(Ne),
+        TP_BINARY_LABELS(Lt),
+        TP_BINARY_LABELS(Gt),
+        TP_BINARY_LABELS(Le),
+        TP_BINARY_LABELS(Ge),
+        TP_BINARY_LABELS(And),
+        TP_BINARY_LABELS(Or),
+        TP_LOGIC_COMPARE_LABELS(And),
+        TP_LOGIC_COMPARE_LABELS(Or),
+    };
+#endif
     std::array<double, kMaxStack> stack;
     double* sp = stack.data();
     double top = 0;
-    for (const FastInstr* ip = code;; ++ip) {
+    const FastInstr* ip = code;
+#if TP_THREADED
+    TP_JUMP;
+    {
+#else
+    for (;;) {
         switch (ip->op) {
-        case kConst:
+#endif
+        TP_CASE(kConst, L_Const) {
             *sp++ = top;
             top = ip->k;
-            break;
-        case kLoad:
+            TP_NEXT;
+        }
+        TP_CASE(kLoad, L_Load) {
             *sp++ = top;
             top = memory[ip->a];
-            break;
-        case kNeg:
+            TP_NEXT;
+        }
+        TP_CASE(kNeg, L_Neg) {
             top = -top;
-            break;
-        case kNot:
+            TP_NEXT;
+        }
+        TP_CASE(kNot, L_Not) {
             top = truth(top == 0);
-            break;
-        case kTruth:
+            TP_NEXT;
+        }
+        TP_CASE(kTruth, L_Truth) {
             top = truth(top != 0);
-            break;
-        case kJz:
+            TP_NEXT;
+        }
+        TP_CASE(kJz, L_Jz) {
             if (top == 0) {
                 top = 0;
-                ip = code + ip->a - 1;
-            } else {
-                top = *--sp;
+                ip = code + ip->a;
+                TP_JUMP;
             }
-            break;
-        case kJnz:
+            top = *--sp;
+            TP_NEXT;
+        }
+        TP_CASE(kJnz, L_Jnz) {
             if (top != 0) {
                 top = 1;
-                ip = code + ip->a - 1;
-            } else {
-                top = *--sp;
+                ip = code + ip->a;
+                TP_JUMP;
             }
-            break;
-        case kEnd:
+            top = *--sp;
+            TP_NEXT;
+        }
+        TP_CASE(kEnd, L_End) {
             return top;
-            TP_BINARY_CASES(Op::Add, l + r)
-            TP_BINARY_CASES(Op::Sub, l - r)
-            TP_BINARY_CASES(Op::Mul, l * r)
-            TP_BINARY_CASES(Op::Div, l / r)
-            TP_BINARY_CASES(Op::Eq, truth(l == r))
-            TP_BINARY_CASES(Op::Ne, truth(l != r))
-            TP_BINARY_CASES(Op::Lt, truth(l < r))
-            TP_BINARY_CASES(Op::Gt, truth(l > r))
-            TP_BINARY_CASES(Op::Le, truth(l <= r))
-            TP_BINARY_CASES(Op::Ge, truth(l >= r))
-            TP_BINARY_CASES(Op::And, truth((l != 0) & (r != 0)))
-            TP_BINARY_CASES(Op::Or, truth((l != 0) | (r != 0)))
-            TP_LOGIC_COMPARE_CASES(Op::Eq, l == r)
-            TP_LOGIC_COMPARE_CASES(Op::Ne, l != r)
-            TP_LOGIC_COMPARE_CASES(Op::Lt, l < r)
-            TP_LOGIC_COMPARE_CASES(Op::Gt, l > r)
-            TP_LOGIC_COMPARE_CASES(Op::Le, l <= r)
-            TP_LOGIC_COMPARE_CASES(Op::Ge, l >= r)
+        }
+        TP_BINARY_CASES(Add, l + r)
+        TP_BINARY_CASES(Sub, l - r)
+        TP_BINARY_CASES(Mul, l * r)
+        TP_BINARY_CASES(Div, l / r)
+        TP_BINARY_CASES(Eq, truth(l == r))
+        TP_BINARY_CASES(Ne, truth(l != r))
+        TP_BINARY_CASES(Lt, truth(l < r))
+        TP_BINARY_CASES(Gt, truth(l > r))
+        TP_BINARY_CASES(Le, truth(l <= r))
+        TP_BINARY_CASES(Ge, truth(l >= r))
+        TP_BINARY_CASES(And, truth((l != 0) & (r != 0)))
+        TP_BINARY_CASES(Or, truth((l != 0) | (r != 0)))
+        TP_LOGIC_COMPARE_CASES(Eq, l == r)
+        TP_LOGIC_COMPARE_CASES(Ne, l != r)
+        TP_LOGIC_COMPARE_CASES(Lt, l < r)
+        TP_LOGIC_COMPARE_CASES(Gt, l > r)
+        TP_LOGIC_COMPARE_CASES(Le, l <= r)
+        TP_LOGIC_COMPARE_CASES(Ge, l >= r)
+#if TP_THREADED
+    }
+#else
         }
     }
+#endif
+    return top; // not reached: every program ends with kEnd
 }
 
+#if TP_THREADED
+#pragma GCC diagnostic pop
+#endif
+
+#undef TP_THREADED
+#undef TP_CASE
+#undef TP_JUMP
+#undef TP_NEXT
 #undef TP_BINARY_CASES
 #undef TP_LOGIC_COMPARE_CASES
 #undef TP_LOGIC_COMPARE_ONE
+#undef TP_BINARY_LABELS
+#undef TP_LOGIC_COMPARE_LABELS
 
 } // namespace tp

@@ -6,6 +6,7 @@
 
 #include <QtTest>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
@@ -128,6 +129,7 @@ void TestExpressionLowering::randomExpressionsAreBitIdentical() {
     const std::array<double, 10> special{0.0, -0.0, 1.0, -1.0, 0.5, nan, inf, -inf, 3.0, 1e308};
     std::mt19937 rng(13);
     int compared = 0, skipped = 0;
+    std::array<bool, 256> seen{};
     for (int i = 0; i < 4000; ++i) {
         const std::string text = randomText(rng, 1 + i % 8);
         const tp::ExprResult r = tp::compileExpression(text, resolver());
@@ -142,8 +144,15 @@ void TestExpressionLowering::randomExpressionsAreBitIdentical() {
             ++compared;
         }
         const auto& low = r.expr->lowered();
-        for (const auto& in : low) skipped += in.op == 5 || in.op == 6; // the short-circuit jumps
+        for (const auto& in : low) {
+            skipped += in.op == 5 || in.op == 6; // the short-circuit jumps
+            seen[in.op] = true;
+        }
     }
+    // The interpreter's table of instruction codes (threaded dispatch) is exercised nearly whole: of its 128
+    // codes only the & and | forms with a constant side never come out of the lowering (they are folded),
+    // and a code out of place in the table would compute another operation here.
+    QVERIFY(std::count(seen.begin(), seen.end(), true) >= 115);
     QVERIFY(compared == 80000);
     QVERIFY(skipped > 100); // the random texts do exercise the short-circuit path
 }
