@@ -41,7 +41,7 @@ enum Form : std::uint8_t {
 constexpr int kBinaryOps = static_cast<int>(Op::Or) - static_cast<int>(Op::Add) + 1;
 constexpr int kLogicCompare = kBinary + kBinaryOps * kForms;
 constexpr int kCompareOps = static_cast<int>(Op::Ge) - static_cast<int>(Op::Eq) + 1;
-static_assert(kLogicCompare + 2 * kCompareOps * 3 <= 256);
+static_assert(kLogicCompare + 4 * kCompareOps * 3 <= 256);
 
 constexpr std::uint8_t binary(Op op, Form form) {
     return static_cast<std::uint8_t>(kBinary + (static_cast<int>(op) - static_cast<int>(Op::Add)) * kForms +
@@ -49,12 +49,15 @@ constexpr std::uint8_t binary(Op op, Form form) {
 }
 
 // `top & (l cmp r)` or `top | (l cmp r)` with the comparison's operands in the kLK, kLL or kKL places:
-// the shape of every step of a chain like `a > 1 & b < 2 & c = 3`.
-constexpr std::uint8_t logicCompare(Op logic, Op cmp, Form form) {
-    return static_cast<std::uint8_t>(
-        kLogicCompare +
-        ((logic == Op::Or) * kCompareOps + (static_cast<int>(cmp) - static_cast<int>(Op::Eq))) * 3 +
-        (form - kLK));
+// the shape of every step of a chain like `a > 1 & b < 2 & c = 3`. truthTop: the left side is always 0 or
+// 1 (a comparison, !, & or |), so the step combines the comparison's 0 or 1 with it arithmetically
+// (`top * c` for &, `max(top, c)` for |: the same +0 or 1 without testing top against 0).
+constexpr std::uint8_t logicCompare(Op logic, Op cmp, Form form, bool truthTop = false) {
+    return static_cast<std::uint8_t>(kLogicCompare +
+                                     ((truthTop * 2 + (logic == Op::Or)) * kCompareOps +
+                                      (static_cast<int>(cmp) - static_cast<int>(Op::Eq))) *
+                                         3 +
+                                     (form - kLK));
 }
 
 bool isCompare(Op op) {
@@ -221,21 +224,22 @@ class Lowering {
         }
         if (r.kind == Node::Binary && isCompare(r.op)) {
             const Node &rl = at(r.l), &rr = at(r.r);
+            const bool t = isTruthValued(n.l);
             if (rl.kind == Node::Load && rr.kind == Node::Const) {
                 emit(n.l);
-                out_.push_back(withK(logicCompare(n.op, r.op, kLK), rr.k, rl.slot));
+                out_.push_back(withK(logicCompare(n.op, r.op, kLK, t), rr.k, rl.slot));
                 return;
             }
             if (rl.kind == Node::Load && rr.kind == Node::Load) {
                 emit(n.l);
-                FastInstr in = make(logicCompare(n.op, r.op, kLL), rl.slot);
+                FastInstr in = make(logicCompare(n.op, r.op, kLL, t), rl.slot);
                 in.b = rr.slot;
                 out_.push_back(in);
                 return;
             }
             if (rl.kind == Node::Const && rr.kind == Node::Load) {
                 emit(n.l);
-                out_.push_back(withK(logicCompare(n.op, r.op, kKL), rl.k, rr.slot));
+                out_.push_back(withK(logicCompare(n.op, r.op, kKL, t), rl.k, rr.slot));
                 return;
             }
         }
@@ -386,20 +390,24 @@ std::vector<FastInstr> lowerExpression(const std::vector<Instr>& code) {
         TP_NEXT;                                                                                             \
     }
 
-// `top & (l CMP r)` and `top | (l CMP r)`: as And and Or on the comparison's 0 or 1.
-#define TP_LOGIC_COMPARE_ONE(LOGIC, CMP, FORM, L, R, EXPR, OPERATOR)                                         \
-    TP_CASE(logicCompare(Op::LOGIC, Op::CMP, FORM), L_##LOGIC##_##CMP##_##FORM) {                            \
+// `top & (l CMP r)` and `top | (l CMP r)`: as And and Or on the comparison's 0 or 1; the T forms when top
+// is known to be 0 or 1.
+#define TP_LOGIC_COMPARE_ONE(NAME, LOGIC, TRUTH_TOP, CMP, FORM, L, R, EXPR, COMBINE)                         \
+    TP_CASE(logicCompare(Op::LOGIC, Op::CMP, FORM, TRUTH_TOP), L_##NAME##_##CMP##_##FORM) {                  \
         const double l = L, r = R;                                                                           \
-        top = truth((top != 0) OPERATOR(EXPR));                                                              \
+        const bool c = EXPR;                                                                                 \
+        top = COMBINE;                                                                                       \
         TP_NEXT;                                                                                             \
     }
+#define TP_LOGIC_COMPARE_FORMS(NAME, LOGIC, TRUTH_TOP, CMP, EXPR, COMBINE)                                   \
+    TP_LOGIC_COMPARE_ONE(NAME, LOGIC, TRUTH_TOP, CMP, kLK, memory[ip->a], ip->k, EXPR, COMBINE)              \
+    TP_LOGIC_COMPARE_ONE(NAME, LOGIC, TRUTH_TOP, CMP, kLL, memory[ip->a], memory[ip->b], EXPR, COMBINE)      \
+    TP_LOGIC_COMPARE_ONE(NAME, LOGIC, TRUTH_TOP, CMP, kKL, ip->k, memory[ip->a], EXPR, COMBINE)
 #define TP_LOGIC_COMPARE_CASES(CMP, EXPR)                                                                    \
-    TP_LOGIC_COMPARE_ONE(And, CMP, kLK, memory[ip->a], ip->k, EXPR, &)                                       \
-    TP_LOGIC_COMPARE_ONE(And, CMP, kLL, memory[ip->a], memory[ip->b], EXPR, &)                               \
-    TP_LOGIC_COMPARE_ONE(And, CMP, kKL, ip->k, memory[ip->a], EXPR, &)                                       \
-    TP_LOGIC_COMPARE_ONE(Or, CMP, kLK, memory[ip->a], ip->k, EXPR, |)                                        \
-    TP_LOGIC_COMPARE_ONE(Or, CMP, kLL, memory[ip->a], memory[ip->b], EXPR, |)                                \
-    TP_LOGIC_COMPARE_ONE(Or, CMP, kKL, ip->k, memory[ip->a], EXPR, |)
+    TP_LOGIC_COMPARE_FORMS(And, And, false, CMP, EXPR, truth((top != 0) & c))                                \
+    TP_LOGIC_COMPARE_FORMS(Or, Or, false, CMP, EXPR, truth((top != 0) | c))                                  \
+    TP_LOGIC_COMPARE_FORMS(AndT, And, true, CMP, EXPR, (top * truth(c)))                                     \
+    TP_LOGIC_COMPARE_FORMS(OrT, Or, true, CMP, EXPR, std::max(top, truth(c)))
 
 #if TP_THREADED
 // Label addresses and computed gotos are GNU extensions that -Wpedantic reports; they are used here only.
@@ -407,7 +415,8 @@ std::vector<FastInstr> lowerExpression(const std::vector<Instr>& code) {
 #pragma GCC diagnostic ignored "-Wpedantic"
 // The table lists the labels in the order of the instruction codes: kConst..kEnd, then binary(op, form)
 // for op Add..Or and form kStack..kKL, then logicCompare(logic, cmp, form) for logic And, Or, cmp Eq..Ge
-// and form kLK, kLL, kKL (test_expression_lowering runs every one of them against the postfix program).
+// and form kLK, kLL, kKL, then the same with a 0-or-1 top (test_expression_lowering runs nearly every one
+// of them against the postfix program).
 #define TP_BINARY_LABELS(OP)                                                                                 \
     &&L_##OP##_kStack, &&L_##OP##_kTopK, &&L_##OP##_kTopL, &&L_##OP##_kKTop, &&L_##OP##_kLK, &&L_##OP##_kLL, \
         &&L_##OP##_kKL
@@ -418,7 +427,8 @@ std::vector<FastInstr> lowerExpression(const std::vector<Instr>& code) {
         &&L_##LOGIC##_Le_kLK, &&L_##LOGIC##_Le_kLL, &&L_##LOGIC##_Le_kKL, &&L_##LOGIC##_Ge_kLK,              \
         &&L_##LOGIC##_Ge_kLL, &&L_##LOGIC##_Ge_kKL
 static_assert(binary(Op::Add, kStack) == kEnd + 1 && logicCompare(Op::And, Op::Eq, kLK) == kLogicCompare &&
-                  logicCompare(Op::Or, Op::Eq, kLK) == kLogicCompare + 3 * kCompareOps,
+                  logicCompare(Op::Or, Op::Eq, kLK) == kLogicCompare + 3 * kCompareOps &&
+                  logicCompare(Op::Or, Op::Ge, kKL, true) == kLogicCompare + 12 * kCompareOps - 1,
               "the label table's order");
 #endif
 
@@ -448,6 +458,8 @@ double runLowered(const FastInstr* code, const double* memory) {
         TP_BINARY_LABELS(Or),
         TP_LOGIC_COMPARE_LABELS(And),
         TP_LOGIC_COMPARE_LABELS(Or),
+        TP_LOGIC_COMPARE_LABELS(AndT),
+        TP_LOGIC_COMPARE_LABELS(OrT),
     };
 #endif
     std::array<double, kMaxStack> stack;
@@ -542,6 +554,7 @@ double runLowered(const FastInstr* code, const double* memory) {
 #undef TP_BINARY_CASES
 #undef TP_LOGIC_COMPARE_CASES
 #undef TP_LOGIC_COMPARE_ONE
+#undef TP_LOGIC_COMPARE_FORMS
 #undef TP_BINARY_LABELS
 #undef TP_LOGIC_COMPARE_LABELS
 

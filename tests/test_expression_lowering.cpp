@@ -121,7 +121,49 @@ class TestExpressionLowering : public QObject {
     void commonShapesAreFused();
     void constantLogicIsFolded();
     void longChainsStillRun();
+    void everyLogicStepIsExact();
 };
+
+// Each fused step `top & (l CMP r)` / `top | (l CMP r)`: both logics, the six comparisons, the three operand
+// places, a top that is any number or one that is always 0 or 1, on ordinary and special values.
+void TestExpressionLowering::everyLogicStepIsExact() {
+    const double nan = std::numeric_limits<double>::quiet_NaN(),
+                 inf = std::numeric_limits<double>::infinity();
+    const std::array<double, 7> values{0.0, -0.0, 1.0, 0.5, -2.0, nan, inf};
+    const char* const logics[] = {"&", "|"};
+    const char* const compares[] = {"=", "!=", "<", ">", "<=", ">="};
+    const char* const places[] = {"v1 %1 0.5", "v1 %1 v2", "0.5 %1 v2"};
+    const char* const tops[] = {"v0", "(v0 > 0)", "!v0"};
+    std::array<bool, 256> steps{};
+    for (const char* logic : logics)
+        for (const char* cmp : compares)
+            for (const char* place : places)
+                for (const char* top : tops) {
+                    const QString text = QString("%1 %2 (%3)").arg(top, logic, QString(place).arg(cmp));
+                    const tp::ExprResult r = tp::compileExpression(text.toStdString(), resolver());
+                    QVERIFY2(r.expr, qPrintable(text));
+                    const auto& low = r.expr->lowered(); // [top..., the step, End]
+                    QVERIFY(low.size() >= 3);
+                    steps[low[low.size() - 2].op] = true;
+                    for (double a : values)
+                        for (double b : values)
+                            for (double c : values) {
+                                const std::array<double, 3> m{a, b, c};
+                                const double expected = runPostfix(r.expr->code(), m.data());
+                                const double got = r.expr->eval(m.data());
+                                QVERIFY2(sameBits(got, expected),
+                                         qPrintable(QString("%1 on %2 %3 %4: %5, expected %6")
+                                                        .arg(text)
+                                                        .arg(a)
+                                                        .arg(b)
+                                                        .arg(c)
+                                                        .arg(got)
+                                                        .arg(expected)));
+                            }
+                }
+    // 2 logics x 6 comparisons x 3 places, each with a plain and a 0-or-1 top: 72 fused steps.
+    QCOMPARE(std::count(steps.begin(), steps.end(), true), 72);
+}
 
 void TestExpressionLowering::randomExpressionsAreBitIdentical() {
     const double nan = std::numeric_limits<double>::quiet_NaN(),
@@ -149,10 +191,11 @@ void TestExpressionLowering::randomExpressionsAreBitIdentical() {
             seen[in.op] = true;
         }
     }
-    // The interpreter's table of instruction codes (threaded dispatch) is exercised nearly whole: of its 128
-    // codes only the & and | forms with a constant side never come out of the lowering (they are folded),
-    // and a code out of place in the table would compute another operation here.
-    QVERIFY(std::count(seen.begin(), seen.end(), true) >= 115);
+    // The interpreter's table of instruction codes (threaded dispatch) is exercised nearly whole (of its 164
+    // codes the & and | forms with a constant side never come out of the lowering: they are folded), and a
+    // code out of place in the table would compute another operation here. everyLogicStepIsExact covers
+    // the & and | steps one by one.
+    QVERIFY(std::count(seen.begin(), seen.end(), true) >= 140);
     QVERIFY(compared == 80000);
     QVERIFY(skipped > 100); // the random texts do exercise the short-circuit path
 }
