@@ -1,37 +1,15 @@
 // Cost of laying out behavior-tree-like trees with Graphviz dot and with the tidy tree.
 #include "layout.h"
+#include "layout_test_trees.h"
 
 #include <benchmark/benchmark.h>
 
-#include <random>
 
 namespace {
 
-// A random tree shaped like a behavior tree: a random node of the frontier gets 1..4 children, until `n`
-// nodes. Boxes have varied sizes, as text labels give them. The seed is fixed so that runs compare.
+// The seed is fixed so that runs compare.
 tp::LayoutInput randomTree(int n) {
-    std::mt19937 rng(20240611);
-    tp::LayoutInput in;
-    in.nodes.resize(n);
-    in.children.resize(n);
-    for (auto& node : in.nodes) {
-        node.width = std::uniform_int_distribution<int>(40, 200)(rng);
-        node.height = std::uniform_int_distribution<int>(24, 60)(rng);
-    }
-    std::vector<int> frontier{0};
-    int next = 1;
-    while (next < n) {
-        const size_t pick = std::uniform_int_distribution<size_t>(0, frontier.size() - 1)(rng);
-        const int v = frontier[pick];
-        frontier[pick] = frontier.back();
-        frontier.pop_back();
-        const int k = std::uniform_int_distribution<int>(1, 4)(rng);
-        for (int i = 0; i < k && next < n; ++i) {
-            in.children[v].push_back(next);
-            frontier.push_back(next++);
-        }
-    }
-    return in;
+    return tp::testing::randomLayoutTree(n, 20240611);
 }
 
 template <tp::LayoutResult (*Layout)(const tp::LayoutInput&)> void layoutBench(benchmark::State& state) {

@@ -1,12 +1,12 @@
 // Tree layout: Graphviz dot and the tidy tree, checked against the same geometric rules; wide nodes wrapped.
 #include "layout.h"
+#include "layout_test_trees.h"
 #include "layout_wrap.h"
 
 #include <QTest>
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 #include <string>
 #include <thread>
 #include <vector>
@@ -24,31 +24,8 @@ LayoutResult run(bool dot, const LayoutInput& in) {
     return dot ? tp::layoutWithDot(in) : tp::layoutTidy(in);
 }
 
-// A random tree shaped like a behavior tree: a random node of the frontier gets 1..4 children, until `n`
-// nodes. Boxes have varied sizes, as text labels give them.
 LayoutInput randomTree(int n, unsigned seed) {
-    std::mt19937 rng(seed);
-    LayoutInput in;
-    in.nodes.resize(n);
-    in.children.resize(n);
-    for (auto& node : in.nodes) {
-        node.width = std::uniform_int_distribution<int>(40, 200)(rng);
-        node.height = std::uniform_int_distribution<int>(24, 60)(rng);
-    }
-    std::vector<int> frontier{0};
-    int next = 1;
-    while (next < n) {
-        const size_t pick = std::uniform_int_distribution<size_t>(0, frontier.size() - 1)(rng);
-        const int v = frontier[pick];
-        frontier[pick] = frontier.back();
-        frontier.pop_back();
-        const int k = std::uniform_int_distribution<int>(1, 4)(rng);
-        for (int i = 0; i < k && next < n; ++i) {
-            in.children[v].push_back(next);
-            frontier.push_back(next++);
-        }
-    }
-    return in;
+    return tp::testing::randomLayoutTree(n, seed);
 }
 
 // Nodes 0..n-1 in one line, each the only child of the previous one.

@@ -2,38 +2,18 @@
 // children, zero widths included), against a hash of what the layout computed before its walks ran on a
 // preorder renumbering (issue 13): the renumbering changed where values are stored, not one of them.
 #include "layout.h"
+#include "layout_test_trees.h"
 
 #include <QtTest>
 
 #include <cstdint>
 #include <cstring>
-#include <random>
 
 namespace {
 
+// Widths from 0 (a box narrower than its neighbours' gaps) and up to `maxKids` children.
 tp::LayoutInput randomTree(int n, unsigned seed, int maxKids) {
-    std::mt19937 rng(seed);
-    tp::LayoutInput in;
-    in.nodes.resize(n);
-    in.children.resize(n);
-    for (auto& node : in.nodes) {
-        node.width = std::uniform_int_distribution<int>(0, 200)(rng);
-        node.height = std::uniform_int_distribution<int>(24, 60)(rng);
-    }
-    std::vector<int> frontier{0};
-    int next = 1;
-    while (next < n) {
-        const size_t pick = std::uniform_int_distribution<size_t>(0, frontier.size() - 1)(rng);
-        const int v = frontier[pick];
-        frontier[pick] = frontier.back();
-        frontier.pop_back();
-        const int k = std::uniform_int_distribution<int>(1, maxKids)(rng);
-        for (int i = 0; i < k && next < n; ++i) {
-            in.children[v].push_back(next);
-            frontier.push_back(next++);
-        }
-    }
-    return in;
+    return tp::testing::randomLayoutTree(n, seed, maxKids, /*minWidth=*/0);
 }
 
 } // namespace
