@@ -56,6 +56,9 @@ class CompiledExpr {
     int maxStack() const { return maxStack_; }
     // The constant value when the expression reads no variable.
     std::optional<double> constant() const;
+    // Frees the postfix program, keeping what eval runs: a program compiles a million conditions and never
+    // reads their postfix form again. Afterwards code() is empty and constant() has no value.
+    void dropPostfix() { std::vector<Instr>().swap(code_); }
 
   private:
     friend class ExprCompiler;

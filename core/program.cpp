@@ -155,6 +155,7 @@ std::int32_t Compiler::compile(const Value& v, const std::string& text, int offs
         failed_ = true;
         return -1;
     }
+    r.expr->dropPostfix(); // the executor runs the lowered form only
     p_.exprs.push_back(std::move(*r.expr));
     return static_cast<std::int32_t>(p_.exprs.size() - 1);
 }
@@ -224,6 +225,7 @@ void Compiler::buildAction(const TreeNode& n, ExecNode& e, const std::vector<Raw
         std::int32_t expr;
         if (rhs == "default") {
             CompiledExpr one = *compileExpression("1", {}).expr;
+            one.dropPostfix();
             p_.exprs.push_back(one);
             expr = static_cast<std::int32_t>(p_.exprs.size() - 1);
         } else {
