@@ -1,5 +1,6 @@
 // Hostile and huge input: every case ends in seconds with a located message naming the limit it hit, or
 // with a correct result, instead of running until time or memory run out. The inputs are generated here.
+// Nothing here is timed (a slow or sanitized build must pass too): a hang is caught by ctest's TIMEOUT.
 #include "build.h"
 #include "document_io.h"
 #include "input_limits.h"
@@ -67,8 +68,6 @@ class TestHostileInput : public QObject {
 };
 
 void TestHostileInput::aliasBombStopsAtTheLimit() {
-    QElapsedTimer t;
-    t.start();
     auto b = tp::buildFromText(aliasBomb(), "bomb.yaml");
     QVERIFY2(!b->runnable(), qPrintable(all(*b)));
     const QString text = all(*b);
@@ -78,7 +77,6 @@ void TestHostileInput::aliasBombStopsAtTheLimit() {
     QCOMPARE(text.count("aliases in this file"), 1);
     QVERIFY2(text.contains("bomb.yaml:10:"), qPrintable(text)); // in lol6, where the copies pass 10^6
     QVERIFY2(text.contains("--max-alias-nodes"), qPrintable(text));
-    QVERIFY2(t.elapsed() < 20'000, "the alias bomb took more than 20 s"); // a hang guard, not a timing test
 }
 
 void TestHostileInput::aliasesWithinTheLimitAreCopies() {
@@ -110,14 +108,11 @@ nodes:
   r: {type: t/grow, child: x, n: abcdefgh}
   x: {type: action, assign: {v: 1}}
 )";
-    QElapsedTimer t;
-    t.start();
     tp::BuildOptions opt;
     opt.expand.maxDepth = 1000; // so that the text budget, not the depth, is what stops it
     auto b = tp::buildFromText(text, "grow.yaml", opt);
     checkOneError(*b, "grow.yaml", 8, 3, "template expansion produces more than 128 MB of text");
     QVERIFY2(all(*b).contains("while expanding instance `r` of template `grow`"), qPrintable(all(*b)));
-    QVERIFY2(t.elapsed() < 20'000, "the growing template took more than 20 s");
 }
 
 void TestHostileInput::templateThatInstantiatesItselfFourTimes() {
@@ -133,15 +128,12 @@ void TestHostileInput::templateThatInstantiatesItselfFourTimes() {
 nodes:
   r: {type: t/four, n: x}
 )";
-    QElapsedTimer t;
-    t.start();
     auto b = tp::buildFromText(text, "four.yaml");
     // One message, at the instance where depth ran out, and nothing else.
     QVERIFY2(!b->runnable(), qPrintable(all(*b)));
     QCOMPARE(b->diags.errorCount(), 1);
     QVERIFY2(all(*b).contains("four.yaml:6:7: error: templates nested deeper than 64 levels"),
              qPrintable(all(*b)));
-    QVERIFY2(t.elapsed() < 20'000, "the self-instantiating template took more than 20 s");
 }
 
 void TestHostileInput::specialFilesAreRefused() {
@@ -211,14 +203,11 @@ void TestHostileInput::millionNodesInOneSequence() {
     for (int i = 0; i < kNodes; ++i) text += (i ? ", c" : "c") + std::to_string(i);
     text += "]}\n";
     for (int i = 0; i < kNodes; ++i) text += "  c" + std::to_string(i) + ": {type: condition, S: x = 0}\n";
-    QElapsedTimer t;
-    t.start();
     auto b = tp::buildFromText(text, "flat.yaml");
     const QString diags = all(*b);
     // Within the node limit: it builds; the tree has every node.
     QVERIFY2(b->runnable(), qPrintable(diags.left(2000)));
     QCOMPARE(b->tree.nodes.size(), std::size_t(kNodes + 1));
-    QVERIFY2(t.elapsed() < 60'000, "a million nodes took more than a minute");
 }
 
 void TestHostileInput::sizesParseAndPrint() {
