@@ -37,9 +37,10 @@ struct JsHeap::Impl {
         capped = false;
         if (!inTick) deadline = std::chrono::steady_clock::time_point::max();
     }
-    // After a call was stopped the next one gets a full time limit again.
+    // After a call was stopped, or ran past the tick's deadline and ended by an error of its own (on a slow
+    // build Duktape's regexp step limit can come first), the next one gets a full time limit again.
     void rearmAfterTimeout() {
-        if (timedOut && inTick) {
+        if (inTick && (timedOut || std::chrono::steady_clock::now() >= deadline)) {
             timedOut = false;
             deadline = std::chrono::steady_clock::now() + limits.callTime;
         }
