@@ -29,6 +29,7 @@
 
 #ifdef __GLIBC__
 #include <malloc.h>
+#include <sys/resource.h>
 #include <unistd.h>
 #endif
 
@@ -668,8 +669,13 @@ int cmdDot(const Args& a) {
 // A big file is millions of small allocations and a few big vectors: the heap grows 64 MB at a time (fewer
 // brk calls), and vectors up to 32 MB come from the heap, where a freed one is used again, rather than
 // from fresh pages of their own (fewer page faults). About 8 % of `validate` on a million nodes.
+// Not under a tight address-space limit (ulimit -v): there a 64 MB step fails where the few KB asked for
+// would fit, and glibc then fails the allocation instead of taking less.
 void tuneAllocator() {
 #ifdef __GLIBC__
+    constexpr rlim_t kRoomNeeded = rlim_t(1) << 30;
+    rlimit as{};
+    if (getrlimit(RLIMIT_AS, &as) == 0 && as.rlim_cur != RLIM_INFINITY && as.rlim_cur < kRoomNeeded) return;
     mallopt(M_TOP_PAD, 64 << 20);
     mallopt(M_MMAP_THRESHOLD, 32 << 20);
 #endif

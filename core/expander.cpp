@@ -1,10 +1,12 @@
 #include "expander.h"
 
 #include "build_progress.h"
+#include "expansion_cache.h"
 #include "input_limits.h"
 #include "substitution.h"
 
 #include <algorithm>
+#include <mutex>
 #include <set>
 #include <span>
 #include <unordered_map>
@@ -108,6 +110,7 @@ class Expander {
     const Library& lib_;
     Diagnostics& diags_;
     ExpandOptions opt_;
+    ExpansionCache* cache_ = opt_.cache;
     Tree tree_;
     std::vector<std::vector<Value>> pendingViewChildren_;    // per instance, names before resolution
     std::unordered_set<std::string> failed_;                 // nodes that could not be built (no cascades)
@@ -421,7 +424,14 @@ void Expander::instantiate(const std::string& name, const SourceLoc& loc, const 
     }
 
     InstanceExpansion gen;
-    const bool generated = generate(*t, name, body, spec, sub, gen);
+    bool generated = true;
+    if (const InstanceExpansion* kept = cache_ ? cache_->find(name, t->body, body) : nullptr) {
+        gen = *kept;
+    } else {
+        const std::size_t messages = diags_.all().size();
+        generated = generate(*t, name, body, spec, sub, gen);
+        if (cache_ && generated && diags_.all().size() == messages) cache_->store(name, t->body, body, gen);
+    }
     // A template that grows its arguments (`n: $n$n`) doubles its text at every level: counted, so that
     // it stops long before memory runs out.
     for (const auto& e : gen.nodes) producedBytes_ += e.key.size() + textBytes(e.value);
@@ -498,6 +508,7 @@ bool Expander::generate(const TemplateDecl& t, const std::string& name, const Va
             for (const auto& f : body.entries())
                 if (f.key != "type" && isViewField(f.key) && !spec.has(f.key))
                     e.value.set(f.key, f.value, f.keyLoc);
+    for (auto& e : generated) e.value.forgetReferences(); // no reference into them is held
     return true;
 }
 
@@ -723,8 +734,16 @@ Tree Expander::run(const Document& doc) {
 } // namespace
 
 Tree expandDocument(const Document& doc, const Library& lib, Diagnostics& diags, const ExpandOptions& opt) {
-    Expander e(lib, diags, opt);
-    return e.run(doc);
+    std::unique_lock<std::mutex> held;
+    ExpandOptions o = opt;
+    if (o.cache) {
+        held = std::unique_lock(o.cache->inUse(), std::try_to_lock);
+        if (!held.owns_lock()) o.cache = nullptr;
+    }
+    Expander e(lib, diags, o);
+    Tree t = e.run(doc);
+    if (o.cache) o.cache->endBuild();
+    return t;
 }
 
 bool expandInstanceOnce(const std::string& name, const SourceLoc& loc, const Value& body,

@@ -14,10 +14,15 @@
 
 namespace tp {
 
+class ExpansionCache;
+
 struct ExpandOptions {
     std::size_t maxNodes = inputLimits().maxNodes;                     // an expansion beyond this is an error
     std::uint64_t maxExpansionBytes = inputLimits().maxExpansionBytes; // text substitution may produce
     int maxDepth = 64; // templates nested deeper than this are "recursion without end"
+    // Expansions of the last build (the GUI's edits): taken instead of substituted again. Unused when
+    // another build holds it.
+    ExpansionCache* cache = nullptr;
 };
 
 Tree expandDocument(const Document& doc, const Library& lib, Diagnostics& diags,

@@ -175,12 +175,14 @@ Value Substitution::value(const Value& v, Diagnostics& diags) const {
             }
             out.push(value(item, diags));
         }
+        out.forgetReferences(); // copies share the items again (the expander's tree and its cache)
         return out;
     }
     case Value::Kind::Map: {
         Value out = Value::map(v.loc);
         for (const auto& e : v.entries())
             out.entries().push_back({text(e.key, e.keyLoc, diags), e.keyLoc, value(e.value, diags)});
+        out.forgetReferences();
         return out;
     }
     }

@@ -135,6 +135,41 @@ class TestGuiIncremental : public QObject {
         expectDrawnAsFresh();
     }
 
+    void aFrameShiftedByAnEditElsewhereMovesWithIt() {
+        // A node with 400 children, drawn in wrapped rows, the last of them a latch: a parent inserted in
+        // the first row makes that row deeper and pushes the latch's row, frame and all, down. The frame is
+        // kept and moved along (not traced again): it must still hug its members exactly.
+        QString y = R"(nodes:
+  root: {type: selector, children: [a)";
+        for (int i = 0; i < 398; ++i) y += QString(", p%1").arg(i);
+        y += R"(, right]}
+  a: {type: sequence, children: [a1]}
+  a1: {type: condition, S: x = 1, R: default}
+  right: {type: t/latch, child: b}
+  b: {type: sequence, children: [b1]}
+  b1: {type: condition, S: x = 2, R: default}
+)";
+        for (int i = 0; i < 398; ++i) y += QString("  p%1: {type: action, assign: {x: %1}}\n").arg(i);
+        load(y);
+        w_->session()->expandAll();
+        FrameItem* frame = scene()->frameFor(w_->session()->tree().instanceByName.at("right"));
+        QVERIFY(frame);
+        const QRectF before = frame->outline().boundingRect();
+        const QRectF badgeBefore = frame->badgeRect();
+        select("a1");
+        QVERIFY(w_->editActions()->insertParent("sequence"));
+        FrameItem* now = scene()->frameFor(w_->session()->tree().instanceByName.at("right"));
+        QCOMPARE(now, frame);
+        const QRectF after = now->outline().boundingRect();
+        QVERIFY(after.top() > before.top());
+        QCOMPARE(after.size(), before.size());
+        QCOMPARE(now->badgeRect().size(), badgeBefore.size());
+        QCOMPARE(now->badgeRect().top() - badgeBefore.top(), after.top() - before.top());
+        NodeItem* b = itemsByName().at("b");
+        QVERIFY(now->outline().contains(b->mapRectToScene(b->rect())));
+        expectDrawnAsFresh();
+    }
+
     void aZoomedOutFrameStillShowsItsBadge() {
         // Far out the frame drops its label, not the `-` badge a click there still hits.
         load(kLatch);

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace tp::ui {
 namespace {
@@ -93,6 +94,22 @@ std::vector<QPointF> staircase(const std::vector<QRectF>& bands) {
     return pts;
 }
 
+// The offset that moves every rect of `from` onto the rect of `to` at the same index, if one does (sizes
+// equal, within rounding: positions come from sums of widths).
+std::optional<QPointF> shiftBetween(const std::vector<QRectF>& from, const std::vector<QRectF>& to) {
+    if (from.size() != to.size() || from.empty()) return std::nullopt;
+    const QPointF d = to.front().topLeft() - from.front().topLeft();
+    constexpr double eps = 1e-6;
+    auto near = [](double a, double b) { return std::abs(a - b) <= eps * std::max(1.0, std::abs(a)); };
+    for (std::size_t i = 0; i < from.size(); ++i) {
+        const QRectF &a = from[i], &b = to[i];
+        if (!near(a.left() + d.x(), b.left()) || !near(a.top() + d.y(), b.top()) ||
+            !near(a.width(), b.width()) || !near(a.height(), b.height()))
+            return std::nullopt;
+    }
+    return d;
+}
+
 } // namespace
 
 double FrameItem::labelHeight(const NodeStyle& style) {
@@ -114,6 +131,19 @@ void FrameItem::setMembers(const std::vector<QRectF>& memberRects, const Margins
     const bool sameMargins = m.side == margins_.side && m.top == margins_.top && m.bottom == margins_.bottom;
     if (!outline_.isEmpty() && sameMargins && memberRects == memberRects_) return;
     prepareGeometryChange();
+    // An edit elsewhere shifts whole frames: their outline moves along instead of being traced again
+    // (tracing a few hundred frames was a tenth of an edit at 20,000 nodes).
+    if (!outline_.isEmpty() && sameMargins) {
+        if (const std::optional<QPointF> d = shiftBetween(memberRects_, memberRects)) {
+            memberRects_ = memberRects;
+            outline_.translate(*d);
+            bounds_.translate(*d);
+            labelRect_.translate(*d);
+            badge_.translate(*d);
+            labelBaseline_ += *d;
+            return;
+        }
+    }
     memberRects_ = memberRects;
     margins_ = m;
     outline_ = QPainterPath();

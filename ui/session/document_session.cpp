@@ -138,7 +138,7 @@ bool DocumentSession::startDocument(const QString& text, const QString& path, bo
     untitled_ = untitled;
     text_ = text;
     undo_->clear();
-    auto b = built ? std::move(built) : buildFromText(text.toStdString(), path.toStdString());
+    auto b = built ? std::move(built) : buildFromText(text.toStdString(), path.toStdString(), cached());
     const bool readable = b->document.has_value();
     adopt(std::move(b), path, restore);
     emit textChanged();
@@ -180,7 +180,7 @@ bool DocumentSession::edit(const QString& name, const EditFn& fn, QString* error
         patch = patchDocument(text_.toStdString(), *current, copy, pasted);
     const QString after = QString::fromStdString(patch ? *patch : saveDocument(copy));
     if (after == text_) return fail(tr("Nothing changed."));
-    prepared_ = buildFromDocument(std::move(copy));
+    prepared_ = buildFromDocument(std::move(copy), cached());
     preparedText_ = after;
     preparedPatched_ = patch.has_value();
     selectAfterEdit_ = select;
@@ -212,7 +212,7 @@ void DocumentSession::applyText(const QString& text, bool background) {
         emit textChanged();
         return;
     } else {
-        b = buildFromText(text.toStdString(), path_.toStdString());
+        b = buildFromText(text.toStdString(), path_.toStdString(), cached());
     }
     prepared_.reset();
     take(std::move(b), text, stale, patched);
@@ -246,16 +246,23 @@ void DocumentSession::startBuild(const QString& text, quint64 generation, bool p
     joinWorkers(false);
     buildPending_ = !placesOnly;
     auto done = std::make_shared<std::atomic<bool>>(false);
-    std::thread t(
-        [this, done, generation, placesOnly, text = text.toStdString(), path = path_.toStdString()] {
-            std::shared_ptr<Build> b = buildFromText(text, path);
-            // Delivered on the session's thread; dropped with the session if it is gone by then.
-            QMetaObject::invokeMethod(
-                this, [this, generation, placesOnly, b] { finishBuild(generation, placesOnly, b); },
-                Qt::QueuedConnection);
-            *done = true;
-        });
+    std::thread t([this, done, generation, placesOnly, text = text.toStdString(), path = path_.toStdString(),
+                   // The places build too: the next edit starts from its document (after waitForPlaces).
+                   opt = cached()] {
+        std::shared_ptr<Build> b = buildFromText(text, path, opt);
+        // Delivered on the session's thread; dropped with the session if it is gone by then.
+        QMetaObject::invokeMethod(
+            this, [this, generation, placesOnly, b] { finishBuild(generation, placesOnly, b); },
+            Qt::QueuedConnection);
+        *done = true;
+    });
     workers_.push_back({std::move(t), done});
+}
+
+BuildOptions DocumentSession::cached() {
+    BuildOptions o;
+    o.expand.cache = &expansionCache_;
+    return o;
 }
 
 void DocumentSession::discard(std::unique_ptr<Build> b) {

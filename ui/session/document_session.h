@@ -6,6 +6,7 @@
 
 #include "build.h"
 #include "executor.h"
+#include "expansion_cache.h"
 #include "view_tree.h"
 
 #include <QObject>
@@ -236,6 +237,7 @@ class DocumentSession : public QObject {
     void finishBuild(quint64 generation, bool placesOnly, const std::shared_ptr<Build>& b);
     void joinWorkers(bool all);
     void discard(std::unique_ptr<Build> b); // deleted off the UI thread
+    BuildOptions cached();                  // a build's options: it reuses the last one's expansions
     bool startDocument(const QString& text, const QString& path, bool untitled,
                        std::unique_ptr<Build> built = nullptr, const Restore& restore = {});
     std::unique_ptr<Build> adoptEdited(std::unique_ptr<Build> b);
@@ -273,6 +275,8 @@ class DocumentSession : public QObject {
         std::shared_ptr<std::atomic<bool>> done;
     };
     std::vector<Worker> workers_;
+    // What a build reuses of the last one; used by one build at a time (workers_ are joined before it goes).
+    ExpansionCache expansionCache_;
     ViewOptions view_;
     ViewTree viewTree_;
     std::size_t shownTick_ = 0;
