@@ -110,7 +110,6 @@ class Expander {
     const Library& lib_;
     Diagnostics& diags_;
     ExpandOptions opt_;
-    ExpansionCache* cache_ = opt_.cache;
     Tree tree_;
     std::vector<std::vector<Value>> pendingViewChildren_;    // per instance, names before resolution
     std::unordered_set<std::string> failed_;                 // nodes that could not be built (no cascades)
@@ -425,12 +424,13 @@ void Expander::instantiate(const std::string& name, const SourceLoc& loc, const 
 
     InstanceExpansion gen;
     bool generated = true;
-    if (const InstanceExpansion* kept = cache_ ? cache_->find(name, t->body, body) : nullptr) {
+    ExpansionCache* cache = opt_.cache;
+    if (const InstanceExpansion* kept = cache ? cache->find(name, t->body, body) : nullptr) {
         gen = *kept;
     } else {
         const std::size_t messages = diags_.all().size();
         generated = generate(*t, name, body, spec, sub, gen);
-        if (cache_ && generated && diags_.all().size() == messages) cache_->store(name, t->body, body, gen);
+        if (cache && generated && diags_.all().size() == messages) cache->store(name, t->body, body, gen);
     }
     // A template that grows its arguments (`n: $n$n`) doubles its text at every level: counted, so that
     // it stops long before memory runs out.

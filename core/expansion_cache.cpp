@@ -17,8 +17,7 @@ const InstanceExpansion* ExpansionCache::find(const std::string& name, const Val
 
 void ExpansionCache::store(const std::string& name, const Value& templateBody, const Value& fields,
                            const InstanceExpansion& expansion) {
-    // Values that are not shared (a lent one is copied) could never be found again.
-    if (!templateBody.hasItems() || !fields.hasItems()) return;
+    // Values that are not shared (a lent one is copied, a scalar has no items) could never be found again.
     Entry e{templateBody, fields, expansion, true};
     if (!e.templateBody.sharesItemsWith(templateBody) || !e.fields.sharesItemsWith(fields)) return;
     entries_.insert_or_assign(name, std::move(e));

@@ -129,8 +129,6 @@ class Value {
 
     // Structural equality; locations (and position maps) are ignored.
     bool operator==(const Value& other) const;
-    // A list or map with items (shareable between copies).
-    bool hasItems() const { return block_ == Block::Items; }
     // Both share one block of items (one is a copy of the other and neither changed since, as items are
     // copied before they change): equal items, locations and all, in constant time.
     bool sharesItemsWith(const Value& o) const { return block_ == Block::Items && blockPtr_ == o.blockPtr_; }

@@ -12,7 +12,6 @@
 #include <cstring>
 #include <random>
 #include <string>
-#include <utility>
 #include <vector>
 
 using namespace tp;
@@ -23,16 +22,10 @@ bool sameBits(double a, double b) {
     return std::memcmp(&a, &b, sizeof a) == 0;
 }
 
-// The same slots, the same expressions computing the same bits on random memories, the same messages.
+// The same slots, the same expressions computing the same bits on random memories.
 void expectSamePrograms(const Build& a, const Build& b) {
     QCOMPARE(a.program.slotNames, b.program.slotNames);
     QCOMPARE(a.program.exprs.size(), b.program.exprs.size());
-    QCOMPARE(a.diags.all().size(), b.diags.all().size());
-    for (std::size_t i = 0; i < a.diags.all().size(); ++i) {
-        QCOMPARE(a.diags.all()[i].message, b.diags.all()[i].message);
-        QCOMPARE(a.diags.all()[i].loc.line, b.diags.all()[i].loc.line);
-        QCOMPARE(a.diags.all()[i].loc.column, b.diags.all()[i].loc.column);
-    }
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> d(-3, 3);
     std::vector<double> memory(a.program.slotNames.size());
@@ -78,7 +71,7 @@ BuildOptions withCache(ExpansionCache* e) {
     return o;
 }
 
-// The same expanded tree: its YAML, every node's place and instance, every message.
+// The same expanded tree: its YAML, every node's place and instance, every message and where it points.
 void expectSameTrees(const Build& a, const Build& b) {
     QCOMPARE(saveDocument(expandedDocument(a)), saveDocument(expandedDocument(b)));
     QCOMPARE(a.tree.nodes.size(), b.tree.nodes.size());
@@ -96,8 +89,11 @@ void expectSameTrees(const Build& a, const Build& b) {
         QVERIFY(a.tree.instances[k].viewArgs == b.tree.instances[k].viewArgs);
     }
     QCOMPARE(a.diags.all().size(), b.diags.all().size());
-    for (std::size_t i = 0; i < a.diags.all().size(); ++i)
+    for (std::size_t i = 0; i < a.diags.all().size(); ++i) {
         QCOMPARE(a.diags.all()[i].message, b.diags.all()[i].message);
+        QCOMPARE(a.diags.all()[i].loc.line, b.diags.all()[i].loc.line);
+        QCOMPARE(a.diags.all()[i].loc.column, b.diags.all()[i].loc.column);
+    }
 }
 
 } // namespace

@@ -156,8 +156,17 @@ class TestGuiIncremental : public QObject {
         QVERIFY(frame);
         const QRectF before = frame->outline().boundingRect();
         const QRectF badgeBefore = frame->badgeRect();
-        select("a1");
-        QVERIFY(w_->editActions()->insertParent("sequence"));
+        // As a user does it: click a1 on the canvas, then Edit ▸ Insert Parent Sequence's Ctrl+Insert.
+        TreeCanvas* canvas = w_->canvas();
+        NodeItem* a1 = itemsByName().at("a1");
+        canvas->centerOnNode(a1->treeNode());
+        QTest::mouseClick(canvas->viewport(), Qt::LeftButton, {},
+                          canvas->mapFromScene(a1->sceneBoundingRect().center()));
+        QCOMPARE(w_->session()->selectedNode(), a1->treeNode());
+        const std::size_t nodesBefore = scene()->nodeItems().size();
+        QTest::keyClick(canvas->viewport(), Qt::Key_Insert, Qt::ControlModifier);
+        QCOMPARE(scene()->nodeItems().size(), nodesBefore + 1);
+        QVERIFY(scene()->edgeTo(itemsByName().at("a1"))->from()->name() != "a"); // under the new sequence
         FrameItem* now = scene()->frameFor(w_->session()->tree().instanceByName.at("right"));
         QCOMPARE(now, frame);
         const QRectF after = now->outline().boundingRect();
