@@ -1,7 +1,6 @@
 #include "executor.h"
 
 #include "build.h" // formatNumber
-#include "expression_lowering.h"
 
 #include <algorithm>
 #include <cstring>
@@ -9,18 +8,59 @@
 namespace tp {
 
 Executor::Executor(const Program& program) : program_(program) {
-    assignedByCode_.assign(program_.initial.size(), 0);
+    code_.reserve(program_.exprs.size());
+    for (const CompiledExpr& e : program_.exprs)
+        code_.push_back(e.lowered().empty() ? nullptr : e.lowered().data());
+    buildRunNodes();
+    reset();
+}
+
+void Executor::buildRunNodes() {
+    std::vector<std::uint8_t> assignedByCode(program_.initial.size(), 0);
     const auto mark = [&](std::int32_t slot) {
-        if (slot >= 0 && static_cast<std::size_t>(slot) < assignedByCode_.size())
-            assignedByCode_[static_cast<std::size_t>(slot)] = 1;
+        if (slot >= 0 && static_cast<std::size_t>(slot) < assignedByCode.size())
+            assignedByCode[static_cast<std::size_t>(slot)] = 1;
     };
     for (const Assignment& a : program_.assigns) mark(a.slot);
     for (const auto& f : program_.js.functions)
         for (std::int32_t slot : f.stateSlots) mark(slot);
-    code_.reserve(program_.exprs.size());
-    for (const CompiledExpr& e : program_.exprs)
-        code_.push_back(e.lowered().empty() ? nullptr : e.lowered().data());
-    reset();
+    const bool numeric = program_.memory != MemoryKind::JavaScript;
+    run_.resize(program_.nodes.size());
+    for (std::size_t i = 0; i < run_.size(); ++i) {
+        const ExecNode& e = program_.nodes[i];
+        RunNode& r = run_[i];
+        r.count = e.count;
+        r.stateSlot = e.stateSlot;
+        r.fallback = e.fallback;
+        r.everyWrite = e.stateSlot >= 0 && static_cast<std::size_t>(e.stateSlot) < assignedByCode.size() &&
+                       assignedByCode[static_cast<std::size_t>(e.stateSlot)] != 0;
+        switch (e.type) {
+        case NodeType::Sequence:
+        case NodeType::Selector:
+        case NodeType::Skipper:
+        case NodeType::Parallel:
+            r.kind = static_cast<Kind>(e.type);
+            r.children = program_.childIndex.data() + e.first;
+            break;
+        case NodeType::Action:
+            r.kind = Kind::Action;
+            r.assigns = program_.assigns.data() + e.first;
+            break;
+        case NodeType::Condition: {
+            r.kind = numeric ? Kind::Rules : Kind::Condition;
+            r.rules = program_.rules.data() + e.first;
+            if (numeric && e.count == 1) {
+                const ConditionRule& rule = r.rules[0];
+                if (const FastInstr* code = code_[static_cast<std::size_t>(rule.expr)]) {
+                    r.kind = Kind::Test;
+                    r.code = code;
+                    r.onTrue = rule.state;
+                }
+            }
+            break;
+        }
+        }
+    }
 }
 
 void Executor::reset() {
@@ -114,56 +154,61 @@ double Executor::eval(std::int32_t expr) const {
 }
 
 State Executor::tickNode(std::uint32_t i) {
-    const ExecNode& n = program_.nodes[i];
+    const RunNode& n = run_[i];
     ticked_[i / 64] |= std::uint64_t(1) << (i % 64);
-    const std::uint32_t* child = program_.childIndex.data() + n.first;
-    switch (n.type) {
-    case NodeType::Sequence:
+    switch (n.kind) {
+    case Kind::Sequence:
         for (std::uint32_t k = 0; k < n.count; ++k)
-            if (State s = tickChild(child[k]); s != State::Success) return finish(i, s);
-        return finish(i, State::Success);
-    case NodeType::Selector:
+            if (State s = tickChild(n.children[k]); s != State::Success) return finish(n, s);
+        return finish(n, State::Success);
+    case Kind::Selector:
         for (std::uint32_t k = 0; k < n.count; ++k)
-            if (State s = tickChild(child[k]); s != State::Failure) return finish(i, s);
-        return finish(i, State::Failure);
-    case NodeType::Skipper:
+            if (State s = tickChild(n.children[k]); s != State::Failure) return finish(n, s);
+        return finish(n, State::Failure);
+    case Kind::Skipper:
         for (std::uint32_t k = 0; k < n.count; ++k)
-            if (State s = tickChild(child[k]); s == State::Success || s == State::Failure)
-                return finish(i, s);
-        return finish(i, State::Running);
-    case NodeType::Parallel: {
+            if (State s = tickChild(n.children[k]); s == State::Success || s == State::Failure)
+                return finish(n, s);
+        return finish(n, State::Running);
+    case Kind::Parallel: {
         bool anyFailure = false, anyRunning = false;
         for (std::uint32_t k = 0; k < n.count; ++k) {
-            State s = tickChild(child[k]);
+            State s = tickChild(n.children[k]);
             anyFailure |= s == State::Failure;
             anyRunning |= s == State::Running;
         }
-        return finish(i, anyFailure ? State::Failure : anyRunning ? State::Running : State::Success);
+        return finish(n, anyFailure ? State::Failure : anyRunning ? State::Running : State::Success);
     }
-    case NodeType::Action: {
-        const Assignment* a = program_.assigns.data() + n.first;
+    case Kind::Action: {
         if (js_) {
             for (std::uint32_t k = 0; k < n.count; ++k)
-                if (!callJs(i, a[k].expr, nullptr)) return finish(i, State::Failure);
-            return finish(i, State::Success);
+                if (!callJs(i, n.assigns[k].expr, nullptr)) return finish(n, State::Failure);
+            return finish(n, State::Success);
         }
-        for (std::uint32_t k = 0; k < n.count; ++k) write(a[k].slot, eval(a[k].expr));
-        return finish(i, State::Success);
+        for (std::uint32_t k = 0; k < n.count; ++k) write(n.assigns[k].slot, eval(n.assigns[k].expr));
+        return finish(n, State::Success);
     }
-    case NodeType::Condition: {
-        if (js_) {
-            const ConditionRule* r = program_.rules.data() + n.first;
-            for (std::uint32_t k = 0; k < n.count; ++k) {
-                bool truth = false;
-                if (!callJs(i, r[k].expr, &truth)) return finish(i, n.fallback); // its false state
-                if (truth) return finish(i, r[k].state);
-            }
-            return finish(i, n.fallback);
+    case Kind::Condition: // on the JavaScript memory
+        for (std::uint32_t k = 0; k < n.count; ++k) {
+            bool truth = false;
+            if (!callJs(i, n.rules[k].expr, &truth)) return finish(n, n.fallback); // its false state
+            if (truth) return finish(n, n.rules[k].state);
         }
-        return tickCondition(i, n);
-    }
+        return finish(n, n.fallback);
+    case Kind::Rules:
+        return tickRules(i);
+    case Kind::Test:
+        return finish(n, runLowered(n.code, memory_.data()) != 0.0 ? n.onTrue : n.fallback);
     }
     return State::Undefined;
+}
+
+State Executor::tickRules(std::uint32_t i) {
+    const RunNode& n = run_[i];
+    ticked_[i / 64] |= std::uint64_t(1) << (i % 64);
+    for (std::uint32_t k = 0; k < n.count; ++k)
+        if (eval(n.rules[k].expr) != 0.0) return finish(n, n.rules[k].state);
+    return finish(n, n.fallback);
 }
 
 bool Executor::callJs(std::uint32_t node, std::int32_t fn, bool* truthy) {

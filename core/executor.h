@@ -2,6 +2,7 @@
 // once top-down, record the tick in the trace.
 #pragma once
 
+#include "expression_lowering.h"
 #include "js_memory.h"
 #include "program.h"
 #include "text_trace.h"
@@ -68,36 +69,55 @@ class Executor {
     }
 
   private:
+    // What ticking a node reads, in one record of the walk's own array (built once from the program):
+    // its children, rules, assignments or code behind one pointer, and its state slot's write rule. A
+    // numeric condition of one rule (most leaves) is a Test: its lowered code and the rule's state are
+    // here, so a leaf costs one record read before its code runs (issue 13's dense tick). Other numeric
+    // conditions are Rules; a Condition is one on the JavaScript memory.
+    enum class Kind : std::uint8_t { Sequence, Selector, Skipper, Parallel, Action, Condition, Test, Rules };
+    struct RunNode {
+        union {
+            const std::uint32_t* children;
+            const ConditionRule* rules;
+            const Assignment* assigns;
+            const FastInstr* code; // Test
+        };
+        std::uint32_t count = 0;
+        std::int32_t stateSlot = 0;
+        Kind kind = Kind::Sequence;
+        State fallback = State::Running; // a condition's state when no rule fires
+        State onTrue = State::Running;   // a Test's state when its code is not 0
+        bool everyWrite = false;         // the state slot is assigned by code too (see finish)
+    };
+    void buildRunNodes();
+
     State tickNode(std::uint32_t node);
-    // A child is ticked here: a numeric condition (most leaves) inline, anything else through tickNode.
-    // Half or more of a tree's nodes are leaves, and a call of tickNode costs about as much as the
-    // condition's own evaluation (issue 13's dense tick).
+    // A child is ticked here: a numeric condition inline, anything else through tickNode. Half or more of
+    // a tree's nodes are leaves, and a call of tickNode costs about as much as the condition's own
+    // evaluation.
     State tickChild(std::uint32_t node) {
-        const ExecNode& n = program_.nodes[node];
-        if (n.type != NodeType::Condition || js_) return tickNode(node);
-        ticked_[node / 64] |= std::uint64_t(1) << (node % 64);
-        return tickCondition(node, n);
+        const RunNode& n = run_[node];
+        if (n.kind == Kind::Test) {
+            ticked_[node / 64] |= std::uint64_t(1) << (node % 64);
+            return finish(n, runLowered(n.code, memory_.data()) != 0.0 ? n.onTrue : n.fallback);
+        }
+        return n.kind == Kind::Rules ? tickRules(node) : tickNode(node);
     }
-    State tickCondition(std::uint32_t node, const ExecNode& n) {
-        const ConditionRule* r = program_.rules.data() + n.first;
-        for (std::uint32_t k = 0; k < n.count; ++k)
-            if (eval(r[k].expr) != 0.0) return finish(node, r[k].state);
-        return finish(node, n.fallback);
-    }
+    // Out of line: a call of it saves fewer registers than one of tickNode (a latch's mask is one).
+    State tickRules(std::uint32_t node);
     double eval(std::int32_t expr) const; // a numeric expression of the program on the memory now
     void write(std::int32_t slot, double value);
     // A node's state is written only when it changes (most stay the same tick after tick). Skipping the
     // write keeps the record exact when nothing else writes that slot later in the tick: samples and queued
     // writes come first, and a node is ticked once a tick. A state slot that actions or JavaScript code also
     // assign takes every write, so that its change keeps its place (first write) in the tick's changes.
-    State finish(std::uint32_t node, State s) {
-        const std::int32_t slot = program_.nodes[node].stateSlot;
+    State finish(const RunNode& n, State s) {
         const double value = static_cast<double>(s);
-        if (!assignedByCode_[static_cast<std::size_t>(slot)] &&
-            std::bit_cast<std::uint64_t>(memory_[slot]) == std::bit_cast<std::uint64_t>(value))
+        if (!n.everyWrite &&
+            std::bit_cast<std::uint64_t>(memory_[n.stateSlot]) == std::bit_cast<std::uint64_t>(value))
             return s;
-        write(slot, value);
-        if (js_) mirrorState(slot);
+        write(n.stateSlot, value);
+        if (js_) mirrorState(n.stateSlot);
         return s;
     }
     // JavaScript memory: calls a function, keeps the node states it assigned, records what it threw.
@@ -112,11 +132,11 @@ class Executor {
 
     const Program& program_;
     std::vector<double> memory_;
-    std::vector<double> before_;               // value of a slot at its first write in this tick
-    std::vector<std::uint64_t> stamp_;         // tick of a slot's first write
-    std::vector<std::int32_t> dirty_;          // slots written in this tick
-    std::vector<std::uint8_t> assignedByCode_; // per slot: an action or a JavaScript function assigns it
-    std::vector<const FastInstr*> code_;       // per expression: its lowered code (one read less a leaf)
+    std::vector<double> before_;         // value of a slot at its first write in this tick
+    std::vector<std::uint64_t> stamp_;   // tick of a slot's first write
+    std::vector<std::int32_t> dirty_;    // slots written in this tick
+    std::vector<RunNode> run_;           // per node, as Program::nodes
+    std::vector<const FastInstr*> code_; // per expression: its lowered code, or null
     std::vector<std::uint64_t> ticked_;
     std::vector<Trace::Change> changes_; // the last tick's
     std::vector<TextTrace::Change> textChanges_;

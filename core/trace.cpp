@@ -159,12 +159,28 @@ std::size_t listTicked(std::span<const std::uint64_t> bits, std::uint16_t* list,
     return length;
 }
 
-// How many of the 16-bit units of `bits` are not zero.
-std::size_t nonZeroUnits(std::span<const std::uint64_t> bits) {
+// Set bits of x. std::popcount is a library call unless the build targets a CPU with popcnt.
+inline unsigned bitCount(std::uint64_t x) {
+    x -= (x >> 1) & 0x5555555555555555;
+    x = (x & 0x3333333333333333) + ((x >> 2) & 0x3333333333333333);
+    x = (x + (x >> 4)) & 0x0f0f0f0f0f0f0f0f;
+    return static_cast<unsigned>((x * 0x0101010101010101) >> 56);
+}
+
+// One pass over a tick's bits: how many are set, and how many of their 16-bit units are not zero.
+struct BitsCount {
+    std::size_t bits = 0, units = 0;
+};
+BitsCount countTicked(std::span<const std::uint64_t> bits) {
     constexpr std::uint64_t kLow15 = 0x7fff7fff7fff7fff, kHigh = 0x8000800080008000;
-    std::size_t n = 0;
+    BitsCount n;
     for (std::uint64_t x : bits)
-        if (x != 0) n += static_cast<std::size_t>(std::popcount((((x & kLow15) + kLow15) | x) & kHigh));
+        if (x != 0) {
+            n.bits += bitCount(x);
+            // One bit per non-zero unit, at bits 0, 16, 32 and 48; the multiply adds them up at bit 48.
+            const std::uint64_t high = ((((x & kLow15) + kLow15) | x) & kHigh) >> 15;
+            n.units += static_cast<std::size_t>((high * 0x0001000100010001) >> 48);
+        }
     return n;
 }
 
@@ -194,14 +210,17 @@ void Trace::record(const std::vector<Change>& changes, std::span<const std::uint
 
     // The smallest of three forms: a sorted index list (binary-searched by wasTicked), a sparse bitset (a
     // mask of the non-zero 16-bit units, then those units: for ticks that run whole branches, whose nodes
-    // have neighbouring indices), and a bitset. The list is read off the bits and given up once it would
-    // not be the smallest.
+    // have neighbouring indices), and a bitset. Over 65,536 nodes the list is read off the bits and given
+    // up once it would not be the smallest; below, one unit a node, its length is counted first.
     const std::size_t bitsOnly = std::min(tickedBits.size(), (bitsetUnits_ + 3) / 4);
-    const std::size_t sparseLength =
-        wideIndices_ ? bitsetUnits_ : maskUnits_ + nonZeroUnits(tickedBits.first(bitsOnly));
+    const BitsCount counted = wideIndices_ ? BitsCount{} : countTicked(tickedBits.first(bitsOnly));
+    const std::size_t sparseLength = wideIndices_ ? bitsetUnits_ : maskUnits_ + counted.units;
     const std::size_t limit = std::min({bitsetUnits_, sparseLength, static_cast<std::size_t>(kBitset)});
-    std::size_t length = wideIndices_ ? listTicked<true>(tickedBits, set_.data(), limit)
-                                      : listTicked<false>(tickedBits, set_.data(), limit);
+    std::size_t length = limit;
+    if (wideIndices_)
+        length = listTicked<true>(tickedBits, set_.data(), limit);
+    else if (counted.bits < limit)
+        length = listTicked<false>(tickedBits, set_.data(), limit);
     std::uint64_t count = length;
     if (length >= limit && sparseLength < bitsetUnits_) {
         std::fill_n(set_.begin(), maskUnits_, 0);
