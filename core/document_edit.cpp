@@ -591,8 +591,21 @@ std::string uniqueName(const Document& doc, std::string_view base) {
 }
 
 std::string uniqueName(const Document& doc, const Tree& expanded, std::string_view base) {
-    NameSet taken = takenNames(doc, expanded);
-    return nextFree(base, [&](const std::string& s) { return taken.count(s) > 0; });
+    // The names takenNames(doc, expanded) would collect, asked one candidate at a time: a set of every
+    // name of a 20,000-node tree costs more than the edit that wants one new name.
+    const auto declaredBy = [](const TemplateDecl& t, const std::string& name) {
+        if (const Value* n = t.body.find("nodes"); n && n->isMap() && n->find(name)) return true;
+        if (const Value* u = t.body.find("unpack"); u && u->isMap())
+            for (const auto& section : u->entries())
+                if (const Value* n = section.value.find("nodes"); n && n->isMap() && n->find(name))
+                    return true;
+        return false;
+    };
+    return nextFree(base, [&](const std::string& s) {
+        if (expanded.find(s) >= 0 || expanded.instanceByName.count(s) > 0 || doc.findNode(s)) return true;
+        return std::any_of(doc.templates.begin(), doc.templates.end(),
+                           [&](const TemplateDecl& t) { return declaredBy(t, s); });
+    });
 }
 
 std::string uniqueName(const NodeList& list, std::string_view base) {

@@ -275,6 +275,10 @@ void TestDocumentEdit::uniqueNames() {
     QCOMPARE(text(uniqueName(doc, "c")), QString("c_2"));
     QCOMPARE(text(uniqueName(doc, "~mask")), QString("~mask_2"));                 // a template's node
     QCOMPARE(text(uniqueName(doc, "_example_mask")), QString("_example_mask_2")); // made by the expansion
+    // Given the expansion (as the app does), each candidate is looked up where takenNames would find it.
+    const auto built = mustBuild(kLatch);
+    for (const char* base : {"fresh", "c", "~mask", "_example_mask", "example", "node"})
+        QCOMPARE(text(uniqueName(doc, built->tree, base)), text(uniqueName(doc, base)));
     doc.nodes.push_back(newNode("c_2", "action"));
     QCOMPARE(text(uniqueName(doc, "c")), QString("c_3"));
     QCOMPARE(text(uniqueName(doc, "c_2")), QString("c_3")); // continues from the number
@@ -1493,8 +1497,9 @@ void TestDocumentEdit::inlineRefusals() {
 
 void TestDocumentEdit::examplesStillLoadAfterEdits_data() {
     QTest::addColumn<QString>("file");
-    for (const char* f : {"examples/latch.yaml", "examples/sequence_star.yaml",
-                          "../../shared/examples/abtm/flight_test.yaml", "../../shared/examples/abtm/test_template_parser.yaml"})
+    for (const char* f :
+         {"examples/latch.yaml", "examples/sequence_star.yaml", "../../shared/examples/abtm/flight_test.yaml",
+          "../../shared/examples/abtm/test_template_parser.yaml"})
         QTest::newRow(f) << QString(f);
 }
 

@@ -438,6 +438,9 @@ void TreeScene::rebuildItems(bool newDocument) {
         for (int i = 0; i < n; ++i) moved += nodes_[i]->pos() != QPointF(lay.centers[i].x, lay.centers[i].y);
     const bool reindex = !newDocument && moved > std::max(100, n / 16); // measured: a 16th of 2,000 gains
     if (reindex) setItemIndexMethod(QGraphicsScene::NoIndex);
+    // So many moves repaint most of what is shown anyway: one update of everything spares the scene the
+    // region of each moved item for each view (issue 13: a third of the repaint after an edit at 20,000).
+    if (reindex || newDocument) update();
     if (lay.ok) {
         for (int i = 0; i < n; ++i) {
             nodes_[i]->setPos(lay.centers[i].x, lay.centers[i].y);
