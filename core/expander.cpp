@@ -404,8 +404,17 @@ void Expander::instantiate(const std::string& name, const SourceLoc& loc, const 
         return;
     }
     ArgSpec spec;
-    Substitution sub(name);
-    if (!readArgSpec(*t, spec, true) || !bindArguments(*t, spec, name, loc, body, sub)) {
+    if (!readArgSpec(*t, spec, true)) {
+        fail(name);
+        return;
+    }
+    // The last build's expansion of this very template and these very fields, if it had nothing to say:
+    // binding the arguments again would only give the same substitution, without a message either.
+    ExpansionCache* cache = opt_.cache;
+    const InstanceExpansion* kept = cache ? cache->find(name, t->body, body) : nullptr;
+    const std::size_t messages = diags_.all().size();
+    Substitution sub(kept ? std::string() : name);
+    if (!kept && !bindArguments(*t, spec, name, loc, body, sub)) {
         fail(name);
         return;
     }
@@ -424,11 +433,9 @@ void Expander::instantiate(const std::string& name, const SourceLoc& loc, const 
 
     InstanceExpansion gen;
     bool generated = true;
-    ExpansionCache* cache = opt_.cache;
-    if (const InstanceExpansion* kept = cache ? cache->find(name, t->body, body) : nullptr) {
+    if (kept) {
         gen = *kept;
     } else {
-        const std::size_t messages = diags_.all().size();
         generated = generate(*t, name, body, spec, sub, gen);
         if (cache && generated && diags_.all().size() == messages) cache->store(name, t->body, body, gen);
     }

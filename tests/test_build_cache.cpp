@@ -139,6 +139,34 @@ class TestBuildCache : public QObject {
         expectSameTrees(*second, *buildFromDocument(*first->document));
     }
 
+    // A message that comes from binding the arguments (a default that uses a list argument inside a text),
+    // not from the substitution of the nodes: the expansion is not kept either, so it comes back.
+    void aMessageOfTheArgumentsComesBackToo() {
+        const std::string y = R"(templates:
+  labelled:
+    args: {required: [items], optional: {label: "of $items"}}
+    nodes:
+      $name: {type: condition, S: x > 0, R: default}
+nodes:
+  root: {type: parallel, children: [a, b]}
+  a: {type: t/labelled, items: [p, q]}
+  b: {type: t/labelled, items: [r]}
+)";
+        ExpansionCache expansions;
+        const auto first = buildFromText(y, "/tmp/cache.yaml", withCache(&expansions));
+        const auto count = [](const Build& b) {
+            int n = 0;
+            for (const Diagnostic& d : b.diags.all())
+                n += d.message.find("list argument") != std::string::npos;
+            return n;
+        };
+        QVERIFY(count(*first) >= 2); // each instance's (today the fixed point of defaults reports it twice)
+        const auto second = buildFromDocument(*first->document, withCache(&expansions));
+        QCOMPARE(count(*second), count(*first));
+        QCOMPARE(expansions.hits(), std::size_t(0));
+        expectSameTrees(*second, *buildFromDocument(*first->document));
+    }
+
     void aTemplateChangedIsExpandedAgain() {
         ExpansionCache expansions;
         const auto first = buildFromText(templatedText(5), "/tmp/cache.yaml", withCache(&expansions));
