@@ -39,6 +39,11 @@ void Executor::buildRunNodes() {
         case NodeType::Selector:
         case NodeType::Skipper:
         case NodeType::Parallel:
+            static_assert(static_cast<int>(Kind::Sequence) == static_cast<int>(NodeType::Sequence) &&
+                              static_cast<int>(Kind::Selector) == static_cast<int>(NodeType::Selector) &&
+                              static_cast<int>(Kind::Skipper) == static_cast<int>(NodeType::Skipper) &&
+                              static_cast<int>(Kind::Parallel) == static_cast<int>(NodeType::Parallel),
+                          "a control node's Kind is its NodeType");
             r.kind = static_cast<Kind>(e.type);
             r.children = program_.childIndex.data() + e.first;
             break;

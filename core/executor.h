@@ -71,9 +71,9 @@ class Executor {
   private:
     // What ticking a node reads, in one record of the walk's own array (built once from the program):
     // its children, rules, assignments or code behind one pointer, and its state slot's write rule. A
-    // numeric condition of one rule (most leaves) is a Test: its lowered code and the rule's state are
-    // here, so a leaf costs one record read before its code runs (issue 13's dense tick). Other numeric
-    // conditions are Rules; a Condition is one on the JavaScript memory.
+    // numeric condition of one rule whose expression has lowered code (most leaves) is a Test: its code
+    // and the rule's state are here, so a leaf costs one record read before its code runs (issue 13's
+    // dense tick). Other numeric conditions are Rules; a Condition is one on the JavaScript memory.
     enum class Kind : std::uint8_t { Sequence, Selector, Skipper, Parallel, Action, Condition, Test, Rules };
     struct RunNode {
         union {
@@ -92,9 +92,9 @@ class Executor {
     void buildRunNodes();
 
     State tickNode(std::uint32_t node);
-    // A child is ticked here: a numeric condition inline, anything else through tickNode. Half or more of
-    // a tree's nodes are leaves, and a call of tickNode costs about as much as the condition's own
-    // evaluation.
+    // A child is ticked here: a Test inline, other numeric conditions through tickRules, anything else
+    // through tickNode. Half or more of a tree's nodes are leaves, and a call of tickNode costs about as
+    // much as the condition's own evaluation.
     State tickChild(std::uint32_t node) {
         const RunNode& n = run_[node];
         if (n.kind == Kind::Test) {

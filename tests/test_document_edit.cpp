@@ -280,6 +280,7 @@ void TestDocumentEdit::uniqueNames() {
     for (const char* base : {"fresh", "c", "~mask", "_example_mask", "example", "node"})
         QCOMPARE(text(uniqueName(doc, built->tree, base)), text(uniqueName(doc, base)));
     doc.nodes.push_back(newNode("c_2", "action"));
+    QCOMPARE(text(uniqueName(doc, built->tree, "c")), QString("c_3")); // c_2: only the document has it
     QCOMPARE(text(uniqueName(doc, "c")), QString("c_3"));
     QCOMPARE(text(uniqueName(doc, "c_2")), QString("c_3")); // continues from the number
     QCOMPARE(text(uniqueName(doc.nodes, "top")), QString("top_2"));
