@@ -457,13 +457,19 @@ Library localLibrary(const Document& doc) {
     return lib;
 }
 
-void addTemplateNames(const TemplateDecl& t, NameSet& out) {
-    if (const Value* n = t.body.find("nodes"); n && n->isMap())
-        for (const auto& e : n->entries()) out.insert(e.key);
+// The maps of nodes a template writes as they are written: `nodes` and each `unpack` section's.
+std::vector<const Value*> templateNodeMaps(const TemplateDecl& t) {
+    std::vector<const Value*> out;
+    if (const Value* n = t.body.find("nodes"); n && n->isMap()) out.push_back(n);
     if (const Value* u = t.body.find("unpack"); u && u->isMap())
         for (const auto& section : u->entries())
-            if (const Value* n = section.value.find("nodes"); n && n->isMap())
-                for (const auto& e : n->entries()) out.insert(e.key);
+            if (const Value* n = section.value.find("nodes"); n && n->isMap()) out.push_back(n);
+    return out;
+}
+
+void addTemplateNames(const TemplateDecl& t, NameSet& out) {
+    for (const Value* nodes : templateNodeMaps(t))
+        for (const auto& e : nodes->entries()) out.insert(e.key);
 }
 
 // Every name a document uses for a node: its own, its templates' (as written) and its expansion's.
@@ -594,12 +600,8 @@ std::string uniqueName(const Document& doc, const Tree& expanded, std::string_vi
     // The names takenNames(doc, expanded) would collect, asked one candidate at a time: a set of every
     // name of a 20,000-node tree costs more than the edit that wants one new name.
     const auto declaredBy = [](const TemplateDecl& t, const std::string& name) {
-        if (const Value* n = t.body.find("nodes"); n && n->isMap() && n->find(name)) return true;
-        if (const Value* u = t.body.find("unpack"); u && u->isMap())
-            for (const auto& section : u->entries())
-                if (const Value* n = section.value.find("nodes"); n && n->isMap() && n->find(name))
-                    return true;
-        return false;
+        const std::vector<const Value*> maps = templateNodeMaps(t);
+        return std::any_of(maps.begin(), maps.end(), [&](const Value* nodes) { return nodes->find(name); });
     };
     return nextFree(base, [&](const std::string& s) {
         if (expanded.find(s) >= 0 || expanded.instanceByName.count(s) > 0 || doc.findNode(s)) return true;
