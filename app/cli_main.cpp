@@ -337,12 +337,12 @@ void printDiagnostics(const Diagnostics& d, std::ostream& os) {
 }
 
 // Writes through a temporary file and a rename, so a failed write never leaves half a file.
-bool writeFileAtomically(const std::string& path, const std::string& text) {
+bool writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
     std::string tmp = path + ".tmp-treeplate";
     {
         std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
         if (!out) return false;
-        out << text;
+        write(out);
         out.flush();
         if (!out) {
             std::remove(tmp.c_str());
@@ -355,17 +355,26 @@ bool writeFileAtomically(const std::string& path, const std::string& text) {
     return !ec;
 }
 
-int emit(const Args& a, const std::string& text) {
+bool writeFileAtomically(const std::string& path, const std::string& text) {
+    return writeFileAtomically(path, [&](std::ostream& out) { out << text; });
+}
+
+// Writes to -o's file (atomically) or to standard output.
+int emit(const Args& a, const std::function<void(std::ostream&)>& write) {
     g_doing = "writing " + (a.output.empty() ? std::string("the output") : a.output);
     if (a.output.empty()) {
-        std::cout << text;
+        write(std::cout);
         return 0;
     }
-    if (!writeFileAtomically(a.output, text)) {
+    if (!writeFileAtomically(a.output, write)) {
         std::cerr << a.output << ": error: cannot write the file\n";
         return 1;
     }
     return 0;
+}
+
+int emit(const Args& a, const std::string& text) {
+    return emit(a, [&](std::ostream& out) { out << text; });
 }
 
 // The command's build lives to the end of the process and is never destroyed: the operating system takes
@@ -373,14 +382,16 @@ int emit(const Args& a, const std::string& text) {
 // It stays reachable from here, so a leak checker does not count it.
 Build* g_build = nullptr;
 
-// `keepNodeDecls` false: the command never reads the document's node declarations after the build.
-Build* load(const Args& a, bool keepNodeDecls = true) {
+// `keepNodeDecls` false: the command never reads the document's node declarations after the build;
+// `keepChildLists` false: nor the `children` fields of the tree's nodes.
+Build* load(const Args& a, bool keepNodeDecls = true, bool keepChildLists = true) {
     g_doing = "reading " + a.file + (a.samples.empty() ? "" : " and the samples file " + a.samples);
     BuildOptions opt;
     opt.strict = a.strict;
     opt.samplesFile = a.samples;
     opt.memory = a.memory;
     opt.keepNodeDecls = keepNodeDecls;
+    opt.keepChildLists = keepChildLists;
     g_build = buildFromFile(a.file, opt).release();
     return g_build;
 }
@@ -392,7 +403,7 @@ bool isInputFile(const Build& b) {
 }
 
 int cmdValidate(const Args& a) {
-    auto b = load(a, false);
+    auto b = load(a, false, false);
     if (isInputFile(*b)) {
         if (!a.samples.empty()) {
             std::cerr << a.file << ": error: this is an input-samples file, not a tree: --samples goes with "
@@ -428,10 +439,10 @@ int cmdValidate(const Args& a) {
 }
 
 int cmdExpand(const Args& a) {
-    auto b = load(a);
+    auto b = load(a, false); // the nodes are written from the tree
     printDiagnostics(b->diags, std::cerr);
     if (b->diags.hasErrors()) return 1;
-    return emit(a, saveDocument(expandedDocument(*b)));
+    return emit(a, [&](std::ostream& out) { writeExpandedDocument(*b, out); });
 }
 
 std::string jsonString(const std::string& s) {
@@ -458,7 +469,7 @@ std::string locText(const SourceLoc& l, const std::string& file) {
 }
 
 int cmdRun(const Args& a) {
-    auto b = load(a, false);
+    auto b = load(a, false, false);
     if (isInputFile(*b)) {
         std::cerr << a.file
                   << ": error: this is an input-samples file, not a tree: use `treeplate-cli run TREE "

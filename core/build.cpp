@@ -1,10 +1,12 @@
 #include "build.h"
 
 #include "document_io.h"
+#include "yaml_emitter.h"
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <ostream>
 #include <set>
 #include <utility>
 
@@ -22,13 +24,11 @@ void finish(Build& b, const BuildOptions& opt) {
     // The samples file is compiled as it is read; the tree's own samples do not run.
     if (!opt.samplesFile.empty()) b.tree.samples = Value();
     b.memory = chooseMemory(*b.document, b.library.memoryImport, b.tree, opt.memory);
-    if (!opt.keepNodeDecls) {
-        std::vector<NodeDecl>().swap(b.document->nodes); // the tree shares their fields
-        // Nor are the child lists read again (TreeNode::children has them): a flat sequence of a million
-        // nodes frees a million names here, before the program is compiled.
+    if (!opt.keepNodeDecls) std::vector<NodeDecl>().swap(b.document->nodes); // the tree shares their fields
+    // A flat sequence of a million nodes frees a million names here, before the program is compiled.
+    if (!opt.keepChildLists)
         for (TreeNode& n : b.tree.nodes)
             if (std::as_const(n.fields).find("children")) n.fields.remove("children");
-    }
     CompileOptions copt;
     copt.strict = opt.strict;
     copt.memory = b.memory.kind;
@@ -72,7 +72,10 @@ std::unique_ptr<Build> buildFromDocument(Document doc, const BuildOptions& opt) 
     return b;
 }
 
-Document expandedDocument(const Build& build) {
+namespace {
+
+// The expanded document without its nodes (expandedNodeBody writes each): sections, variables, samples.
+Document expandedSections(const Build& build) {
     Document out;
     if (build.document) { // all but its nodes and templates, which the expansion replaces
         const Document& d = *build.document;
@@ -110,13 +113,6 @@ Document expandedDocument(const Build& build) {
             out.sectionOrder.insert(out.sectionOrder.begin(), "memory");
     }
     out.hasNodes = true;
-    out.nodes.reserve(build.tree.nodes.size());
-    for (const auto& n : build.tree.nodes) {
-        Value body = n.fields;
-        body.set("type", Value::scalar(std::string(nodeTypeName(n.type))));
-        body.forgetReferences(); // none is kept: the writer's copies share its items
-        out.nodes.push_back({n.name, n.loc, std::move(body)});
-    }
     // Variables the document did not declare itself (imports, template `vars`) join `vars`.
     std::set<std::string> own;
     if (build.document) {
@@ -132,6 +128,48 @@ Document expandedDocument(const Build& build) {
     std::erase(out.sectionOrder, "templates");
     if (out.imports.isNull()) std::erase(out.sectionOrder, "import");
     return out;
+}
+
+// A primary node's fields with its type spelled as the expansion resolved it. The fields are shared, not
+// copied, when they spell it so already (most nodes: a template's members and the file's own).
+Value expandedNodeBody(const TreeNode& n) {
+    const std::string_view type = nodeTypeName(n.type);
+    const Value* written = std::as_const(n.fields).find("type");
+    if (written && written->isScalar() && written->text() == type) return n.fields;
+    Value body = n.fields;
+    body.set("type", Value::scalar(std::string(type)));
+    body.forgetReferences(); // none is kept: the writer's copies share its items
+    return body;
+}
+
+} // namespace
+
+Document expandedDocument(const Build& build) {
+    Document out = expandedSections(build);
+    out.nodes.reserve(build.tree.nodes.size());
+    for (const auto& n : build.tree.nodes) out.nodes.push_back({n.name, n.loc, expandedNodeBody(n)});
+    return out;
+}
+
+void writeExpandedDocument(const Build& build, std::ostream& out) {
+    // The sections as saveDocument writes them, in its order; `nodes` is written a node at a time from the
+    // tree, so the expansion is never held a second time as a document or as one string.
+    const Value top = documentToValue(expandedSections(build));
+    if (!top.isMap() || top.entries().empty()) {
+        out << emitYaml(top);
+        return;
+    }
+    const auto& sections = top.entries();
+    for (std::size_t i = 0; i < sections.size(); ++i) {
+        if (i > 0) out << '\n';
+        const Value::Entry& e = sections[i];
+        if (e.key != "nodes" || build.tree.nodes.empty()) {
+            out << emitEntry(e.key, e.value, 0);
+            continue;
+        }
+        out << "nodes:\n";
+        for (const TreeNode& n : build.tree.nodes) out << emitEntry(n.name, expandedNodeBody(n), 2);
+    }
 }
 
 std::string formatNumber(double v) {

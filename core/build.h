@@ -10,6 +10,7 @@
 #include "template_library.h"
 #include "tree.h"
 
+#include <iosfwd>
 #include <memory>
 #include <optional>
 #include <string>
@@ -25,10 +26,12 @@ struct BuildOptions {
     std::optional<MemoryKind> memory;  // overrides the document's choice (the CLI's --memory)
     BuildProgress* progress = nullptr; // reading progress and Cancel, for a build off the UI thread
     // False: the document's node declarations are dropped once the tree is expanded, before it compiles
-    // (the CLI's validate and run never read them again; a million-node file is then not held twice), and
-    // so are the `children` lists in the tree's node fields (TreeNode::children has them).
-    // Build::document keeps everything else.
+    // (the CLI's validate, run and expand never read them again; a million-node file is then not held
+    // twice). Build::document keeps everything else.
     bool keepNodeDecls = true;
+    // False: so are the `children` lists in the tree's node fields (TreeNode::children has them; validate
+    // and run never write the tree's fields).
+    bool keepChildLists = true;
 };
 
 struct Build {
@@ -51,6 +54,9 @@ std::unique_ptr<Build> buildFromDocument(Document doc, const BuildOptions& opt =
 // A template-free document with the same nodes, variables and samples: it loads and runs with the same
 // trace as the original.
 Document expandedDocument(const Build& build);
+// saveDocument(expandedDocument(build)), byte for byte, written a node at a time: what `expand` streams, so
+// that a big tree's expansion is not held again as a document and as its text.
+void writeExpandedDocument(const Build& build, std::ostream& out);
 
 // Shortest text that reads back as the same double ("0.1", "3", "-inf", "nan").
 std::string formatNumber(double v);

@@ -384,6 +384,7 @@ void Expander::instantiate(const std::string& name, const SourceLoc& loc, const 
     }
     usedTemplates_.insert(tname);
     Value args = Value::map(body.loc);
+    args.entries().reserve(body.entries().size() - 1);
     for (const auto& e : body.entries())
         if (e.key != "type") args.entries().push_back(e);
     // Same template with the same arguments further up: it would never end.
@@ -707,9 +708,20 @@ const SourceLoc& Expander::declaredAt(int node) const {
 Tree Expander::run(const Document& doc) {
     tree_.variables = lib_.importedVariables;
     for (auto& v : declaredVariables(doc, diags_)) tree_.variables.push_back(std::move(v));
-    // At least one node per declaration: no doubling of a million-node vector while it is filled.
-    tree_.nodes.reserve(std::min(doc.nodes.size(), opt_.maxNodes));
-    tree_.byName.reserve(std::min(doc.nodes.size(), opt_.maxNodes));
+    // One node per declaration, and for a templated one the nodes its template declares (nested templates
+    // and `unpack` make more): a million-node vector is not doubled while it is filled, and 10,000 latches'
+    // 30,001 nodes do not take the room of 40,002.
+    std::size_t expected = 0, instances = 0;
+    for (const auto& nd : doc.nodes) {
+        const std::string tname = nd.templateName();
+        const TemplateDecl* t = tname.empty() ? nullptr : lib_.templates.find(tname);
+        const Value* members = t ? t->body.find("nodes") : nullptr;
+        expected += members && members->isMap() ? std::max<std::size_t>(1, members->entries().size()) : 1;
+        instances += t ? 1 : 0;
+    }
+    tree_.nodes.reserve(std::min(expected, opt_.maxNodes));
+    tree_.byName.reserve(std::min(expected, opt_.maxNodes));
+    tree_.instances.reserve(instances);
     for (const auto& nd : doc.nodes) addNode(nd.name, nd.loc, nd.body, -1, 0);
     link(doc);
     checkCycles();

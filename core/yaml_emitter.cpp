@@ -176,6 +176,12 @@ class Writer {
         return std::move(out_);
     }
 
+    std::string entry(std::string_view key, const Value& value, int col) {
+        pad(col);
+        writeEntry(key, value, col);
+        return std::move(out_);
+    }
+
     std::string document(const Value& root) {
         if (root.isMap() && !root.entries().empty())
             writeEntries(root, 0, /*firstInline=*/false, /*blankBetween=*/true);
@@ -214,18 +220,23 @@ class Writer {
             const Value::Entry& e = map.entries()[i];
             if (i > 0 && blankBetween) out_ += '\n';
             if (i > 0 || !firstInline) pad(col);
-            const std::string key = scalarText(e.key, Context::Block);
-            if (needsExplicitKey(key)) {
-                out_ += "? " + key + '\n';
-                pad(col);
-                out_ += ':';
-                writeEntryValue(e.value, col, col + 1);
-                continue;
-            }
-            out_ += key;
-            out_ += ':';
-            writeEntryValue(e.value, col, col + columns(key) + 1);
+            writeEntry(e.key, e.value, col);
         }
+    }
+
+    // `key: value` where the line is already at column `col`.
+    void writeEntry(std::string_view keyText, const Value& value, int col) {
+        const std::string key = scalarText(keyText, Context::Block);
+        if (needsExplicitKey(key)) {
+            out_ += "? " + key + '\n';
+            pad(col);
+            out_ += ':';
+            writeEntryValue(value, col, col + 1);
+            return;
+        }
+        out_ += key;
+        out_ += ':';
+        writeEntryValue(value, col, col + columns(key) + 1);
     }
 
     // The value after `key:` (lineCol columns used so far): on the same line when it has an inline form,
@@ -313,6 +324,10 @@ std::string emitFlow(const Value& v) {
 
 std::string emitBlock(const Value& v, int col, const EmitOptions& opt) {
     return Writer(opt).block(v, col);
+}
+
+std::string emitEntry(std::string_view key, const Value& value, int col, const EmitOptions& opt) {
+    return Writer(opt).entry(key, value, col);
 }
 
 } // namespace tp

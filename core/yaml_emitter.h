@@ -6,6 +6,7 @@
 #include "value.h"
 
 #include <string>
+#include <string_view>
 
 namespace tp {
 
@@ -30,5 +31,9 @@ std::string emitFlow(const Value& v);
 // The value as block lines whose first key or dash is at column `col`, each line ending with "\n" (a
 // scalar or an empty collection: its one-line form). What a patch inserts among block-style neighbours.
 std::string emitBlock(const Value& v, int col, const EmitOptions& opt = {});
+
+// One map entry, `key: value` and the value's lines, with its key at column `col`: the lines emitYaml
+// writes for that entry of a map at that column. A writer that streams a document writes it piece by piece.
+std::string emitEntry(std::string_view key, const Value& value, int col, const EmitOptions& opt = {});
 
 } // namespace tp

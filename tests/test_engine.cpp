@@ -7,11 +7,13 @@
 #include "samples_reader.h"
 #include "view_tree.h"
 
+#include <QDirIterator>
 #include <QTemporaryDir>
 #include <QtTest>
 
 #include <fstream>
 #include <random>
+#include <sstream>
 
 using namespace tp;
 using namespace tp::test;
@@ -93,6 +95,8 @@ class TestEngine : public QObject {
     void roundTripIsExactAndDeterministic();
     void expandedExportRunsTheSame_data();
     void expandedExportRunsTheSame();
+    void streamedExpansionIsTheSavedOne_data();
+    void streamedExpansionIsTheSavedOne();
     void traceRebuildsEveryTick();
     void rewindThenTickAgain();
     void queuedWritesAreRecorded();
@@ -463,8 +467,9 @@ void TestEngine::flightExampleWithInputSamples() {
 
 void TestEngine::everyBundledExampleLoads_data() {
     QTest::addColumn<QString>("file");
-    for (const char* f : {"examples/latch.yaml", "examples/sequence_star.yaml",
-                          "../../shared/examples/abtm/flight_test.yaml", "../../shared/examples/abtm/test_template_parser.yaml"})
+    for (const char* f :
+         {"examples/latch.yaml", "examples/sequence_star.yaml", "../../shared/examples/abtm/flight_test.yaml",
+          "../../shared/examples/abtm/test_template_parser.yaml"})
         QTest::newRow(f) << QString(f);
 }
 
@@ -520,6 +525,70 @@ void TestEngine::expandedExportRunsTheSame() {
             QCOMPARE(b.memory()[other], a.memory()[slot]);
         }
     }
+}
+
+void TestEngine::streamedExpansionIsTheSavedOne_data() {
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<QString>("yaml");
+    // Every example file: ours, ABTM-1's and ABTM-2's (template libraries and input files included).
+    for (const char* root : {"examples", "../../shared/examples"}) {
+        QDirIterator it(QString::fromStdString(resource(root)), {QStringLiteral("*.yaml")}, QDir::Files,
+                        QDirIterator::Subdirectories);
+        while (it.hasNext()) {
+            const QString path = it.next();
+            QTest::newRow(qPrintable(path)) << path << QString();
+        }
+    }
+    // What the examples lack: types written as aliases (the expansion spells them its way), no nodes, a
+    // key too long for an implicit key, sections the document keeps, variables only a template declares.
+    QTest::newRow("aliases") << QString() << QString(R"(nodes:
+  root: {type: fallback, children: [a, b]}
+  a: {type: rssequence, children: [c]}
+  b: {type: condition, S: x > 1, F: default}
+  c: {type: condition, S: x > 2, F: default}
+)");
+    QTest::newRow("no nodes") << QString() << QString("vars: {x: 0}\nnodes: {}\n");
+    QTest::newRow("long key") << QString()
+                              << QString("nodes:\n  root: {type: sequence, children: [%1]}\n  ? %1\n  : "
+                                         "{type: condition, S: x > 1, F: default}\n")
+                                     .arg(QString(1200, QChar('n')));
+    QTest::newRow("sections and template vars") << QString() << QString(R"(# a comment
+vars: {x: 0}
+extra_section: {kept: [1, 2]}
+templates:
+  count:
+    vars: {$name_n: 0}
+    nodes:
+      $name: {type: action, assign: {$name_n: $name_n + 1}}
+nodes:
+  root: {type: parallel, children: [k, l]}
+  k: {type: t/count}
+  l: {type: t/latch, child: c}
+  c: {type: condition, S: x > 0.5, F: x < -0.5, R: default}
+samples:
+  - {x: 1}
+)");
+}
+
+// `expand` streams its output a node at a time (writeExpandedDocument); what it writes is the saved
+// expanded document, byte for byte.
+void TestEngine::streamedExpansionIsTheSavedOne() {
+    QFETCH(QString, file);
+    QFETCH(QString, yaml);
+    auto b =
+        file.isEmpty() ? buildFromText(yaml.toStdString(), "inline.yaml") : buildFromFile(file.toStdString());
+    QVERIFY2(b->document, b->diags.formatAll().c_str()); // errors.yaml and "no nodes" are compared too
+    const std::string saved = saveDocument(expandedDocument(*b));
+    std::ostringstream streamed;
+    writeExpandedDocument(*b, streamed);
+    QCOMPARE(streamed.str(), saved);
+    if (!file.isEmpty() || b->diags.hasErrors()) return;
+    // Ours read back as the same tree, types spelled the expansion's way.
+    QVERIFY(saved.find("t/") == std::string::npos);
+    QVERIFY(saved.find("fallback") == std::string::npos && saved.find("rssequence") == std::string::npos);
+    auto again = buildFromText(saved, "again.yaml");
+    QVERIFY2(!again->diags.hasErrors(), (again->diags.formatAll() + saved).c_str());
+    QCOMPARE(again->tree.nodes.size(), b->tree.nodes.size());
 }
 
 void TestEngine::traceRebuildsEveryTick() {

@@ -222,10 +222,11 @@ class TestYamlEmitter : public QObject {
     void longKeysReadBack() {
         QFETCH(QByteArray, key);
         const std::string k = fetchBytes(key);
-        const Value doc = mapOf({{k, text("v")},
-                                 {"nested", mapOf({{k, mapOf({{"a", text("1")}, {"b", listOf({text("x")})}})}})},
-                                 {"items", listOf({mapOf({{k, text("v")}, {"after", text("w")}})})},
-                                 {"list", mapOf({{k, listOf({mapOf({{"c", text("d")}})})}})}});
+        const Value doc =
+            mapOf({{k, text("v")},
+                   {"nested", mapOf({{k, mapOf({{"a", text("1")}, {"b", listOf({text("x")})}})}})},
+                   {"items", listOf({mapOf({{k, text("v")}, {"after", text("w")}})})},
+                   {"list", mapOf({{k, listOf({mapOf({{"c", text("d")}})})}})}});
         const std::string error = roundTripError(doc);
         QVERIFY2(error.empty(), error.c_str());
         const Value flow = mapOf({{k, text("v")}, {"b", text("c")}});
@@ -432,6 +433,22 @@ class TestYamlEmitter : public QObject {
         const std::string yaml = tp::emitYaml(doc);
         QCOMPARE(QString::fromStdString(yaml), QString("a:\n  x: 1\n  y:\n    z: 2\n\nb: 3\n"));
         QVERIFY(yaml.ends_with("3\n") && !yaml.ends_with("\n\n"));
+    }
+
+    // A document written an entry at a time (as `expand` streams its nodes) is emitYaml's, byte for byte:
+    // the flow-list width counts the entry's column, a long key is written explicitly at that column too.
+    void entriesMakeTheDocument() {
+        const std::string longKey(1200, 'k');
+        const Value nodes =
+            mapOf({{"root", mapOf({{"type", text("sequence")},
+                                   {"children", listOf({text("a"), text(std::string(90, 'b'))})}})},
+                   {longKey, mapOf({{"type", text("condition")}, {"S", text("x > 1: y")}})},
+                   {"empty", mapOf({})}});
+        const Value doc = mapOf({{"vars", mapOf({{"x", text("0")}})}, {"nodes", nodes}});
+        std::string pieces = tp::emitEntry("vars", *doc.find("vars"), 0) + "\nnodes:\n";
+        for (const auto& e : nodes.entries()) pieces += tp::emitEntry(e.key, e.value, 2);
+        QCOMPARE(QString::fromStdString(pieces), QString::fromStdString(tp::emitYaml(doc)));
+        QVERIFY(pieces.find("  ? " + longKey + "\n  :\n") != std::string::npos);
     }
 
     // The flow line, key and indentation included, may use exactly flowListWidth columns.
