@@ -19,7 +19,9 @@
 #include <QUndoStack>
 #include <QtTest>
 
+#include <algorithm>
 #include <map>
+#include <set>
 
 using namespace tp;
 using namespace tp::ui;
@@ -92,6 +94,48 @@ class TestGuiIncremental : public QObject {
         // Undo brings the old tree back with the same items again; the new node's item is gone.
         w_->session()->undoStack()->undo();
         QCOMPARE(itemsByName(), before);
+        expectDrawnAsFresh();
+    }
+
+    // Items are matched in drawing order first, by name only where that order breaks (issue 13): a node
+    // added before all the others, one deleted among them, and two broken children drawn with one name.
+    void itemsAreKeptWhereTheDrawingOrderBreaks() {
+        load(QStringLiteral(R"(nodes:
+  root: {type: sequence, children: [first, mid, last, ghost]}
+  first: {type: sequence, children: [f1, f2, ghost]}
+  f1: {type: action, assign: {z: 1}}
+  f2: {type: action, assign: {z: 2}}
+  mid: {type: action, assign: {z: 3}}
+  last: {type: selector, children: [l1, l2]}
+  l1: {type: action, assign: {z: 4}}
+  l2: {type: action, assign: {z: 5}}
+)"));
+        const std::vector<NodeItem*> drawn = scene()->nodeItems();
+        QCOMPARE(std::count_if(drawn.begin(), drawn.end(), [](NodeItem* i) { return i->name() == "ghost"; }),
+                 2);
+        const std::set<NodeItem*> before(drawn.begin(), drawn.end());
+        std::map<NodeItem*, QString> names; // read before an item may be deleted
+        for (NodeItem* item : drawn) names[item] = item->name();
+        select("root");
+        QVERIFY(w_->editActions()->addChild("condition")); // drawn right of the root's children: late
+        select("first");
+        QVERIFY(w_->editActions()->insertParent("parallel")); // a new node early in the drawing order
+        std::set<NodeItem*> after(scene()->nodeItems().begin(), scene()->nodeItems().end());
+        QCOMPARE(after.size(), before.size() + 2);
+        for (NodeItem* item : before) { // each kept for its own node
+            QVERIFY2(after.count(item), qPrintable(names[item]));
+            QCOMPARE(item->name(), names[item]);
+        }
+        expectDrawnAsFresh();
+        select("mid");
+        QVERIFY(w_->editActions()->deleteSelected(false));
+        after = std::set<NodeItem*>(scene()->nodeItems().begin(), scene()->nodeItems().end());
+        QCOMPARE(after.size(), before.size() + 1);
+        for (NodeItem* item : before)
+            if (names[item] != "mid") {
+                QVERIFY2(after.count(item), qPrintable(names[item]));
+                QCOMPARE(item->name(), names[item]);
+            }
         expectDrawnAsFresh();
     }
 

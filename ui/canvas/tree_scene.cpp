@@ -16,6 +16,7 @@
 #include <QToolTip>
 
 #include <algorithm>
+#include <utility>
 
 namespace tp::ui {
 
@@ -220,30 +221,48 @@ void collectFrameRects(FramePlan& plan, const std::vector<NodeItem*>& items, con
 // The items of the last rebuild while the next one runs: it keeps the item of every node, instance and frame
 // still drawn (found by name) and the edge to every kept child; what is left over is deleted.
 struct TreeScene::Reuse {
-    QMultiHash<QString, NodeItem*> nodes;    // by kind and name
-    QHash<const NodeItem*, EdgeItem*> edges; // by the child's item
-    QMultiHash<QString, FrameItem*> frames;  // by label
+    // The drawn node items in their drawing order (by view index), null once taken. An edit changes a few
+    // nodes of a big tree, so most are drawn again in the same order: each is matched with the item after
+    // the last one taken, or one a few further on (nodes removed). A node found nowhere near is new (added
+    // or renamed) until there are more such than an edit makes; then the index by kind and name is built
+    // and asked (a subtree moved, an instance expanded). Issue 13: hashing 20,000 names at every edit was
+    // a tenth of its canvas work.
+    std::vector<NodeItem*> nodes;
+    qsizetype left = 0;                     // items not taken
+    std::vector<EdgeItem*> edges;           // by the child's drawing index, as nodes; null once taken
+    QMultiHash<QString, FrameItem*> frames; // by label
 
     static QString key(NodeItem::Kind kind, const QString& name) {
         return (kind == NodeItem::Kind::Instance ? QLatin1Char('<') : QLatin1Char(' ')) + name;
     }
     // The kept item for `c` (one that looks the same when a name is drawn twice), nullptr when none.
     NodeItem* take(const NodeItem::Content& c) {
-        const QString k = key(c.kind, c.name);
-        auto found = nodes.end();
-        for (auto it = nodes.find(k); it != nodes.end() && it.key() == k; ++it) {
-            found = it;
-            if (it.value()->looksLike(c)) break;
+        const auto same = [&](const NodeItem* item) {
+            return item && item->kind() == c.kind && item->name() == c.name;
+        };
+        for (std::size_t i = next_; i < std::min(nodes.size(), next_ + kLookAhead); ++i)
+            if (same(nodes[i])) return takeAt(i, c);
+        if (!indexed_ && ++misses_ <= kNewBeforeIndex) return nullptr;
+        if (!indexed_) {
+            for (std::size_t i = 0; i < nodes.size(); ++i)
+                if (nodes[i]) byName_.insert(key(nodes[i]->kind(), nodes[i]->name()), i);
+            indexed_ = true;
         }
-        if (found == nodes.end()) return nullptr;
-        NodeItem* item = found.value();
-        nodes.erase(found);
-        item->setContent(c);
-        return item;
+        const QString k = key(c.kind, c.name);
+        std::size_t found = nodes.size();
+        for (auto it = byName_.constFind(k); it != byName_.cend() && it.key() == k; ++it) {
+            if (!nodes[it.value()]) continue; // taken in order since
+            found = it.value();
+            if (nodes[found]->looksLike(c)) break;
+        }
+        return found < nodes.size() ? takeAt(found, c) : nullptr;
     }
-    EdgeItem* takeEdge(NodeItem* from, const NodeItem* to) {
-        EdgeItem* e = edges.take(to);
-        if (e) e->setFrom(from);
+    // The kept edge into the child drawn at `child` now, if that child's item was kept.
+    EdgeItem* takeEdge(NodeItem* from, int child) {
+        const std::size_t was = child < static_cast<int>(wasAt_.size()) ? wasAt_[child] : kNone;
+        if (was >= edges.size() || !edges[was]) return nullptr;
+        EdgeItem* e = std::exchange(edges[was], nullptr);
+        e->setFrom(from);
         return e;
     }
     FrameItem* takeFrame(const QString& label) {
@@ -253,20 +272,47 @@ struct TreeScene::Reuse {
         frames.erase(it);
         return f;
     }
-    qsizetype size() const { return nodes.size() + edges.size() + frames.size(); }
     // Deletes what was not kept (the edges first: they point at nodes). They are few (see rebuildItems):
     // no need to deliver the scene's queued calls first as clearItems does, which would repaint here.
     void destroy() {
-        qDeleteAll(edges);
+        for (EdgeItem* e : edges) delete e;
         qDeleteAll(frames);
-        qDeleteAll(nodes);
+        for (NodeItem* item : nodes) delete item;
         forget();
     }
     void forget() {
         edges.clear();
         frames.clear();
         nodes.clear();
+        byName_.clear();
+        wasAt_.clear();
+        left = 0;
+        next_ = 0;
+        misses_ = 0;
+        indexed_ = false;
     }
+
+  private:
+    static constexpr std::size_t kNone = ~std::size_t(0);
+    static constexpr std::size_t kLookAhead = 8; // items tried in order
+    static constexpr int kNewBeforeIndex = 8;    // nodes taken for new before the index is built
+    NodeItem* takeAt(std::size_t i, const NodeItem::Content& c) {
+        NodeItem* item = nodes[i];
+        nodes[i] = nullptr;
+        --left;
+        next_ = i + 1;
+        if (c.viewIndex >= 0) {
+            if (static_cast<std::size_t>(c.viewIndex) >= wasAt_.size()) wasAt_.resize(c.viewIndex + 1, kNone);
+            wasAt_[c.viewIndex] = i;
+        }
+        item->setContent(c);
+        return item;
+    }
+    std::size_t next_ = 0;                    // where the next node is looked for first
+    int misses_ = 0;                          // nodes found nowhere near the order
+    bool indexed_ = false;                    // byName_ is built
+    QMultiHash<QString, std::size_t> byName_; // kind and name -> index into nodes
+    std::vector<std::size_t> wasAt_;          // drawing index now -> before, for the items kept
 };
 
 TreeScene::TreeScene(DocumentSession* session, QObject* parent)
@@ -353,9 +399,9 @@ TreeScene::Reuse TreeScene::takeItems() {
     if (highlighted_) highlighted_->setHighlighted(false);
     highlighted_ = nullptr;
     Reuse r;
-    for (NodeItem* item : nodes_) r.nodes.insert(Reuse::key(item->kind(), item->name()), item);
-    for (EdgeItem* e : edges_)
-        if (e) r.edges.insert(e->to(), e);
+    r.nodes = nodes_;
+    r.left = static_cast<qsizetype>(nodes_.size());
+    r.edges = edges_;
     for (FrameItem* f : frames_) r.frames.insert(f->label(), f);
     qDeleteAll(buses_); // made afresh by every layout
     forgetItems();
@@ -406,7 +452,7 @@ void TreeScene::rebuildItems(bool newDocument) {
     else
         old = takeItems();
     std::vector<NodeItem*> added = makeNodeItems(contents, old);
-    if (old.nodes.size() > kMostDeletions) {
+    if (old.left > kMostDeletions) {
         qDeleteAll(added);
         old.forget(); // clear() deletes them
         clearItems();
@@ -449,7 +495,7 @@ void TreeScene::rebuildItems(bool newDocument) {
         std::size_t edge = 0;
         for (int i = 0; i < n; ++i)
             for (int c : view.items[i].children) {
-                EdgeItem* e = old.takeEdge(nodes_[i], nodes_[c]);
+                EdgeItem* e = old.takeEdge(nodes_[i], c);
                 if (e) {
                     e->setPoints(lay.edges[edge]);
                 } else {
