@@ -53,18 +53,24 @@ std::string argsText(const Value& args) {
 
 } // namespace
 
-std::string leafSummary(const TreeNode& n) {
-    std::string out;
-    auto add = [&](const std::string& s) { out += (out.empty() ? "" : " | ") + s; };
+std::vector<std::string> leafSummaryParts(const TreeNode& n) {
+    std::vector<std::string> out;
     if (n.type == NodeType::Condition) {
         for (const char* k : {"S", "F", "R"})
-            if (const Value* v = n.fields.find(k); v && v->isScalar()) add(std::string(k) + ": " + v->text());
-        if (const Value* x = n.fields.find("expr"); x && x->isScalar()) add(x->text());
+            if (const Value* v = n.fields.find(k); v && v->isScalar())
+                out.push_back(std::string(k) + ": " + v->text());
+        if (const Value* x = n.fields.find("expr"); x && x->isScalar()) out.push_back(x->text());
     } else if (n.type == NodeType::Action) {
         if (const Value* a = n.fields.find("assign"); a && a->isMap())
-            for (const auto& e : a->entries()) add(e.key + " = " + e.value.text());
-        if (const Value* x = n.fields.find("expr"); x && x->isScalar()) add(x->text());
+            for (const auto& e : a->entries()) out.push_back(e.key + " = " + e.value.text());
+        if (const Value* x = n.fields.find("expr"); x && x->isScalar()) out.push_back(x->text());
     }
+    return out;
+}
+
+std::string leafSummary(const TreeNode& n) {
+    std::string out;
+    for (const std::string& part : leafSummaryParts(n)) out += (out.empty() ? "" : " | ") + part;
     return out;
 }
 

@@ -19,5 +19,8 @@ std::string writeDot(const Tree& tree, const ViewTree& view, const DotOptions& o
 
 // A short label of a leaf: "S: x = 1 | F: x = 2" or "go = 1"; "" for control nodes.
 std::string leafSummary(const TreeNode& node);
+// Its parts, one a rule, assignment or `expr` ("S: x = 1", "F: x = 2"): the lines the canvas draws. An
+// expression with ` | ` in it stays one part.
+std::vector<std::string> leafSummaryParts(const TreeNode& node);
 
 } // namespace tp

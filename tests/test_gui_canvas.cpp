@@ -112,6 +112,19 @@ class TestGuiCanvas : public QObject {
         session.reset();
     }
 
+    // A leaf draws its rules and assignments as written, as many to a line as fit: ABTM's `|` with spaces
+    // around it is part of its rule (it was taken for the separator of two rules and dropped).
+    void aLeafDrawsALineARule() {
+        openAndShow(QStringLiteral(R"(nodes:
+  root: {type: sequence, children: [c, a]}
+  c: {type: condition, S: x > 1 | y < 2, F: default}
+  a: {type: action, assign: {x: x + 1, y: 2}}
+)"),
+                    true);
+        QCOMPARE(item("c")->label(), QStringList({"c", "S: x > 1 | y < 2  F: default"}));
+        QCOMPARE(item("a")->label(), QStringList({"a", "x = x + 1  y = 2"}));
+    }
+
     void latchHidden() {
         openAndShow(example("latch.yaml"));
         QCOMPARE(scene()->nodeItems().size(), std::size_t(2));
@@ -433,8 +446,8 @@ class TestGuiCanvas : public QObject {
         QApplication::sendEvent(canvas->viewport(), &wheel);
         QVERIFY(std::abs(canvas->zoom() - TreeCanvas::kZoomStep) < 1e-9);
         QVERIFY((canvas->mapFromScene(sceneAt) - at).manhattanLength() <= 2);
-        // F fits, but no smaller than readable: this tree is 20 times wider than high, so the root is shown at
-        // the top at kReadableZoom.
+        // F fits, but no smaller than readable: this tree is 20 times wider than high, so the root is shown
+        // at the top at kReadableZoom.
         QTest::keyClick(canvas.get(), Qt::Key_F);
         QCOMPARE(canvas->zoom(), TreeCanvas::kReadableZoom);
         QVERIFY(canvas->viewport()->rect().contains(

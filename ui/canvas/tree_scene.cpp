@@ -89,8 +89,10 @@ NodeItem::Content contentOf(const Tree& tree, const ViewItem& v, int viewIndex) 
         c.details = argumentLines(in.viewArgs);
     } else {
         c.name = qs(n.name);
-        const QString summary = qs(leafSummary(n));
-        if (!summary.isEmpty()) c.details = summary.split(QStringLiteral(" | "));
+        const std::vector<std::string> parts = leafSummaryParts(n);
+        c.details.reserve(static_cast<qsizetype>(parts.size()));
+        if (parts.size() != 1 || !parts[0].empty()) // an empty `expr` alone shows no line
+            for (const std::string& part : parts) c.details << qs(part);
         const Value* cls = n.fields.find("class");
         c.placeholder = cls && cls->isScalar() && cls->text() == "placeholder"; // see TemplateTab
     }
