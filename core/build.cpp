@@ -1,11 +1,13 @@
 #include "build.h"
 
 #include "document_io.h"
+#include "expression_cache.h"
 #include "yaml_emitter.h"
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <mutex>
 #include <ostream>
 #include <set>
 #include <utility>
@@ -39,7 +41,13 @@ void finish(Build& b, const BuildOptions& opt) {
     // Compiled even when expansion failed, so that every expression error shows at once; any error
     // leaves the program not runnable.
     const bool expandErrors = b.diags.hasErrors();
+    std::unique_lock<std::mutex> held;
+    if (opt.expressionCache) {
+        held = std::unique_lock(opt.expressionCache->inUse(), std::try_to_lock);
+        if (held.owns_lock()) copt.cache = opt.expressionCache;
+    }
     b.program = compileProgram(b.tree, b.diags, copt);
+    if (copt.cache) copt.cache->endBuild();
     if (expandErrors) b.program.root = -1;
     if (b.tree.root < 0 && !b.diags.hasErrors() && b.document->hasNodes)
         b.diags.error({internPath(b.document->path), 1, 1}, "the tree has no nodes");

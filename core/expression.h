@@ -59,6 +59,14 @@ class CompiledExpr {
     // Frees the postfix program, keeping what eval runs: a program compiles a million conditions and never
     // reads their postfix form again. Afterwards code() is empty and constant() has no value.
     void dropPostfix() { std::vector<Instr>().swap(code_); }
+    // An expression of lowered code alone (no postfix form), as dropPostfix leaves one: a kept compilation
+    // with this build's slots bound into it (expression_cache.h).
+    static CompiledExpr fromLowered(std::vector<FastInstr> lowered, int maxStack) {
+        CompiledExpr e;
+        e.fast_ = std::move(lowered);
+        e.maxStack_ = maxStack;
+        return e;
+    }
 
   private:
     friend class ExprCompiler;

@@ -11,12 +11,17 @@
 
 #include "expression.h"
 
+#include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace tp {
 
 // `code` lowered, ending with an End instruction; its stack is never deeper than `code`'s.
 std::vector<FastInstr> lowerExpression(const std::vector<Instr>& code);
+
+// Replaces every memory slot the code reads by slot(it), in place (jump targets and constants stay).
+void mapSlots(std::vector<FastInstr>& code, const std::function<std::int32_t(std::int32_t)>& slot);
 
 // Runs a lowered program (at most 64 values deep, as the postfix programs compileExpression accepts).
 double runLowered(const FastInstr* code, const double* memory);

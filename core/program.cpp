@@ -1,5 +1,7 @@
 #include "program.h"
 
+#include "expression_cache.h"
+
 #include "js_memory.h"
 #include "js_prelude.h"
 #include "js_scan.h"
@@ -131,7 +133,7 @@ std::int32_t Compiler::slotFor(const std::string& name, const std::string& scope
 }
 
 std::int32_t Compiler::compile(const Value& v, const std::string& text, int offset) {
-    ExprResult r = compileExpression(text, [&](std::string_view name, int column) {
+    const SlotResolver resolve = [&](std::string_view name, int column) {
         if (const std::int32_t s = p_.slot(name); s >= 0) return s;
         std::string n(name);
         SourceLoc at = locate(v, offset + column - 1);
@@ -143,7 +145,8 @@ std::int32_t Compiler::compile(const Value& v, const std::string& text, int offs
             diags_.warning(at, msg);
         }
         return slotFor(n);
-    });
+    };
+    ExprResult r = opt_.cache ? opt_.cache->compile(text, resolve) : compileExpression(text, resolve);
     for (const auto& d : r.diags) {
         SourceLoc at = locate(v, offset + d.column - 1);
         if (d.error)

@@ -20,6 +20,8 @@
 
 namespace tp {
 
+class ExpressionCache;
+
 struct ConditionRule {
     std::int32_t expr = -1; // index into Program::exprs (js.functions on the JavaScript memory)
     State state = State::Running;
@@ -80,6 +82,9 @@ struct CompileOptions {
     // An input file whose samples replace the tree's: compiled as it is read, one sample at a time
     // (samples_reader.h), never held as a located tree.
     std::string samplesFile;
+    // The last build's compiled expressions, taken instead of compiling the same texts again (the app's
+    // edits; expression_cache.h). Null: every expression is compiled.
+    ExpressionCache* cache = nullptr;
 };
 
 // Compiles conditions, actions, initial values and samples. On any error the program is not runnable.

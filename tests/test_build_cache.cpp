@@ -1,10 +1,12 @@
-// What a build keeps for the next (the GUI's edits): template expansions (expansion_cache.h). A build with
+// What a build keeps for the next (the GUI's edits): template expansions (expansion_cache.h) and compiled
+// expressions (expression_cache.h). A build with
 // them is the build without them: the same expanded tree, locations and messages included, and the same
 // program, when an edit changes one instance (or a template) among many. What a build did not use is
 // forgotten.
 #include "build.h"
 #include "document_io.h"
 #include "expansion_cache.h"
+#include "expression_cache.h"
 
 #include <QtTest>
 
@@ -101,6 +103,57 @@ void expectSameTrees(const Build& a, const Build& b) {
 class TestBuildCache : public QObject {
     Q_OBJECT
   private slots:
+    // Kept expressions are the compiled ones: the same slots made in the same order, the same code and
+    // bits, every message where it was; a text that does not compile is compiled (and reported) each time.
+    void anEditReusesTheCompiledExpressions() {
+        const std::string before = R"(vars: {x: 0}
+nodes:
+  root: {type: parallel, children: [a, b, c, m, bad]}
+  a: {type: condition, S: x > 1 & undeclared_one < 2, F: __STATE__b = FAILURE, R: default}
+  b: {type: condition, S: x > 1 & y < 2 | z > 3, R: default}
+  c: {type: action, assign: {x: x + __STATE__a + undeclared_two}}
+  m: {type: condition, S: x > 1 | y < 2 & z > 3, R: default}
+  bad: {type: condition, S: x > > 1, R: default}
+)";
+        // The edit: a node before the others (every state slot moves), one more undeclared variable read
+        // first, a text changed, one gone (b's S), one new; m's text warns about & and | each time.
+        const std::string after = R"(vars: {x: 0}
+nodes:
+  root: {type: parallel, children: [new, a, b, c, m, bad]}
+  new: {type: condition, S: fresh > 0 & undeclared_two > 1, R: default}
+  a: {type: condition, S: x > 1 & undeclared_one < 2, F: __STATE__b = FAILURE, R: default}
+  b: {type: condition, S: x > 2, R: default}
+  c: {type: action, assign: {x: x + __STATE__a + undeclared_two}}
+  m: {type: condition, S: x > 1 | y < 2 & z > 3, R: default}
+  bad: {type: condition, S: x > > 1, R: default}
+)";
+        for (const bool strict : {false, true}) {
+            ExpressionCache kept;
+            BuildOptions opt;
+            opt.strict = strict;
+            BuildOptions cached = opt;
+            cached.expressionCache = &kept;
+            const auto first = buildFromText(before, "/tmp/exprs.yaml", cached);
+            QCOMPARE(kept.hits(), std::size_t(0));
+            const std::size_t compiled = kept.size();
+            QCOMPARE(compiled, std::size_t(5)); // every text that compiled: not `x > > 1`
+            expectSameTrees(*first, *buildFromText(before, "/tmp/exprs.yaml", opt));
+            const auto edited = buildFromText(after, "/tmp/exprs.yaml", cached);
+            const auto fresh = buildFromText(after, "/tmp/exprs.yaml", opt);
+            QCOMPARE(kept.hits(), std::size_t(compiled - 1)); // all but b's S
+            QVERIFY(edited->diags.errorCount() >= 1);         // `x > > 1`, again
+            expectSameTrees(*edited, *fresh);
+            expectSamePrograms(*edited, *fresh);
+            for (std::size_t e = 0; e < fresh->program.exprs.size(); ++e)
+                for (std::size_t i = 0; i < fresh->program.exprs[e].lowered().size(); ++i) {
+                    QCOMPARE(edited->program.exprs[e].lowered()[i].op,
+                             fresh->program.exprs[e].lowered()[i].op);
+                    QCOMPARE(edited->program.exprs[e].lowered()[i].a, fresh->program.exprs[e].lowered()[i].a);
+                }
+            QCOMPARE(kept.size(), compiled + 1); // b's old S forgotten, the new two kept
+        }
+    }
+
     void anEditReusesTheExpansionsOfUnchangedInstances() {
         ExpansionCache expansions;
         const auto first = buildFromText(templatedText(30), "/tmp/cache.yaml", withCache(&expansions));

@@ -262,6 +262,7 @@ void DocumentSession::startBuild(const QString& text, quint64 generation, bool p
 BuildOptions DocumentSession::cached() {
     BuildOptions o;
     o.expand.cache = &expansionCache_;
+    o.expressionCache = &expressionCache_;
     return o;
 }
 

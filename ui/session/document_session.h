@@ -7,6 +7,7 @@
 #include "build.h"
 #include "executor.h"
 #include "expansion_cache.h"
+#include "expression_cache.h"
 #include "view_tree.h"
 
 #include <QObject>
@@ -277,6 +278,7 @@ class DocumentSession : public QObject {
     std::vector<Worker> workers_;
     // What a build reuses of the last one; used by one build at a time (workers_ are joined before it goes).
     ExpansionCache expansionCache_;
+    ExpressionCache expressionCache_;
     ViewOptions view_;
     ViewTree viewTree_;
     std::size_t shownTick_ = 0;
