@@ -342,7 +342,13 @@ bool writeFileAtomically(const std::string& path, const std::function<void(std::
     {
         std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
         if (!out) return false;
-        write(out);
+        try { // the output is made as it is written (expand): what fails on the way leaves no file
+            write(out);
+        } catch (...) {
+            out.close();
+            std::remove(tmp.c_str());
+            throw;
+        }
         out.flush();
         if (!out) {
             std::remove(tmp.c_str());

@@ -138,8 +138,9 @@ Document expandedSections(const Build& build) {
     return out;
 }
 
-// A primary node's fields with its type spelled as the expansion resolved it. The fields are shared, not
-// copied, when they spell it so already (most nodes: a template's members and the file's own).
+// A primary node's fields with its type spelled as the expansion resolved it. The fields are shared (not
+// copied, unless they lent references) when they spell it so already: a template's members and the file's
+// own nodes, mostly.
 Value expandedNodeBody(const TreeNode& n) {
     const std::string_view type = nodeTypeName(n.type);
     const Value* written = std::as_const(n.fields).find("type");

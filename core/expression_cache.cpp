@@ -2,7 +2,8 @@
 
 #include "expression_lowering.h"
 
-#include <algorithm>
+#include <unordered_map>
+#include <utility>
 
 namespace tp {
 
@@ -21,25 +22,43 @@ ExprResult ExpressionCache::compile(std::string_view text, const SlotResolver& r
         return out;
     }
     Entry e;
-    std::vector<std::int32_t> slotOf; // by index into e.names
+    // Index into e.names by slot (distinct names have distinct slots): a short list for most texts, a
+    // table for a generated chain of thousands of names (no quadratic search).
+    std::vector<std::pair<std::int32_t, std::int32_t>> few;
+    std::unordered_map<std::int32_t, std::int32_t> many;
+    const auto indexOf = [&](std::int32_t slot) -> std::int32_t {
+        if (!many.empty()) {
+            const auto it = many.find(slot);
+            return it == many.end() ? -1 : it->second;
+        }
+        for (const auto& [s, i] : few)
+            if (s == slot) return i;
+        return -1;
+    };
+    const auto add = [&](std::int32_t slot, std::int32_t index) {
+        if (many.empty() && few.size() < 32) {
+            few.emplace_back(slot, index);
+            return;
+        }
+        if (many.empty()) many.insert(few.begin(), few.end());
+        many.emplace(slot, index);
+    };
     ExprResult r = compileExpression(text, [&](std::string_view name, int column) {
         const std::int32_t slot = resolve(name, column);
-        auto known = std::find(e.names.begin(), e.names.end(), name);
-        if (known == e.names.end()) {
+        std::int32_t index = indexOf(slot);
+        if (index < 0) {
+            index = static_cast<std::int32_t>(e.names.size());
+            add(slot, index);
             e.names.emplace_back(name);
-            slotOf.push_back(slot);
-            known = e.names.end() - 1;
         }
-        e.reads.push_back({static_cast<std::int32_t>(known - e.names.begin()), column});
+        e.reads.push_back({index, column});
         return slot;
     });
     if (!r.expr) return r;
     e.code = r.expr->lowered();
     e.maxStack = r.expr->maxStack();
     e.diags = r.diags;
-    mapSlots(e.code, [&](std::int32_t slot) {
-        return static_cast<std::int32_t>(std::find(slotOf.begin(), slotOf.end(), slot) - slotOf.begin());
-    });
+    mapSlots(e.code, indexOf);
     entries_.emplace(std::string(text), std::move(e));
     return r;
 }

@@ -331,6 +331,21 @@ std::vector<FastInstr> lowerExpression(const std::vector<Instr>& code) {
     return Lowering(code).run();
 }
 
+void mapSlots(std::vector<FastInstr>& code, const std::function<std::int32_t(std::int32_t)>& slot) {
+    for (FastInstr& in : code) {
+        // Where the operands are: kLoad and the forms that read memory (see Form).
+        int form = -1;
+        if (in.op == kLoad)
+            form = kTopL; // a slot in `a`, as kTopL
+        else if (in.op >= kBinary && in.op < kLogicCompare)
+            form = (in.op - kBinary) % kForms;
+        else if (in.op >= kLogicCompare)
+            form = kLK + (in.op - kLogicCompare) % 3;
+        if (form == kTopL || form == kLK || form == kLL || form == kKL) in.a = slot(in.a);
+        if (form == kLL) in.b = slot(in.b);
+    }
+}
+
 // The interpreter. Under GCC and clang each instruction jumps straight to the next one's code through a
 // table of label addresses (threaded code: one indirect jump per instruction, each predicted on its own,
 // and no bounds check), elsewhere a switch in a loop does the same. TP_CASE names an instruction's code,
@@ -433,21 +448,6 @@ static_assert(binary(Op::Add, kStack) == kEnd + 1 && logicCompare(Op::And, Op::E
 #endif
 
 // The stack keeps its top in a register; a push first saves the old top (0 at the start) into the array.
-void mapSlots(std::vector<FastInstr>& code, const std::function<std::int32_t(std::int32_t)>& slot) {
-    for (FastInstr& in : code) {
-        // Where the operands are: kLoad and the forms that read memory (see Form).
-        int form = -1;
-        if (in.op == kLoad)
-            form = kTopL; // a slot in `a`, as kTopL
-        else if (in.op >= kBinary && in.op < kLogicCompare)
-            form = (in.op - kBinary) % kForms;
-        else if (in.op >= kLogicCompare)
-            form = kLK + (in.op - kLogicCompare) % 3;
-        if (form == kTopL || form == kLK || form == kLL || form == kKL) in.a = slot(in.a);
-        if (form == kLL) in.b = slot(in.b);
-    }
-}
-
 double runLowered(const FastInstr* code, const double* memory) {
 #if TP_THREADED
     static void* const kTable[256] = {

@@ -106,9 +106,9 @@ class TestBuildCache : public QObject {
     // Kept expressions are the compiled ones: the same slots made in the same order, the same code and
     // bits, every message where it was; a text that does not compile is compiled (and reported) each time.
     void anEditReusesTheCompiledExpressions() {
-        const std::string before = R"(vars: {x: 0}
+        std::string before = R"(vars: {x: 0}
 nodes:
-  root: {type: parallel, children: [a, b, c, m, bad]}
+  root: {type: parallel, children: [a, b, c, m, bad, long]}
   a: {type: condition, S: x > 1 & undeclared_one < 2, F: __STATE__b = FAILURE, R: default}
   b: {type: condition, S: x > 1 & y < 2 | z > 3, R: default}
   c: {type: action, assign: {x: x + __STATE__a + undeclared_two}}
@@ -117,9 +117,9 @@ nodes:
 )";
         // The edit: a node before the others (every state slot moves), one more undeclared variable read
         // first, a text changed, one gone (b's S), one new; m's text warns about & and | each time.
-        const std::string after = R"(vars: {x: 0}
+        std::string after = R"(vars: {x: 0}
 nodes:
-  root: {type: parallel, children: [new, a, b, c, m, bad]}
+  root: {type: parallel, children: [new, a, b, c, m, bad, long]}
   new: {type: condition, S: fresh > 0 & undeclared_two > 1, R: default}
   a: {type: condition, S: x > 1 & undeclared_one < 2, F: __STATE__b = FAILURE, R: default}
   b: {type: condition, S: x > 2, R: default}
@@ -127,6 +127,12 @@ nodes:
   m: {type: condition, S: x > 1 | y < 2 & z > 3, R: default}
   bad: {type: condition, S: x > > 1, R: default}
 )";
+        // A chain of more names than the cache lists without a table.
+        std::string chain = "v0";
+        for (int i = 1; i < 40; ++i) chain += " + v" + std::to_string(i);
+        const std::string longNode = "  long: {type: condition, S: " + chain + " > v3, R: default}\n";
+        before += longNode;
+        after += longNode;
         for (const bool strict : {false, true}) {
             ExpressionCache kept;
             BuildOptions opt;
@@ -136,7 +142,7 @@ nodes:
             const auto first = buildFromText(before, "/tmp/exprs.yaml", cached);
             QCOMPARE(kept.hits(), std::size_t(0));
             const std::size_t compiled = kept.size();
-            QCOMPARE(compiled, std::size_t(5)); // every text that compiled: not `x > > 1`
+            QCOMPARE(compiled, std::size_t(6)); // every text that compiled: not `x > > 1`
             expectSameTrees(*first, *buildFromText(before, "/tmp/exprs.yaml", opt));
             const auto edited = buildFromText(after, "/tmp/exprs.yaml", cached);
             const auto fresh = buildFromText(after, "/tmp/exprs.yaml", opt);

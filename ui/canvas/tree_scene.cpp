@@ -220,8 +220,9 @@ void collectFrameRects(FramePlan& plan, const std::vector<NodeItem*>& items, con
 
 } // namespace
 
-// The items of the last rebuild while the next one runs: it keeps the item of every node, instance and frame
-// still drawn (found by name) and the edge to every kept child; what is left over is deleted.
+// The items of the last rebuild while the next one runs: it keeps the item of a node or instance still drawn
+// (found in drawing order, else by name; a few moved nodes may be drawn afresh instead), of every frame
+// still drawn (by label) and the edge to every kept child; what is left over is deleted.
 struct TreeScene::Reuse {
     // The drawn node items in their drawing order (by view index), null once taken. An edit changes a few
     // nodes of a big tree, so most are drawn again in the same order: each is matched with the item after
