@@ -117,6 +117,9 @@ class Expander {
     std::unordered_set<std::string> duplicated_;             // names made twice (the first one is kept)
     std::set<int> inCycle_; // nodes of a reported cycle (not root candidates)
     std::set<std::string> usedTemplates_;
+    // Each template's argument spec, read once it was read without a problem (a spec with one is read, and
+    // reported, at every instance as before).
+    std::unordered_map<const TemplateDecl*, ArgSpec> specs_;
     // Set by the first error that says the expansion runs away (too many nodes, too much text, too deep):
     // nothing more is expanded, so there is one message rather than one per branch of a growing tree.
     bool tooLarge_ = false;
@@ -404,11 +407,16 @@ void Expander::instantiate(const std::string& name, const SourceLoc& loc, const 
         fail(name);
         return;
     }
-    ArgSpec spec;
-    if (!readArgSpec(*t, spec, true)) {
-        fail(name);
-        return;
+    auto known = specs_.find(t);
+    if (known == specs_.end()) {
+        ArgSpec read;
+        if (!readArgSpec(*t, read, true)) {
+            fail(name);
+            return;
+        }
+        known = specs_.emplace(t, std::move(read)).first;
     }
+    const ArgSpec& spec = known->second;
     // The last build's expansion of this very template and these very fields, if it had nothing to say:
     // binding the arguments again would only give the same substitution, without a message either.
     ExpansionCache* cache = opt_.cache;
@@ -432,17 +440,19 @@ void Expander::instantiate(const std::string& name, const SourceLoc& loc, const 
         // Reported as a duplicate node name when its $name node is added.
     }
 
-    InstanceExpansion gen;
+    // A kept expansion is read where the cache holds it (its entries stay put while nested instances add
+    // theirs).
+    InstanceExpansion made;
     bool generated = true;
-    if (kept) {
-        gen = *kept;
-    } else {
-        generated = generate(*t, name, body, spec, sub, gen);
-        if (cache && generated && diags_.all().size() == messages) cache->store(name, t->body, body, gen);
+    if (!kept) {
+        generated = generate(*t, name, body, spec, sub, made);
+        for (const auto& e : made.nodes) made.textBytes += e.key.size() + textBytes(e.value);
+        if (cache && generated && diags_.all().size() == messages) cache->store(name, t->body, body, made);
     }
+    const InstanceExpansion& gen = kept ? *kept : made;
     // A template that grows its arguments (`n: $n$n`) doubles its text at every level: counted, so that
     // it stops long before memory runs out.
-    for (const auto& e : gen.nodes) producedBytes_ += e.key.size() + textBytes(e.value);
+    producedBytes_ += gen.textBytes;
     if (producedBytes_ > opt_.maxExpansionBytes) {
         const int outer = outermost(self);
         stop(tree_.instances[outer].loc, "template expansion produces more than " +

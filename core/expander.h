@@ -9,6 +9,7 @@
 #include "tree.h"
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,7 @@ struct InstanceExpansion {
                                      // templated nodes stay templated, with substituted arguments
     std::vector<Value::Entry> vars;  // the template's `vars` and unpacked `vars`, substituted
     Value viewChildren;              // the template's `children`, substituted
+    std::uint64_t textBytes = 0;     // of the node collection's names and texts (the expansion's limit)
 };
 
 // Binds the arguments of templated node `name` (its fields `body`, at `loc`) to template `t` and
