@@ -389,8 +389,9 @@ int emit(const Args& a, const std::string& text) {
 Build* g_build = nullptr;
 
 // `keepNodeDecls` false: the command never reads the document's node declarations after the build;
-// `keepChildLists` false: nor the `children` fields of the tree's nodes.
-Build* load(const Args& a, bool keepNodeDecls = true, bool keepChildLists = true) {
+// `keepChildLists` false: nor the `children` fields of the tree's nodes; `keepCode` false: it never
+// runs the tree.
+Build* load(const Args& a, bool keepNodeDecls = true, bool keepChildLists = true, bool keepCode = true) {
     g_doing = "reading " + a.file + (a.samples.empty() ? "" : " and the samples file " + a.samples);
     BuildOptions opt;
     opt.strict = a.strict;
@@ -398,6 +399,7 @@ Build* load(const Args& a, bool keepNodeDecls = true, bool keepChildLists = true
     opt.memory = a.memory;
     opt.keepNodeDecls = keepNodeDecls;
     opt.keepChildLists = keepChildLists;
+    opt.keepCode = keepCode;
     g_build = buildFromFile(a.file, opt).release();
     return g_build;
 }
@@ -409,7 +411,7 @@ bool isInputFile(const Build& b) {
 }
 
 int cmdValidate(const Args& a) {
-    auto b = load(a, false, false);
+    auto b = load(a, false, false, false);
     if (isInputFile(*b)) {
         if (!a.samples.empty()) {
             std::cerr << a.file << ": error: this is an input-samples file, not a tree: --samples goes with "
@@ -445,7 +447,7 @@ int cmdValidate(const Args& a) {
 }
 
 int cmdExpand(const Args& a) {
-    auto b = load(a, false); // the nodes are written from the tree
+    auto b = load(a, false, true, false); // the nodes are written from the tree; nothing runs
     printDiagnostics(b->diags, std::cerr);
     if (b->diags.hasErrors()) return 1;
     return emit(a, [&](std::ostream& out) { writeExpandedDocument(*b, out); });

@@ -33,6 +33,7 @@ void finish(Build& b, const BuildOptions& opt) {
             if (std::as_const(n.fields).find("children")) n.fields.remove("children");
     CompileOptions copt;
     copt.strict = opt.strict;
+    copt.keepCode = opt.keepCode;
     copt.memory = b.memory.kind;
     copt.samplesFile = opt.samplesFile;
     if (copt.memory == MemoryKind::JavaScript)

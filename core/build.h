@@ -32,6 +32,8 @@ struct BuildOptions {
     // False: so are the `children` lists in the tree's node fields (TreeNode::children has them; validate
     // and run never write the tree's fields).
     bool keepChildLists = true;
+    // False: the program's expressions are checked and dropped (CompileOptions::keepCode); it does not run.
+    bool keepCode = true;
     // The last build's compiled expressions (the app's edits): see CompileOptions::cache.
     ExpressionCache* expressionCache = nullptr;
 };

@@ -64,12 +64,18 @@ Value viewArguments(const Value& args, const ArgSpec& spec, const std::vector<Va
     for (const auto& e : generated)
         if (e.key == name)
             if (const Value* view = e.value.find("view"); view && view->isMap()) return *view;
-    Value out = Value::map(args.loc);
-    for (const auto& e : args.entries()) {
+    const auto& ex = spec.viewExclude;
+    const auto shown = [&](const Value::Entry& e) {
         const bool nodeField = isViewField(e.key) && (e.key == "parent" || !spec.has(e.key));
-        const auto& ex = spec.viewExclude;
-        if (!nodeField && std::find(ex.begin(), ex.end(), e.key) == ex.end()) out.entries().push_back(e);
-    }
+        return !nodeField && std::find(ex.begin(), ex.end(), e.key) == ex.end();
+    };
+    // Usually every argument shows: the view shares the arguments' items instead of copying them (a
+    // hundred thousand instances hold no second map each).
+    const auto& entries = args.entries();
+    if (std::all_of(entries.begin(), entries.end(), shown)) return args;
+    Value out = Value::map(args.loc);
+    for (const auto& e : entries)
+        if (shown(e)) out.entries().push_back(e);
     return out;
 }
 
@@ -390,6 +396,7 @@ void Expander::instantiate(const std::string& name, const SourceLoc& loc, const 
     args.entries().reserve(body.entries().size() - 1);
     for (const auto& e : body.entries())
         if (e.key != "type") args.entries().push_back(e);
+    args.forgetReferences(); // copies share its items: the hidden view's arguments usually are these
     // Same template with the same arguments further up: it would never end.
     for (int p = parentInstance; p >= 0; p = tree_.instances[p].parentInstance) {
         if (tree_.instances[p].templateName == tname && tree_.instances[p].args == args) {

@@ -6,7 +6,11 @@
 // and no errors, so skipping changes no result, but a branch on values that change every tick is
 // mispredicted about half the time and costs more than a few instructions (measured in bench_engine's
 // BM_TickDense). Every instruction computes what the postfix one did, in the same C++ expression on the
-// same values, so results are bit-identical.
+// same values, so results are bit-identical. Measured and not kept: evaluating a chain of comparisons
+// (`a > 1 & b < 2 & ...`, most conditions) as a branch-free loop over compact steps, each computing its
+// comparison's outcome bits with no dispatch, is slower than this code on BM_TickDense (15.6 against 13.3
+// µs; as written with loads selected by form, 22 µs): the fused instructions do less work per comparison
+// and their indirect jumps are well predicted.
 #pragma once
 
 #include "expression.h"

@@ -158,6 +158,7 @@ std::int32_t Compiler::compile(const Value& v, const std::string& text, int offs
         failed_ = true;
         return -1;
     }
+    if (!opt_.keepCode) return 0; // checked (its messages are given) and not kept: the program never runs
     r.expr->dropPostfix(); // the executor runs the lowered form only
     p_.exprs.push_back(std::move(*r.expr));
     return static_cast<std::int32_t>(p_.exprs.size() - 1);
@@ -476,7 +477,7 @@ Program Compiler::run() {
     // About one rule and one expression per leaf: no doubling of the biggest vectors while they fill.
     std::size_t leaves = 0;
     for (const auto& n : nodes) leaves += isControl(n.type) ? 0 : 1;
-    p_.exprs.reserve(leaves);
+    if (opt_.keepCode) p_.exprs.reserve(leaves);
     p_.rules.reserve(leaves);
     // Node names are unique, so their state slots are added without looking each one up first.
     for (const auto& n : nodes) {
@@ -554,6 +555,7 @@ Program Compiler::run() {
     }
     p_.root = tree_.root;
     if (failed_ || diags_.hasErrors()) p_.root = -1;
+    p_.codeKept = opt_.keepCode || p_.memory == MemoryKind::JavaScript; // its functions are kept
     return std::move(p_);
 }
 

@@ -72,11 +72,17 @@ struct Program {
                       [this](std::size_t k) -> const std::string& { return slotNames[k]; });
         return static_cast<std::int32_t>(slotNames.size() - 1);
     }
-    bool runnable() const { return root >= 0; }
+    bool runnable() const { return root >= 0 && codeKept; }
+    // False when compiled with CompileOptions::keepCode off: every expression was checked, none kept.
+    bool codeKept = true;
 };
 
 struct CompileOptions {
     bool strict = false; // a variable read but declared nowhere is an error (else a warning)
+    // False: each numeric expression is compiled for its messages and then dropped (the rules' and
+    // assignments' expression indices point nowhere), and the program does not run: validate and expand,
+    // which never tick, then hold no code for a million conditions.
+    bool keepCode = true;
     MemoryKind memory = MemoryKind::Numeric;
     std::vector<JsScript> scripts; // JavaScript memory: run in order before the variables are set
     // An input file whose samples replace the tree's: compiled as it is read, one sample at a time

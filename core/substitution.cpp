@@ -90,7 +90,9 @@ bool Substitution::apply(const std::string& s, const SourceLoc& loc, Diagnostics
     if (s.find_first_of("~$") == std::string::npos) return false;
     bool changed = false;
     out.clear();
-    out.reserve(s.size() + 16);
+    // A short result stays in the string's own buffer (most names and conditions are short): reserving
+    // room for it would put every one of a million of them on the heap.
+    if (s.size() > 15) out.reserve(s.size() + 16);
     std::size_t copyFrom = 0; // start of the run of `s` copied since the last substitution
     // Before output offset `out.size()`: the copied run, then `replaced` (from `s[at]`), its own place.
     auto replace = [&](std::size_t at, std::string_view replaced) {

@@ -97,6 +97,8 @@ class TestEngine : public QObject {
     void expandedExportRunsTheSame();
     void streamedExpansionIsTheSavedOne_data();
     void streamedExpansionIsTheSavedOne();
+    void buildWithoutCodeSaysTheSame_data();
+    void buildWithoutCodeSaysTheSame();
     void traceRebuildsEveryTick();
     void rewindThenTickAgain();
     void queuedWritesAreRecorded();
@@ -589,6 +591,46 @@ void TestEngine::streamedExpansionIsTheSavedOne() {
     auto again = buildFromText(saved, "again.yaml");
     QVERIFY2(!again->diags.hasErrors(), (again->diags.formatAll() + saved).c_str());
     QCOMPARE(again->tree.nodes.size(), b->tree.nodes.size());
+}
+
+void TestEngine::buildWithoutCodeSaysTheSame_data() {
+    streamedExpansionIsTheSavedOne_data();
+    QTest::newRow("expression errors") << QString() << QString(R"(vars: {x: 0}
+nodes:
+  root: {type: sequence, children: [a, b, c]}
+  a: {type: condition, S: "x > ", F: default}
+  b: {type: action, assign: {x: y + (1}}
+  c: {type: condition, S: "u < 1 & x = 2 | v", R: default}
+)");
+}
+
+// What validate and expand build (no node declarations or numeric code kept): the same messages, the same
+// tree and the same expansion as a full build, and a program that does not run.
+void TestEngine::buildWithoutCodeSaysTheSame() {
+    QFETCH(QString, file);
+    QFETCH(QString, yaml);
+    BuildOptions lean;
+    lean.keepNodeDecls = false;
+    lean.keepCode = false;
+    const auto make = [&](const BuildOptions& opt) {
+        return file.isEmpty() ? buildFromText(yaml.toStdString(), "inline.yaml", opt)
+                              : buildFromFile(file.toStdString(), opt);
+    };
+    auto full = make({}), checked = make(lean);
+    QCOMPARE(checked->diags.formatAll(), full->diags.formatAll());
+    // A program on the JavaScript memory keeps its functions (checking them is setting a heap up).
+    QCOMPARE(checked->runnable(), full->runnable() && full->program.memory == MemoryKind::JavaScript);
+    QCOMPARE(checked->tree.nodes.size(), full->tree.nodes.size());
+    QCOMPARE(checked->program.nodes.size(), full->program.nodes.size());
+    if (!full->document) return;
+    std::ostringstream a, b;
+    writeExpandedDocument(*full, a);
+    writeExpandedDocument(*checked, b);
+    QCOMPARE(b.str(), a.str());
+    // A hidden instance's view usually shows all its arguments: it shares them instead of copying.
+    for (const TemplateInstance& inst : full->tree.instances)
+        if (inst.viewArgs == inst.args && !inst.args.entries().empty())
+            QVERIFY2(inst.viewArgs.sharesItemsWith(inst.args), inst.name.c_str());
 }
 
 void TestEngine::traceRebuildsEveryTick() {
