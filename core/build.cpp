@@ -22,7 +22,8 @@ void finish(Build& b, const BuildOptions& opt) {
         b.document->samples.isNull())
         b.diags.error({internPath(b.document->path), 1, 1}, "no `nodes` section: nothing to run");
     b.library = buildLibrary(*b.document, b.diags);
-    b.tree = expandDocument(*b.document, b.library, b.diags, opt.expand);
+    b.tree = opt.keepNodeDecls ? expandDocument(*b.document, b.library, b.diags, opt.expand)
+                               : expandDocumentDroppingDecls(*b.document, b.library, b.diags, opt.expand);
     // The samples file is compiled as it is read; the tree's own samples do not run.
     if (!opt.samplesFile.empty()) b.tree.samples = Value();
     b.memory = chooseMemory(*b.document, b.library.memoryImport, b.tree, opt.memory);

@@ -84,7 +84,8 @@ class Expander {
     Expander(const Library& lib, Diagnostics& diags, const ExpandOptions& opt)
         : lib_(lib), diags_(diags), opt_(opt) {}
 
-    Tree run(const Document& doc);
+    // `dropFrom`: the same document, whose templated declarations' fields are dropped once expanded.
+    Tree run(const Document& doc, Document* dropFrom = nullptr);
     bool expandOnce(const std::string& name, const SourceLoc& loc, const Value& body, const TemplateDecl& t,
                     InstanceExpansion& out);
 
@@ -101,7 +102,8 @@ class Expander {
     void checkUnusedTemplate(const TemplateDecl& t);
     std::string describe(int instance) const;
     void link(const Document& doc);
-    void chooseRoot(const Document& doc);
+    // `byParent`: the first declaration whose `parent` says it is the root, or null.
+    void chooseRoot(const Document& doc, const NodeDecl* byParent);
     void checkCycles();
     // `name` could not be built: its children lists skip it (no cascade of errors) and the GUI draws it
     // marked with the last error, which is the one that said why.
@@ -640,7 +642,13 @@ void Expander::link(const Document& doc) {
             tree_.instances[k].members.push_back(i);
 }
 
-void Expander::chooseRoot(const Document& doc) {
+// `parent: ~` or `parent: ""`: the node is the root (ABTM-2).
+bool saysItIsTheRoot(const NodeDecl& nd) {
+    const Value* p = nd.body.find("parent");
+    return p && (p->isNull() || (p->isScalar() && p->text().empty() && p->quoted));
+}
+
+void Expander::chooseRoot(const Document& doc, const NodeDecl* byParent) {
     auto pick = [&](const Value* v, const char* how) {
         if (!v || !v->isScalar()) return false;
         int r = tree_.find(v->text());
@@ -654,13 +662,10 @@ void Expander::chooseRoot(const Document& doc) {
         return true;
     };
     if (doc.common.isMap() && pick(doc.common.find("root_child"), "common.root_child")) return;
-    for (const auto& nd : doc.nodes) {
-        const Value* p = nd.body.find("parent");
-        if (p && (p->isNull() || (p->isScalar() && p->text().empty() && p->quoted))) {
-            Value name = Value::scalar(nd.name, nd.loc);
-            pick(&name, "parent: \"\"");
-            return;
-        }
+    if (byParent) {
+        Value name = Value::scalar(byParent->name, byParent->loc);
+        pick(&name, "parent: \"\"");
+        return;
     }
     if (pick(doc.root.isScalar() ? &doc.root : nullptr, "root:")) return;
     std::vector<int> orphans;
@@ -722,7 +727,7 @@ const SourceLoc& Expander::declaredAt(int node) const {
     return n.loc;
 }
 
-Tree Expander::run(const Document& doc) {
+Tree Expander::run(const Document& doc, Document* dropFrom) {
     tree_.variables = lib_.importedVariables;
     for (auto& v : declaredVariables(doc, diags_)) tree_.variables.push_back(std::move(v));
     // One node per declaration, and for a templated one the nodes its template declares (nested templates
@@ -739,10 +744,18 @@ Tree Expander::run(const Document& doc) {
     tree_.nodes.reserve(std::min(expected, opt_.maxNodes));
     tree_.byName.reserve(std::min(expected, opt_.maxNodes));
     tree_.instances.reserve(instances);
-    for (const auto& nd : doc.nodes) addNode(nd.name, nd.loc, nd.body, -1, 0);
+    const auto rootDecl = std::find_if(doc.nodes.begin(), doc.nodes.end(), saysItIsTheRoot);
+    const NodeDecl* byParent = rootDecl == doc.nodes.end() ? nullptr : &*rootDecl;
+    for (std::size_t i = 0; i < doc.nodes.size(); ++i) {
+        const NodeDecl& nd = doc.nodes[i];
+        addNode(nd.name, nd.loc, nd.body, -1, 0);
+        // Its instance holds what it needs (the arguments are copied): a hundred thousand latches' fields
+        // are not held twice at the end of the expansion, when the expanded tree is largest.
+        if (dropFrom && nd.isTemplated()) dropFrom->nodes[i].body = Value();
+    }
     link(doc);
     checkCycles();
-    chooseRoot(doc);
+    chooseRoot(doc, byParent);
     if (tree_.root >= 0 && tree_.nodes[tree_.root].parent >= 0)
         diags_.warning(declaredAt(tree_.root),
                        "the root `" + tree_.nodes[tree_.root].name + "` has a parent: only its subtree runs");
@@ -780,6 +793,14 @@ Tree expandDocument(const Document& doc, const Library& lib, Diagnostics& diags,
     Tree t = e.run(doc);
     if (o.cache) o.cache->endBuild();
     return t;
+}
+
+Tree expandDocumentDroppingDecls(Document& doc, const Library& lib, Diagnostics& diags,
+                                 const ExpandOptions& opt) {
+    ExpandOptions o = opt;
+    o.cache = nullptr; // a kept expansion may share what is dropped; the CLI has no cache anyway
+    Expander e(lib, diags, o);
+    return e.run(doc, &doc);
 }
 
 bool expandInstanceOnce(const std::string& name, const SourceLoc& loc, const Value& body,

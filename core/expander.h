@@ -28,6 +28,10 @@ struct ExpandOptions {
 
 Tree expandDocument(const Document& doc, const Library& lib, Diagnostics& diags,
                     const ExpandOptions& opt = {});
+// The same, dropping each templated node declaration's fields once it is expanded (its name and place
+// stay): for a build that does not keep the declarations (BuildOptions::keepNodeDecls). No cache.
+Tree expandDocumentDroppingDecls(Document& doc, const Library& lib, Diagnostics& diags,
+                                 const ExpandOptions& opt = {});
 
 // Fields of a templated node that are not arguments.
 bool isViewField(std::string_view key);

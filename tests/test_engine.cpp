@@ -602,6 +602,18 @@ nodes:
   b: {type: action, assign: {x: y + (1}}
   c: {type: condition, S: "u < 1 & x = 2 | v", R: default}
 )");
+    // The root named by a templated node's `parent: ""` (its fields are dropped once it is expanded).
+    QTest::newRow("templated root by parent") << QString() << QString(R"(templates:
+  pair:
+    args: {required: [first]}
+    nodes:
+      $name: {type: sequence, children: [$first, $name_b]}
+      $name_b: {type: condition, S: default}
+nodes:
+  other: {type: condition, S: default}
+  top: {type: t/pair, first: leaf, parent: ""}
+  leaf: {type: condition, F: default}
+)");
 }
 
 // What validate and expand build (no node declarations or numeric code kept): the same messages, the same
@@ -621,6 +633,7 @@ void TestEngine::buildWithoutCodeSaysTheSame() {
     // A program on the JavaScript memory keeps its functions (checking them is setting a heap up).
     QCOMPARE(checked->runnable(), full->runnable() && full->program.memory == MemoryKind::JavaScript);
     QCOMPARE(checked->tree.nodes.size(), full->tree.nodes.size());
+    QCOMPARE(checked->tree.root, full->tree.root);
     QCOMPARE(checked->program.nodes.size(), full->program.nodes.size());
     if (!full->document) return;
     std::ostringstream a, b;
