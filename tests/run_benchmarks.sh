@@ -10,7 +10,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 build=build-bench
 
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >&2
-cmake --build "$build" --target bench_engine >&2
+cmake --build "$build" --target bench_engine treeplate-cli >&2
 benches=(bench_engine)
 # bench_layout is optional: skipped when its source is missing or does not build.
 if [[ -f tests/bench_layout.cpp ]]; then
@@ -137,4 +137,65 @@ if context:
     mhz = context.get("mhz_per_cpu", "?")
     print()
     print(f"CPU time per operation, one thread, Release build, {cpus} × {mhz} MHz, {context.get('date', '')[:10]}.")
+PY
+
+# Issue 13's cold figures: the CLI, one process a run, timed by /usr/bin/time (wall seconds and the peak
+# resident size), on the inputs the generators in tests/ write. Each command runs three times; the table
+# has the medians. A run of ticks is timed at 1 and at 20,001 ticks: the difference is 20,000 ticks.
+if [[ ! -x /usr/bin/time ]]; then
+    echo "warning: /usr/bin/time is missing (Debian package \`time\`): the CLI's cold figures are skipped" >&2
+    exit 0
+fi
+cli="$build/app/treeplate-cli"
+python3 tests/gen_big_trees.py latches 10000 > "$tmp/latches10k.yaml"
+python3 tests/gen_big_trees.py latches 100000 > "$tmp/latches100k.yaml"
+python3 tests/gen_dense_tree.py dense 1024 > "$tmp/dense.yaml"
+cold() { # cold NAME COMMAND...: three runs, "NAME wall-seconds peak-KB" each, into $tmp/cold.txt
+    local name="$1" i
+    shift
+    echo "timing $name ..." >&2
+    for i in 1 2 3; do
+        /usr/bin/time -f "$name %e %M" -a -o "$tmp/cold.txt" "$@" > /dev/null 2>&1 ||
+            { echo "error: $name failed" >&2; exit 1; }
+    done
+}
+cold expand10k "$cli" expand "$tmp/latches10k.yaml" -o "$tmp/out.yaml"
+cold validate10k "$cli" validate "$tmp/latches10k.yaml"
+cold expand100k "$cli" expand "$tmp/latches100k.yaml" -o "$tmp/out.yaml"
+cold validate100k "$cli" validate "$tmp/latches100k.yaml"
+cold dense1 "$cli" run "$tmp/dense.yaml" --format jsonl --ticks 1
+cold dense20001 "$cli" run "$tmp/dense.yaml" --format jsonl --ticks 20001
+
+python3 - "$tmp/cold.txt" <<'PY'
+import statistics
+import sys
+
+runs = {}
+for line in open(sys.argv[1]):
+    parts = line.split()
+    if len(parts) == 3:
+        runs.setdefault(parts[0], []).append((float(parts[1]), int(parts[2])))
+wall = {k: statistics.median(w for w, _ in v) for k, v in runs.items()}
+peak = {k: statistics.median(m for _, m in v) / 1024 for k, v in runs.items()}  # MiB
+
+def mark(ok):
+    return "✓" if ok else "✗"
+
+print()
+print("| cold, one process (`/usr/bin/time`, median of 3) | wall | peak | target |")
+print("|---|---:|---:|---|")
+for name, title, seconds, mib in [
+        ("expand10k", "`expand -o FILE`, 10,000 latches (30,001 nodes)", 0.35, 50e6 / 2**20),
+        ("validate10k", "`validate`, 10,000 latches", 0.3, None),
+        ("expand100k", "`expand -o FILE`, 100,000 latches (300,001 nodes)", 3.0, 400e6 / 2**20),
+        ("validate100k", "`validate`, 100,000 latches", None, None)]:
+    target = []
+    if seconds is not None:
+        target.append(f"<= {seconds:g} s {mark(wall[name] <= seconds)}")
+    if mib is not None:
+        target.append(f"<= {mib * 2**20 / 1e6:.0f} MB {mark(peak[name] <= mib)}")
+    print(f"| {title} | {wall[name]:.2f} s | {peak[name]:.0f} MiB | {', '.join(target)} |")
+tick = (wall["dense20001"] - wall["dense1"]) / 20000 * 1e6
+print(f"| `run --format jsonl`, dense 1,024-leaf tree (`gen_dense_tree.py dense 1024`), a tick | {tick:.0f} µs "
+      f"| {peak['dense20001']:.0f} MiB | <= 15 µs {mark(tick <= 15)} |")
 PY
