@@ -3,6 +3,11 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <new>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 namespace tp {
 namespace {
@@ -436,6 +441,15 @@ std::vector<char> Trace::tickedAt(std::size_t tick) const {
     std::vector<char> out(nodeCount_, 0);
     forEachTicked(tick, [&](std::uint32_t n) { out[n] = 1; });
     return out;
+}
+
+void* Trace::newChunk(std::size_t bytes) {
+    void* p = std::aligned_alloc(bytes, bytes);
+    if (!p) throw std::bad_alloc();
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    madvise(p, bytes, MADV_HUGEPAGE); // advice only: without huge pages it is 4 KiB pages as before
+#endif
+    return p;
 }
 
 std::size_t Trace::memoryBytes() const {

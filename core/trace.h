@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <memory>
 #include <span>
 #include <utility>
@@ -55,7 +56,10 @@ class Trace {
 
   private:
     // An append-only array in 64 KiB blocks: growing never moves what is stored, and blocks are only
-    // touched (page-faulted) as they fill.
+    // touched (page-faulted) as they fill. Past its first 2 MiB, a record takes its blocks from 2 MiB
+    // chunks that the kernel may back with one huge page each (Linux: MADV_HUGEPAGE): a long run's record
+    // grows by a page fault per 2 MiB instead of one per 4 KiB, and on this VM those faults were a fifth
+    // of a typical tick (BM_TickTypical). Small records stay in 64 KiB blocks.
     template <class T> class Blocks {
       public:
         static constexpr std::size_t kPerBlock = (std::size_t(64) << 10) / sizeof(T);
@@ -83,24 +87,48 @@ class Trace {
                 n -= m;
             }
         }
-        // Shrinks to `n` elements, freeing the blocks no longer used.
+        // Shrinks to `n` elements, freeing the blocks (and chunks) no longer used.
         void truncate(std::size_t n) {
             if (n >= size_) return;
             size_ = n;
-            blocks_.resize((n + kPerBlock - 1) / kPerBlock);
+            const std::size_t keep = (n + kPerBlock - 1) / kPerBlock;
+            blocks_.resize(keep);
+            own_.resize(std::min(keep, kOwnBlocks));
+            chunks_.resize(keep > kOwnBlocks ? (keep - kOwnBlocks + kPerChunk - 1) / kPerChunk : 0);
         }
         void clear() { truncate(0); }
+        // The blocks in use (a chunk's unused blocks are not counted: they are not touched until used).
         std::size_t bytes() const {
             return blocks_.size() * kPerBlock * sizeof(T) + blocks_.capacity() * sizeof(blocks_[0]);
         }
 
       private:
+        static constexpr std::size_t kChunkBytes = std::size_t(2) << 20;
+        static constexpr std::size_t kPerChunk = kChunkBytes / (kPerBlock * sizeof(T)); // blocks
+        static constexpr std::size_t kOwnBlocks = kPerChunk; // the first 2 MiB: blocks of their own
+        struct Free {
+            void operator()(void* p) const { std::free(p); }
+        };
         // Default-initialised (not zeroed): a block's pages are first touched when they are written.
-        void addBlock() { blocks_.emplace_back(new T[kPerBlock]); }
+        void addBlock() {
+            const std::size_t b = blocks_.size();
+            if (b < kOwnBlocks) {
+                own_.emplace_back(new T[kPerBlock]);
+                blocks_.push_back(own_.back().get());
+                return;
+            }
+            const std::size_t inChunk = (b - kOwnBlocks) % kPerChunk;
+            if (inChunk == 0) chunks_.emplace_back(newChunk(kChunkBytes));
+            blocks_.push_back(static_cast<T*>(chunks_.back().get()) + inChunk * kPerBlock);
+        }
 
-        std::vector<std::unique_ptr<T[]>> blocks_;
+        std::vector<T*> blocks_;                      // every block, in order
+        std::vector<std::unique_ptr<T[]>> own_;       // blocks_[0, kOwnBlocks)
+        std::vector<std::unique_ptr<void, Free>> chunks_; // the rest, kPerChunk blocks each
         std::size_t size_ = 0;
     };
+    // `bytes` aligned to `bytes` (a power of two), advised for huge pages where the system has them.
+    static void* newChunk(std::size_t bytes);
 
     // Where tick t's data is (ticks_[t - 1]). A trivial type so that a new block is not written to.
     struct TickEntry {

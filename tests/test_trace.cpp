@@ -161,6 +161,7 @@ class TestTrace : public QObject {
     void repeatedSetsAreStoredOnce();
     void wideListsSplitFullGroups();
     void memoryGrowsSublinearlyForSparseTicks();
+    void longRecordCutAndGrownAgain();
 };
 
 void TestTrace::memoryAtEveryTick_data() {
@@ -523,6 +524,70 @@ void TestTrace::memoryGrowsSublinearlyForSparseTicks() {
     QVERIFY2(byteRatio < nodeRatio / 5, qPrintable(QString::number(byteRatio)));
     // Per tick, well under the 2 KB a bitset over the large tree would take.
     QVERIFY2(large / kTicks < 200, qPrintable(QString::number(large / kTicks)));
+}
+
+// Past 2 MiB a record's blocks come from 2 MiB chunks (huge pages where the system has them): a record of
+// about 9 MB of changes, cut back into its first 2 MiB, grown again, cut inside its chunks and grown again,
+// reads back every tick as it was recorded last.
+void TestTrace::longRecordCutAndGrownAgain() {
+    constexpr std::size_t kSlots = 200, kNodes = 1000;
+    // Tick t's changes under `pattern`: non-integer values, nine or more bytes each.
+    const auto changesOf = [](std::size_t t, int pattern) {
+        std::vector<Trace::Change> out;
+        for (std::size_t s = (t + static_cast<std::size_t>(pattern)) % 5; s < kSlots; s += 2)
+            out.emplace_back(static_cast<std::int32_t>(s), static_cast<double>(t) * 0.25 + pattern + 0.1 * s);
+        return out;
+    };
+    const auto tickedOf = [](std::size_t t) {
+        std::vector<std::uint64_t> bits((kNodes + 63) / 64, 0);
+        for (std::size_t n = t % 3; n < kNodes; n += 1 + t % 7) bits[n / 64] |= std::uint64_t(1) << (n % 64);
+        return bits;
+    };
+    Trace trace;
+    std::vector<std::vector<double>> memory{std::vector<double>(kSlots, 0.0)}; // after each tick
+    std::vector<int> patternAt{0};
+    trace.begin(memory[0], kNodes);
+    const auto grow = [&](std::size_t to, int pattern) {
+        for (std::size_t t = trace.tickCount() + 1; t <= to; ++t) {
+            std::vector<double> m = memory.back();
+            const auto changes = changesOf(t, pattern);
+            for (const auto& [slot, v] : changes) m[static_cast<std::size_t>(slot)] = v;
+            trace.record(changes, tickedOf(t), m);
+            memory.push_back(std::move(m));
+            patternAt.push_back(pattern);
+        }
+    };
+    const auto cut = [&](std::size_t to) {
+        trace.truncate(to);
+        memory.resize(to + 1);
+        patternAt.resize(to + 1);
+    };
+    const auto check = [&](const char* when) {
+        QCOMPARE(trace.tickCount(), memory.size() - 1);
+        for (std::size_t t = 1; t < memory.size(); t += 37) {
+            if (trace.changesAt(t) != changesOf(t, patternAt[t]))
+                QFAIL(qPrintable(QStringLiteral("%1: changesAt(%2) differs").arg(when).arg(t)));
+            if (trace.memoryAt(t) != memory[t])
+                QFAIL(qPrintable(QStringLiteral("%1: memoryAt(%2) differs").arg(when).arg(t)));
+            const std::vector<std::uint64_t> bits = tickedOf(t);
+            const std::vector<char> ticked = trace.tickedAt(t);
+            for (std::size_t n = 0; n < kNodes; ++n)
+                if ((ticked[n] != 0) != (((bits[n / 64] >> (n % 64)) & 1) != 0))
+                    QFAIL(qPrintable(QStringLiteral("%1: tickedAt(%2)[%3] differs").arg(when).arg(t).arg(n)));
+        }
+    };
+    grow(9000, 0);
+    QVERIFY2(trace.memoryBytes() > 8 * (std::size_t(1) << 20), qPrintable(QString::number(trace.memoryBytes())));
+    check("grown");
+    cut(1500); // inside the first 2 MiB of changes
+    grow(4000, 1);
+    check("cut into the first blocks, grown");
+    cut(3100); // inside the chunks
+    grow(7000, 2);
+    check("cut inside the chunks, grown");
+    cut(0);
+    grow(10, 3);
+    check("cut to nothing, grown");
 }
 
 QTEST_APPLESS_MAIN(TestTrace)
