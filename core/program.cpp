@@ -158,7 +158,8 @@ std::int32_t Compiler::compile(const Value& v, const std::string& text, int offs
         failed_ = true;
         return -1;
     }
-    if (!opt_.keepCode) return 0; // checked (its messages are given) and not kept: the program never runs
+    // Checked, its messages given, and not kept: the program never runs (CompileOptions::keepCode).
+    if (!opt_.keepCode) return 0;
     r.expr->dropPostfix(); // the executor runs the lowered form only
     p_.exprs.push_back(std::move(*r.expr));
     return static_cast<std::int32_t>(p_.exprs.size() - 1);

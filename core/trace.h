@@ -122,8 +122,8 @@ class Trace {
             blocks_.push_back(static_cast<T*>(chunks_.back().get()) + inChunk * kPerBlock);
         }
 
-        std::vector<T*> blocks_;                      // every block, in order
-        std::vector<std::unique_ptr<T[]>> own_;       // blocks_[0, kOwnBlocks)
+        std::vector<T*> blocks_;                          // every block, in order
+        std::vector<std::unique_ptr<T[]>> own_;           // blocks_[0, kOwnBlocks)
         std::vector<std::unique_ptr<void, Free>> chunks_; // the rest, kPerChunk blocks each
         std::size_t size_ = 0;
     };

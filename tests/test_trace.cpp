@@ -577,7 +577,8 @@ void TestTrace::longRecordCutAndGrownAgain() {
         }
     };
     grow(9000, 0);
-    QVERIFY2(trace.memoryBytes() > 8 * (std::size_t(1) << 20), qPrintable(QString::number(trace.memoryBytes())));
+    QVERIFY2(trace.memoryBytes() > 8 * (std::size_t(1) << 20),
+             qPrintable(QString::number(trace.memoryBytes())));
     check("grown");
     cut(1500); // inside the first 2 MiB of changes
     grow(4000, 1);
