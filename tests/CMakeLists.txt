@@ -64,6 +64,4 @@ endif()
 add_test(NAME test_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh ${CMAKE_BINARY_DIR}
                                    ${CMAKE_SOURCE_DIR} ${PROJECT_VERSION})
 add_test(NAME test_deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_deb.sh ${CMAKE_BINARY_DIR} ${PROJECT_VERSION})
-# Both install from the build tree, whose install step writes files there (the man pages among them): under
-# `ctest -j` they would read each other's half-written files.
-set_tests_properties(test_install test_deb PROPERTIES LABELS package TIMEOUT 300 RESOURCE_LOCK install_tree)
+set_tests_properties(test_install test_deb PROPERTIES LABELS package TIMEOUT 300)

@@ -17,13 +17,13 @@ deb=$(ls "$tmp"/out/treeplate_"$version"_*.deb 2> /dev/null | head -1)
 [ -n "$deb" ] || { cat "$tmp/cpack.log"; fail "no treeplate_${version}_*.deb made"; }
 
 info=$(dpkg-deb -I "$deb")
-echo "$info" | grep -qx " Package: treeplate" || fail "Package: $info"
-echo "$info" | grep -qx " Version: $version" || fail "Version: $info"
+grep -qx " Package: treeplate" <<< "$info" || fail "Package: $info"
+grep -qx " Version: $version" <<< "$info" || fail "Version: $info"
 depends=$(dpkg-deb -f "$deb" Depends)
 echo "Depends: $depends"
 names=$(echo "$depends" | tr ',|' '\n\n' | sed 's/(.*)//; s/ //g' | grep -v '^$')
 for p in libc6 libstdc++6 libqt6core6 libqt6gui6 libqt6widgets6 libyaml-cpp0.7 libgvc6 libcgraph6 qt6-qpa-plugins; do
-  echo "$names" | grep -qxF "$p" || fail "Depends lacks $p: $depends"
+  grep -qxF "$p" <<< "$names" || fail "Depends lacks $p: $depends"
 done
 # Every package named is a Debian package this machine has.
 for p in $names; do
@@ -36,12 +36,12 @@ for f in ./usr/bin/treeplate ./usr/bin/treeplate-cli ./usr/share/applications/$i
          ./usr/share/icons/hicolor/48x48/apps/$id.png ./usr/share/icons/hicolor/256x256/apps/$id.png \
          ./usr/share/man/man1/treeplate.1 ./usr/share/man/man1/treeplate-cli.1 \
          ./usr/share/treeplate/examples/latch.yaml ./usr/share/treeplate/templates/latch.yaml; do
-  echo "$contents" | grep -qx -- "$f" || fail "the package lacks $f"
+  grep -qx -- "$f" <<< "$contents" || fail "the package lacks $f"
 done
 # Nothing outside /usr (no build paths, no /usr/local).
-bad=$(echo "$contents" | grep -v '^\./usr/' | grep -v '^\./$' || true)
+bad=$(grep -v '^\./usr/' <<< "$contents" | grep -v '^\./$' || true)
 [ -z "$bad" ] || fail "files outside /usr: $bad"
-echo "$contents" | grep -q '^\./usr/local' && fail "files under /usr/local"
+grep -q '^\./usr/local' <<< "$contents" && fail "files under /usr/local"
 
 dpkg-deb -x "$deb" "$tmp/root"
 cli=$tmp/root/usr/bin/treeplate-cli

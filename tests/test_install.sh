@@ -11,6 +11,9 @@ id=io.github.treeplate.Treeplate
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
+# A text is searched as `grep -q PATTERN <<< "$text"`, never `echo "$text" | grep -q`: grep -q stops at the
+# first match, echo then dies of SIGPIPE when the text is longer than the pipe holds, and pipefail makes
+# that a failure (it made this test fail at random under load, on the 60 KB rendered man page).
 has() { command -v "$1" > /dev/null; }
 
 prefix=$tmp/usr
@@ -80,9 +83,9 @@ else
 fi
 cli=$prefix/bin/treeplate-cli
 for cmd in validate expand run dot format rename delete; do
-  echo "$rendered" | grep -q "treeplate-cli $cmd" || fail "treeplate-cli.1 has no synopsis of $cmd"
+  grep -q "treeplate-cli $cmd" <<< "$rendered" || fail "treeplate-cli.1 has no synopsis of $cmd"
   for opt in $( ("$cli" "$cmd" --help; "$cli" --help) | grep -o -- '--[a-z][a-z-]*' | sort -u); do
-    echo "$rendered" | grep -q -- "$opt" || fail "treeplate-cli.1 does not mention $opt ($cmd --help does)"
+    grep -q -- "$opt" <<< "$rendered" || fail "treeplate-cli.1 does not mention $opt ($cmd --help does)"
   done
 done
 
@@ -91,22 +94,22 @@ export HOME=$tmp/home XDG_CONFIG_HOME=$tmp/home/.config XDG_DATA_HOME=$tmp/home/
 export QT_QPA_PLATFORM=offscreen
 mkdir -p "$HOME"
 out=$("$cli" --version)
-[ "$(echo "$out" | head -1)" = "treeplate-cli $version" ] || fail "treeplate-cli --version: $out"
-echo "$out" | grep -Eq "^yaml-cpp [0-9.]+, Graphviz [0-9.]+, Duktape [0-9.]+$" || fail "treeplate-cli --version: $out"
+[ "$(head -1 <<< "$out")" = "treeplate-cli $version" ] || fail "treeplate-cli --version: $out"
+grep -Eq "^yaml-cpp [0-9.]+, Graphviz [0-9.]+, Duktape [0-9.]+$" <<< "$out" || fail "treeplate-cli --version: $out"
 run=$("$cli" run "$prefix/share/treeplate/examples/latch.yaml") || fail "treeplate-cli run latch.yaml: $run"
-echo "$run" | head -1 | grep -q "^tick 1: " || fail "treeplate-cli run latch.yaml printed: $run"
+head -1 <<< "$run" | grep -q "^tick 1: " || fail "treeplate-cli run latch.yaml printed: $run"
 
 # treeplate.1 names every option of the app's --help too.
 app_page=$(sed 's/\\-/-/g' "$prefix/share/man/man1/treeplate.1")
 for opt in $("$prefix/bin/treeplate" --help 2> /dev/null | grep -o -- '--[a-z][a-z-]*' | sort -u); do
-  echo "$app_page" | grep -q -- "$opt" || fail "treeplate.1 does not mention $opt (treeplate --help does)"
+  grep -q -- "$opt" <<< "$app_page" || fail "treeplate.1 does not mention $opt (treeplate --help does)"
 done
 
 out=$("$prefix/bin/treeplate" --version)
-[ "$(echo "$out" | head -1)" = "treeplate $version" ] || fail "treeplate --version: $out"
-echo "$out" | grep -Eq "^Qt 6\.[0-9.]+, yaml-cpp [0-9.]+, Graphviz [0-9.]+, Duktape [0-9.]+$" || fail "treeplate --version: $out"
+[ "$(head -1 <<< "$out")" = "treeplate $version" ] || fail "treeplate --version: $out"
+grep -Eq "^Qt 6\.[0-9.]+, yaml-cpp [0-9.]+, Graphviz [0-9.]+, Duktape [0-9.]+$" <<< "$out" || fail "treeplate --version: $out"
 # Installed, the app finds its data beside it, not in the source tree it was built from.
-echo "$out" | grep -qx "Examples and templates: $prefix/share/treeplate" || fail "treeplate --version: $out"
+grep -qx "Examples and templates: $prefix/share/treeplate" <<< "$out" || fail "treeplate --version: $out"
 
 # The desktop entry's command, as a launcher runs it with a file: the app starts and stays up.
 exec_line=$(sed -n 's/^Exec=//p' "$desktop")
