@@ -228,7 +228,9 @@ void Compiler::buildAction(const TreeNode& n, ExecNode& e, const std::vector<Raw
         std::int32_t slot = slotFor(a.target);
         std::string rhs = trim(a.expr);
         std::int32_t expr;
-        if (rhs == "default") {
+        if (rhs == "default" && !opt_.keepCode) {
+            expr = 0; // as compile() without code
+        } else if (rhs == "default") {
             CompiledExpr one = *compileExpression("1", {}).expr;
             one.dropPostfix();
             p_.exprs.push_back(one);

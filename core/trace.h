@@ -20,6 +20,7 @@
 #include <cstdlib>
 #include <memory>
 #include <span>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -97,9 +98,11 @@ class Trace {
             chunks_.resize(keep > kOwnBlocks ? (keep - kOwnBlocks + kPerChunk - 1) / kPerChunk : 0);
         }
         void clear() { truncate(0); }
-        // The blocks in use (a chunk's unused blocks are not counted: they are not touched until used).
+        // What it holds: its own blocks and its whole chunks (with huge pages a chunk's first touch makes
+        // all of it resident).
         std::size_t bytes() const {
-            return blocks_.size() * kPerBlock * sizeof(T) + blocks_.capacity() * sizeof(blocks_[0]);
+            return own_.size() * kPerBlock * sizeof(T) + chunks_.size() * kChunkBytes +
+                   blocks_.capacity() * sizeof(blocks_[0]);
         }
 
       private:
@@ -109,16 +112,28 @@ class Trace {
         struct Free {
             void operator()(void* p) const { std::free(p); }
         };
+        static_assert(std::is_trivially_copyable_v<T>, "a chunk's memory is used without constructing it");
         // Default-initialised (not zeroed): a block's pages are first touched when they are written.
+        // Room for one more element, doubling (a reserve of size + 1 would copy them all every time).
+        template <class V> static void roomForOne(V& v) {
+            if (v.size() == v.capacity()) v.reserve(std::max<std::size_t>(8, 2 * v.capacity()));
+        }
+        // What may throw comes first, so that a failed allocation leaves the three vectors in step.
         void addBlock() {
             const std::size_t b = blocks_.size();
+            roomForOne(blocks_);
             if (b < kOwnBlocks) {
-                own_.emplace_back(new T[kPerBlock]);
-                blocks_.push_back(own_.back().get());
+                roomForOne(own_);
+                std::unique_ptr<T[]> block(new T[kPerBlock]);
+                blocks_.push_back(block.get());
+                own_.push_back(std::move(block));
                 return;
             }
             const std::size_t inChunk = (b - kOwnBlocks) % kPerChunk;
-            if (inChunk == 0) chunks_.emplace_back(newChunk(kChunkBytes));
+            if (inChunk == 0) {
+                roomForOne(chunks_);
+                chunks_.emplace_back(newChunk(kChunkBytes));
+            }
             blocks_.push_back(static_cast<T*>(chunks_.back().get()) + inChunk * kPerBlock);
         }
 

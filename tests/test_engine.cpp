@@ -632,6 +632,7 @@ void TestEngine::buildWithoutCodeSaysTheSame() {
     QCOMPARE(checked->diags.formatAll(), full->diags.formatAll());
     // A program on the JavaScript memory keeps its functions (checking them is setting a heap up).
     QCOMPARE(checked->runnable(), full->runnable() && full->program.memory == MemoryKind::JavaScript);
+    if (checked->program.memory != MemoryKind::JavaScript) QVERIFY(checked->program.exprs.empty());
     QCOMPARE(checked->tree.nodes.size(), full->tree.nodes.size());
     QCOMPARE(checked->tree.root, full->tree.root);
     QCOMPARE(checked->program.nodes.size(), full->program.nodes.size());

@@ -531,7 +531,7 @@ void TestTrace::memoryGrowsSublinearlyForSparseTicks() {
 // reads back every tick as it was recorded last.
 void TestTrace::longRecordCutAndGrownAgain() {
     constexpr std::size_t kSlots = 200, kNodes = 1000;
-    // Tick t's changes under `pattern`: non-integer values, nine or more bytes each.
+    // Tick t's changes under `pattern`: mostly non-integer values, nine or more bytes each.
     const auto changesOf = [](std::size_t t, int pattern) {
         std::vector<Trace::Change> out;
         for (std::size_t s = (t + static_cast<std::size_t>(pattern)) % 5; s < kSlots; s += 2)
@@ -589,6 +589,8 @@ void TestTrace::longRecordCutAndGrownAgain() {
     cut(0);
     grow(10, 3);
     check("cut to nothing, grown");
+    // Cut back, the record holds only what ten ticks need: no chunk is left behind.
+    QVERIFY2(trace.memoryBytes() < std::size_t(1) << 20, qPrintable(QString::number(trace.memoryBytes())));
 }
 
 QTEST_APPLESS_MAIN(TestTrace)
