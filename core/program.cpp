@@ -1,7 +1,6 @@
 #include "program.h"
 
 #include "expression_cache.h"
-
 #include "js_memory.h"
 #include "js_prelude.h"
 #include "js_scan.h"
@@ -99,6 +98,9 @@ class Compiler {
   private:
     std::int32_t slotFor(const std::string& name, const std::string& scope = {});
     std::int32_t compile(const Value& v, const std::string& text, int offset);
+    // Adds a compiled expression to the program, returning its index; without CompileOptions::keepCode it
+    // is checked (its messages given) and not kept, and the index is 0: the program never runs.
+    std::int32_t keep(CompiledExpr e);
     void collectAssignments(const TreeNode& n, std::vector<RawAssign>& out);
     void buildCondition(const TreeNode& n, ExecNode& e);
     void buildAction(const TreeNode& n, ExecNode& e, const std::vector<RawAssign>& assigns);
@@ -158,10 +160,13 @@ std::int32_t Compiler::compile(const Value& v, const std::string& text, int offs
         failed_ = true;
         return -1;
     }
-    // Checked, its messages given, and not kept: the program never runs (CompileOptions::keepCode).
+    return keep(std::move(*r.expr));
+}
+
+std::int32_t Compiler::keep(CompiledExpr e) {
     if (!opt_.keepCode) return 0;
-    r.expr->dropPostfix(); // the executor runs the lowered form only
-    p_.exprs.push_back(std::move(*r.expr));
+    e.dropPostfix(); // the executor runs the lowered form only
+    p_.exprs.push_back(std::move(e));
     return static_cast<std::int32_t>(p_.exprs.size() - 1);
 }
 
@@ -228,13 +233,8 @@ void Compiler::buildAction(const TreeNode& n, ExecNode& e, const std::vector<Raw
         std::int32_t slot = slotFor(a.target);
         std::string rhs = trim(a.expr);
         std::int32_t expr;
-        if (rhs == "default" && !opt_.keepCode) {
-            expr = 0; // as compile() without code
-        } else if (rhs == "default") {
-            CompiledExpr one = *compileExpression("1", {}).expr;
-            one.dropPostfix();
-            p_.exprs.push_back(one);
-            expr = static_cast<std::int32_t>(p_.exprs.size() - 1);
+        if (rhs == "default") {
+            expr = keep(*compileExpression("1", {}).expr);
         } else {
             int lead = static_cast<int>(a.expr.find_first_not_of(" \t\r\n")); // as trim() does
             expr = compile(*a.source, rhs, a.exprOffset + (lead < 0 ? 0 : lead));
