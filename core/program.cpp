@@ -53,6 +53,13 @@ std::optional<double> parseNumber(const std::string& raw) {
     return std::nullopt;
 }
 
+std::uint32_t SlotScopes::id(std::string_view scope) {
+    if (ids_.size() > 0 && names_[ids_.back()] == scope) return ids_.back(); // slots come in runs
+    auto [it, added] = idOf_.try_emplace(std::string(scope), static_cast<std::uint32_t>(names_.size()));
+    if (added) names_.push_back(it->first);
+    return it->second;
+}
+
 namespace {
 
 constexpr std::size_t kMaxJsHeld = 900000;
@@ -89,6 +96,16 @@ struct RawAssign {
     int exprOffset = 0;
 };
 
+// At most how many assignments collectAssignments finds in action `n`: one an `assign` entry, one an
+// `expr` part between semicolons.
+std::size_t assignmentBound(const TreeNode& n) {
+    std::size_t bound = 0;
+    if (const Value* a = n.fields.find("assign")) bound += a->entries().size();
+    if (const Value* x = n.fields.find("expr"); x && x->isScalar())
+        bound += 1 + static_cast<std::size_t>(std::count(x->text().begin(), x->text().end(), ';'));
+    return bound;
+}
+
 class Compiler {
   public:
     Compiler(const Tree& tree, Diagnostics& diags, const CompileOptions& opt)
@@ -101,7 +118,8 @@ class Compiler {
     // Adds a compiled expression to the program, returning its index; without CompileOptions::keepCode it
     // is checked (its messages given) and not kept, and the index is 0: the program never runs.
     std::int32_t keep(CompiledExpr e);
-    void collectAssignments(const TreeNode& n, std::vector<RawAssign>& out);
+    // Appends the assignments of action `n` to `out`; `report`: give their errors (the first pass does).
+    void collectAssignments(const TreeNode& n, std::vector<RawAssign>& out, bool report = true);
     void buildCondition(const TreeNode& n, ExecNode& e);
     void buildAction(const TreeNode& n, ExecNode& e, const std::vector<RawAssign>& assigns);
     // The JavaScript memory's form of an expression, and of an action: each becomes one compiled function.
@@ -129,7 +147,7 @@ std::int32_t Compiler::slotFor(const std::string& name, const std::string& scope
         p_.initial.push_back(0.0);
         p_.slotScope.push_back(scope);
     } else if (!scope.empty() && p_.slotScope[s].empty()) {
-        p_.slotScope[s] = scope;
+        p_.slotScope.set(static_cast<std::size_t>(s), scope);
     }
     return s;
 }
@@ -170,16 +188,19 @@ std::int32_t Compiler::keep(CompiledExpr e) {
     return static_cast<std::int32_t>(p_.exprs.size() - 1);
 }
 
-void Compiler::collectAssignments(const TreeNode& n, std::vector<RawAssign>& out) {
+void Compiler::collectAssignments(const TreeNode& n, std::vector<RawAssign>& out, bool report) {
+    const auto fail = [&](const SourceLoc& at, const std::string& msg) {
+        if (!report) return;
+        diags_.error(at, msg);
+        failed_ = true;
+    };
     if (const Value* a = n.fields.find("assign")) {
         if (!a->isMap()) {
-            diags_.error(a->loc, "`assign` of `" + n.name + "` must be a map {variable: expression}");
-            failed_ = true;
+            fail(a->loc, "`assign` of `" + n.name + "` must be a map {variable: expression}");
         } else {
             for (const auto& e : a->entries()) {
                 if (!e.value.isScalar()) {
-                    diags_.error(e.value.loc, "the value assigned to `" + e.key + "` must be an expression");
-                    failed_ = true;
+                    fail(e.value.loc, "the value assigned to `" + e.key + "` must be an expression");
                     continue;
                 }
                 out.push_back({e.key, e.value.text(), e.keyLoc, &e.value, 0});
@@ -188,8 +209,7 @@ void Compiler::collectAssignments(const TreeNode& n, std::vector<RawAssign>& out
     }
     if (const Value* x = n.fields.find("expr")) {
         if (!x->isScalar()) {
-            diags_.error(x->loc, "`expr` of action `" + n.name + "` must be `variable = expression; ...`");
-            failed_ = true;
+            fail(x->loc, "`expr` of action `" + n.name + "` must be `variable = expression; ...`");
             return;
         }
         const std::string& s = x->text();
@@ -207,10 +227,9 @@ void Compiler::collectAssignments(const TreeNode& n, std::vector<RawAssign>& out
                 bool isCompare = eq != std::string::npos && eq + 1 < part.size() && part[eq + 1] == '=';
                 if (eq == std::string::npos || isCompare ||
                     (eq > 0 && std::string("!<>").find(part[eq - 1]) != std::string::npos)) {
-                    diags_.error(locate(*x, static_cast<int>(pos + lead)),
-                                 "expected `variable = expression` in action `" + n.name + "`: `" +
-                                     oneLine(trim(part)) + "`");
-                    failed_ = true;
+                    fail(locate(*x, static_cast<int>(pos + lead)),
+                         "expected `variable = expression` in action `" + n.name + "`: `" +
+                             oneLine(trim(part)) + "`");
                 } else {
                     out.push_back({trim(part.substr(0, eq)), part.substr(eq + 1),
                                    locate(*x, static_cast<int>(pos + lead)), x,
@@ -470,29 +489,33 @@ void Compiler::compileTheSamples() {
 Program Compiler::run() {
     const auto& nodes = tree_.nodes;
     p_.memory = opt_.memory;
+    // About one rule and one expression per leaf: no doubling of the biggest vectors while they fill.
+    // Actions may name variables declared nowhere (a template's `~mem`): at most one slot an assignment.
+    std::size_t leaves = 0, assignments = 0;
+    for (const auto& n : nodes) {
+        leaves += isControl(n.type) ? 0 : 1;
+        if (n.type == NodeType::Action) assignments += assignmentBound(n);
+    }
     // Slot i is __STATE__ of node i: a node's state is its memory slot, nothing is kept twice.
-    const std::size_t slots = nodes.size() + tree_.variables.size();
+    const std::size_t slots = nodes.size() + tree_.variables.size() + assignments;
     p_.slotIndex.reserve(slots);
     p_.slotNames.reserve(slots);
     p_.initial.reserve(slots);
     p_.slotScope.reserve(slots);
     p_.childIndex.reserve(nodes.size());
-    // About one rule and one expression per leaf: no doubling of the biggest vectors while they fill.
-    std::size_t leaves = 0;
-    for (const auto& n : nodes) leaves += isControl(n.type) ? 0 : 1;
     if (opt_.keepCode) p_.exprs.reserve(leaves);
     p_.rules.reserve(leaves);
     // Node names are unique, so their state slots are added without looking each one up first.
     for (const auto& n : nodes) {
         p_.appendSlotName("__STATE__" + n.name);
         p_.initial.push_back(0.0);
-        p_.slotScope.emplace_back();
+        p_.slotScope.push_back({});
     }
     for (std::size_t i = 0; i < nodes.size(); ++i) p_.initial[i] = static_cast<double>(State::Undefined);
-    // Only actions have assignments: no slot for every node when there are none (a tree of conditions).
-    const bool anyAction =
-        std::any_of(nodes.begin(), nodes.end(), [](const TreeNode& n) { return n.type == NodeType::Action; });
-    std::vector<std::vector<RawAssign>> assigns(anyAction ? nodes.size() : 0);
+    // One action's assignments at a time: the first pass makes the slots they assign (so that an
+    // expression reading one is compiled after it exists) and gives their errors, the node loop reads
+    // them again; a hundred thousand actions' are not held at once.
+    std::vector<RawAssign> assigns;
     if (js()) {
         declareJsVariables();
         p_.js.scripts = opt_.scripts;
@@ -510,10 +533,11 @@ Program Compiler::run() {
                                           "` is not a number; 0 is used");
         }
         compileTheSamples();
-        for (std::size_t i = 0; i < nodes.size(); ++i)
-            if (nodes[i].type == NodeType::Action) {
-                collectAssignments(nodes[i], assigns[i]);
-                for (const auto& a : assigns[i])
+        for (const auto& n : nodes)
+            if (n.type == NodeType::Action) {
+                assigns.clear();
+                collectAssignments(n, assigns);
+                for (const auto& a : assigns)
                     if (isIdentifier(a.target)) slotFor(a.target);
             }
     }
@@ -530,8 +554,12 @@ Program Compiler::run() {
             e.count = static_cast<std::uint32_t>(n.children.size());
         } else if (n.type == NodeType::Condition) {
             buildCondition(n, e);
+        } else if (js()) {
+            buildJsAction(n, e);
         } else {
-            js() ? buildJsAction(n, e) : buildAction(n, e, assigns[i]);
+            assigns.clear();
+            collectAssignments(n, assigns, false);
+            buildAction(n, e, assigns);
         }
     }
     if (js()) {

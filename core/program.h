@@ -40,6 +40,25 @@ struct ExecNode {
     State fallback = State::Running; // condition: the state when no rule fires
 };
 
+// The ABTM-1 scope of each memory slot ("" if none): a handful of scope names and an index per slot, as a
+// tree of a hundred thousand slots has a few scopes.
+class SlotScopes {
+  public:
+    const std::string& operator[](std::size_t slot) const {
+        return slot < ids_.size() ? names_[ids_[slot]] : names_[0];
+    }
+    std::size_t size() const { return ids_.size(); }
+    void reserve(std::size_t n) { ids_.reserve(n); }
+    void push_back(std::string_view scope) { ids_.push_back(id(scope)); }
+    void set(std::size_t slot, std::string_view scope) { ids_[slot] = id(scope); }
+
+  private:
+    std::uint32_t id(std::string_view scope);
+    std::vector<std::uint32_t> ids_;
+    std::vector<std::string> names_{std::string()};
+    std::unordered_map<std::string, std::uint32_t> idOf_{{std::string(), 0}}; // a file may write many
+};
+
 struct Program {
     MemoryKind memory = MemoryKind::Numeric;
     // Memory: one slot per variable; __STATE__N slots included. On the JavaScript memory the variables'
@@ -47,7 +66,7 @@ struct Program {
     std::vector<std::string> slotNames;
     NameIndex slotIndex; // finds a slot by its name in slotNames (a million `__STATE__` names not twice)
     std::vector<double> initial;
-    std::vector<std::string> slotScope; // ABTM-1 scope per slot ("" if none)
+    SlotScopes slotScope;
 
     std::vector<ExecNode> nodes; // same indices as Tree::nodes
     std::vector<std::uint32_t> childIndex;

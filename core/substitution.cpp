@@ -16,20 +16,21 @@ bool isIdentChar(char c) {
 }
 
 // The maps substitutions make repeat: the same template scalar gives the same map for arguments of the
-// same length, in every instance (10,000 latches: a handful of maps). Equal maps are shared, which saves
-// an allocation and its memory for almost every substituted scalar. A map is immutable, so sharing is
-// invisible; the cache only ever holds a bounded number of them.
+// same length, in every instance (10,000 latches: a handful of maps). Equal maps are shared, and so is the
+// Value's block that holds one, which saves two allocations and their memory for almost every substituted
+// scalar. A map is immutable, so sharing is invisible; the cache only ever holds a bounded number of them.
 class TextMapCache {
   public:
-    TextMap get(std::span<const TextSpan> spans) {
+    // A scalar holding the map of `spans`: its block is what the scalars with these spans share.
+    const Value& get(std::span<const TextSpan> spans) {
         const std::size_t h = hashOf(spans);
         auto [lo, hi] = maps_.equal_range(h);
         for (auto it = lo; it != hi; ++it)
-            if (std::ranges::equal(it->second.spans(), spans, sameSpan)) return it->second;
+            if (std::ranges::equal(it->second.textMap().spans(), spans, sameSpan)) return it->second;
         if (maps_.size() >= kLimit) maps_.clear();
-        TextMap m(spans);
-        maps_.emplace(h, m);
-        return m;
+        Value holder = Value::scalar({});
+        holder.setText({}, TextMap(spans));
+        return maps_.emplace(h, std::move(holder))->second;
     }
 
   private:
@@ -47,10 +48,10 @@ class TextMapCache {
         }
         return h;
     }
-    std::unordered_multimap<std::size_t, TextMap> maps_;
+    std::unordered_multimap<std::size_t, Value> maps_;
 };
 
-TextMap sharedTextMap(std::span<const TextSpan> spans) {
+const Value& sharedTextMap(std::span<const TextSpan> spans) {
     thread_local TextMapCache cache;
     return cache.get(spans);
 }
@@ -170,6 +171,7 @@ Value Substitution::value(const Value& v, Diagnostics& diags) const {
     }
     case Value::Kind::List: {
         Value out = Value::list(v.loc);
+        out.items().reserve(v.items().size()); // a spliced list may still grow
         for (const auto& item : v.items()) {
             if (const Value* list = wholeList(item)) {
                 for (const auto& li : list->items()) out.push(li); // splice: [a, $children, b]
@@ -182,6 +184,7 @@ Value Substitution::value(const Value& v, Diagnostics& diags) const {
     }
     case Value::Kind::Map: {
         Value out = Value::map(v.loc);
+        out.entries().reserve(v.entries().size()); // one allocation, not one for each doubling
         for (const auto& e : v.entries())
             out.entries().push_back({text(e.key, e.keyLoc, diags), e.keyLoc, value(e.value, diags)});
         out.forgetReferences();

@@ -16,13 +16,13 @@ namespace tp {
 
 struct TreeNode {
     std::string name;
-    NodeType type = NodeType::Sequence;
     SourceLoc loc; // of the name (inside the template for template members)
     Value fields;  // the node's fields after substitution (type, children, S/F/R, assign, ...)
     std::vector<int> children;
     int parent = -1;
     int instance = -1; // innermost templated node that generated it, -1 for a node of the file
-    bool hide = false; // `hide:` view field: starts collapsed
+    NodeType type = NodeType::Sequence; // (the small members last: 152 bytes, not 160)
+    bool hide = false;                  // `hide:` view field: starts collapsed
 };
 
 struct TemplateInstance {

@@ -103,6 +103,9 @@ class Value {
     }
     // Replaces the text and says where its characters were written (empty: the plain rule, see locate).
     void setText(std::string t, TextMap map);
+    // Replaces the text and takes the position map of `like`, a scalar: its block is shared, not copied
+    // (a substitution's cache of maps hands out the same block to every scalar with the same spans).
+    void setText(std::string t, const Value& like);
     const TextMap& textMap() const;
     // Where the character at `offset` of the text was written (offset == size: just after the last one).
     // Without a map: `offset` columns after the scalar's first character (after the quote if quoted).
@@ -259,6 +262,15 @@ inline void Value::setText(std::string t, TextMap map) {
     auto* b = new Spans();
     b->map = std::move(map);
     blockPtr_ = b;
+    block_ = Block::Spans;
+}
+
+inline void Value::setText(std::string t, const Value& like) {
+    text_ = std::move(t);
+    if (&like == this || kind_ == Kind::List || kind_ == Kind::Map) return;
+    release();
+    if (like.block_ != Block::Spans) return;
+    blockPtr_ = like.share(false);
     block_ = Block::Spans;
 }
 

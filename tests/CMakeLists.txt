@@ -65,3 +65,7 @@ add_test(NAME test_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_install
                                    ${CMAKE_SOURCE_DIR} ${PROJECT_VERSION})
 add_test(NAME test_deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_deb.sh ${CMAKE_BINARY_DIR} ${PROJECT_VERSION})
 set_tests_properties(test_install test_deb PROPERTIES LABELS package TIMEOUT 300)
+# The benchmark inputs' generators (tests/gen_*.py) against the CLI.
+add_test(NAME test_generators COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_generators.sh ${CMAKE_BINARY_DIR}
+                                      ${CMAKE_SOURCE_DIR})
+set_tests_properties(test_generators PROPERTIES LABELS package TIMEOUT 120)

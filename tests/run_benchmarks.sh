@@ -149,6 +149,7 @@ fi
 cli="$build/app/treeplate-cli"
 python3 tests/gen_big_trees.py latches 10000 > "$tmp/latches10k.yaml"
 python3 tests/gen_big_trees.py latches 100000 > "$tmp/latches100k.yaml"
+python3 tests/gen_big_trees.py abtm1-latches 10000 > "$tmp/abtm1-latches10k.yaml"
 python3 tests/gen_dense_tree.py dense 1024 > "$tmp/dense.yaml"
 cold() { # cold NAME COMMAND...: three runs, "NAME wall-seconds peak-KB" each, into $tmp/cold.txt
     local name="$1" i
@@ -162,6 +163,7 @@ cold() { # cold NAME COMMAND...: three runs, "NAME wall-seconds peak-KB" each, i
 cold expand10k "$cli" expand "$tmp/latches10k.yaml" -o "$tmp/out.yaml"
 cold validate10k "$cli" validate "$tmp/latches10k.yaml"
 cold expand100k "$cli" expand "$tmp/latches100k.yaml" -o "$tmp/out.yaml"
+cold abtm1expand10k "$cli" expand "$tmp/abtm1-latches10k.yaml" -o "$tmp/out.yaml"
 cold validate100k "$cli" validate "$tmp/latches100k.yaml"
 cold dense1 "$cli" run "$tmp/dense.yaml" --format jsonl --ticks 1
 cold dense20001 "$cli" run "$tmp/dense.yaml" --format jsonl --ticks 20001
@@ -188,7 +190,9 @@ for name, title, seconds, mib in [
         ("expand10k", "`expand -o FILE`, 10,000 latches (30,001 nodes)", 0.35, 50e6 / 2**20),
         ("validate10k", "`validate`, 10,000 latches", 0.3, None),
         ("expand100k", "`expand -o FILE`, 100,000 latches (300,001 nodes)", 3.0, 400e6 / 2**20),
-        ("validate100k", "`validate`, 100,000 latches", None, None)]:
+        ("validate100k", "`validate`, 100,000 latches", None, None),
+        ("abtm1expand10k", "`expand -o FILE`, 10,000 instances of ABTM-1's own latch template, the file ABTM-1 "
+         "loads (`gen_big_trees.py abtm1-latches`, 70,001 nodes)", 0.5, 80e6 / 2**20)]:
     target = []
     if seconds is not None:
         target.append(f"<= {seconds:g} s {mark(wall[name] <= seconds)}")
