@@ -9,6 +9,9 @@
 #include <QScrollBar>
 
 #include <algorithm>
+#include <cmath>
+#include <utility>
+#include <vector>
 
 namespace tp::ui {
 namespace {
@@ -42,16 +45,30 @@ void OverviewMap::treeChanged() {
     resize(size + QSize(2 * kPad, 2 * kPad));
     image_ = QImage(size, QImage::Format_ARGB32_Premultiplied);
     image_.fill(Qt::transparent);
-    QPainter p(&image_);
     const QRectF target = mapRect().translated(-kPad, -kPad);
     const double s = std::min(target.width() / scene_.width(), target.height() / scene_.height());
-    // Every node at least a pixel, so that a wide row of them reads as a row.
+    // Every node at least a pixel, so that a wide row of them reads as a row. The pixels are written
+    // directly (a node is a few of them; a painter's fillRect and a colour's darker() for each of 20,000
+    // nodes were a few milliseconds of every edit), each fill colour made darker once.
+    auto* bits = reinterpret_cast<QRgb*>(image_.bits());
+    const qsizetype stride = image_.bytesPerLine() / static_cast<qsizetype>(sizeof(QRgb));
+    const int w = image_.width(), h = image_.height();
+    std::vector<std::pair<QRgb, QRgb>> dots; // fill colour, its dot's pixel: a handful of colours
     for (const NodeItem* n : scene->nodeItems()) {
+        const QRgb fill = n->fillColor().rgba();
+        auto known =
+            std::find_if(dots.begin(), dots.end(), [fill](const auto& d) { return d.first == fill; });
+        const QRgb dot =
+            known != dots.end() ? known->second : qPremultiply(n->fillColor().darker(115).rgba());
+        if (known == dots.end() && dots.size() < 64) dots.emplace_back(fill, dot); // `color:` may give many
         const QRectF r = n->mapRectToScene(n->rect());
-        const QRectF d(target.left() + (r.left() - scene_.left()) * s,
-                       target.top() + (r.top() - scene_.top()) * s, std::max(1.0, r.width() * s),
-                       std::max(1.0, r.height() * s));
-        p.fillRect(d, n->fillColor().darker(115));
+        const double left = target.left() + (r.left() - scene_.left()) * s;
+        const double top = target.top() + (r.top() - scene_.top()) * s;
+        const int x0 = std::clamp(static_cast<int>(std::lround(left)), 0, w - 1);
+        const int y0 = std::clamp(static_cast<int>(std::lround(top)), 0, h - 1);
+        const int x1 = std::clamp(static_cast<int>(std::lround(left + r.width() * s)), x0 + 1, w);
+        const int y1 = std::clamp(static_cast<int>(std::lround(top + r.height() * s)), y0 + 1, h);
+        for (int y = y0; y < y1; ++y) std::fill(bits + y * stride + x0, bits + y * stride + x1, dot);
     }
     place();
     viewMoved();

@@ -478,6 +478,11 @@ QVariant MemoryModel::memberData(const Member& m, int id, int column, int role) 
     return {};
 }
 
+bool MemoryModel::isStateRow(int row) const {
+    return session_->build() && row >= 0 && row < rows_ &&
+           row < static_cast<int>(session_->tree().nodes.size());
+}
+
 QVariant MemoryModel::data(const QModelIndex& index, int role) const {
     const Build* b = session_->build();
     if (!b || !index.isValid()) return {};
@@ -670,9 +675,12 @@ void MemoryFilterModel::setNameFilter(const QString& text) {
 
 bool MemoryFilterModel::filterAcceptsRow(int sourceRow, const QModelIndex& sourceParent) const {
     if (sourceParent.isValid()) return true; // a member: shown when its variable is
-    if (!showState_ &&
-        sourceModel()->index(sourceRow, 0, sourceParent).data(MemoryModel::IsStateRole).toBool())
-        return false;
+    if (!showState_) {
+        const auto* memory = qobject_cast<const MemoryModel*>(sourceModel());
+        if (memory ? memory->isStateRow(sourceRow)
+                   : sourceModel()->index(sourceRow, 0, sourceParent).data(MemoryModel::IsStateRole).toBool())
+            return false;
+    }
     return QSortFilterProxyModel::filterAcceptsRow(sourceRow, sourceParent);
 }
 

@@ -47,6 +47,9 @@ class MemoryModel : public QAbstractItemModel {
     int columnCount(const QModelIndex& parent = {}) const override;
     bool hasChildren(const QModelIndex& parent = {}) const override;
     QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
+    // Row `row` of the top level is a node's `__STATE__` slot (IsStateRole, without building a QVariant:
+    // the filter asks it of every row after each edit).
+    bool isStateRow(int row) const;
     QVariant headerData(int section, Qt::Orientation orientation, int role = Qt::DisplayRole) const override;
     Qt::ItemFlags flags(const QModelIndex& index) const override;
     // ValueColumn of a top-level row, EditRole: a number as the file format writes one (12, -1.5, true,
