@@ -498,7 +498,8 @@ Program Compiler::run() {
     }
     // Slot i is __STATE__ of node i: a node's state is its memory slot, nothing is kept twice.
     const std::size_t slots = nodes.size() + tree_.variables.size() + assignments;
-    p_.slotIndex.reserve(slots);
+    // The index's table is filled when reserved: it is not sized for assignments to declared variables.
+    p_.slotIndex.reserve(nodes.size() + tree_.variables.size());
     p_.slotNames.reserve(slots);
     p_.initial.reserve(slots);
     p_.slotScope.reserve(slots);

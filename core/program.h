@@ -45,7 +45,8 @@ struct ExecNode {
 class SlotScopes {
   public:
     const std::string& operator[](std::size_t slot) const {
-        return slot < ids_.size() ? names_[ids_[slot]] : names_[0];
+        static const std::string none;
+        return slot < ids_.size() ? names_[ids_[slot]] : none;
     }
     std::size_t size() const { return ids_.size(); }
     void reserve(std::size_t n) { ids_.reserve(n); }

@@ -171,7 +171,7 @@ Value Substitution::value(const Value& v, Diagnostics& diags) const {
     }
     case Value::Kind::List: {
         Value out = Value::list(v.loc);
-        out.items().reserve(v.items().size()); // a spliced list may still grow
+        if (!v.items().empty()) out.items().reserve(v.items().size()); // a spliced list may still grow
         for (const auto& item : v.items()) {
             if (const Value* list = wholeList(item)) {
                 for (const auto& li : list->items()) out.push(li); // splice: [a, $children, b]
@@ -184,7 +184,7 @@ Value Substitution::value(const Value& v, Diagnostics& diags) const {
     }
     case Value::Kind::Map: {
         Value out = Value::map(v.loc);
-        out.entries().reserve(v.entries().size()); // one allocation, not one for each doubling
+        if (!v.entries().empty()) out.entries().reserve(v.entries().size()); // one allocation, not a doubling
         for (const auto& e : v.entries())
             out.entries().push_back({text(e.key, e.keyLoc, diags), e.keyLoc, value(e.value, diags)});
         out.forgetReferences();

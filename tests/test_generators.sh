@@ -12,7 +12,7 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 
 check() { # check GENERATOR KIND N NODES TEMPLATED
     local gen=$1 kind=$2 n=$3 nodes=$4 templated=$5 out
-    python3 "$src/tests/$gen" "$kind" "$n" > "$tmp/$kind.yaml"
+    python3 "$src/tests/$gen" "$kind" "$n" > "$tmp/$kind.yaml" || fail "$gen $kind $n: the generator failed"
     out=$("$cli" validate "$tmp/$kind.yaml" 2>&1) || fail "$gen $kind $n does not validate: $out"
     grep -q ": 0 errors, 0 warnings; $nodes nodes, $templated templated nodes$" <<< "$out" ||
         fail "$gen $kind $n: expected $nodes nodes ($templated templated), no error or warning; got: $out"

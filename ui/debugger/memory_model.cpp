@@ -479,7 +479,8 @@ QVariant MemoryModel::memberData(const Member& m, int id, int column, int role) 
 }
 
 bool MemoryModel::isStateRow(int row) const {
-    return session_->build() && row >= 0 && row < rows_ &&
+    const Build* b = session_->build();
+    return b && row >= 0 && row < rows_ && row < static_cast<int>(b->program.slotNames.size()) &&
            row < static_cast<int>(session_->tree().nodes.size());
 }
 
