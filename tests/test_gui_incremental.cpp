@@ -161,6 +161,34 @@ class TestGuiIncremental : public QObject {
         expectDrawnAsFresh();
     }
 
+    // Text typed into the text pane: nodes keep their names and places but show other fields, a hidden
+    // instance other arguments. A rebuild copies the content of the items whose node is unchanged: these
+    // must be made again from their new fields.
+    void typedFieldChangesAreDrawn() {
+        load(kLatch);
+        const std::map<QString, NodeItem*> before = itemsByName();
+        QVERIFY(before.at("example")->label().join(' ').contains("child: c"));
+        const QString typed = QString(kLatch)
+                                  .replace("child: c}", "child: d}")
+                                  .replace("  c: {type: sequence", "  d: {type: sequence")
+                                  .replace("S: x = 1", "S: x = 3")
+                                  .replace("assign: {y: 1}", "assign: {y: 2}");
+        w_->session()->setText(typed);
+        QTRY_VERIFY(!w_->session()->isBuilding());
+        const std::map<QString, NodeItem*> after = itemsByName();
+        QVERIFY(after.at("example")->label().join(' ').contains("child: d"));
+        QVERIFY(after.at("after")->label().join(' ').contains("y = 2"));
+        QCOMPARE(after.at("after"), before.at("after")); // the same item, restyled
+        expectDrawnAsFresh();
+        // Expanded, the latch's members show the new child's fields too.
+        w_->session()->expandAll();
+        QVERIFY(itemsByName().at("c1")->label().join(' ').contains("x = 3"));
+        w_->session()->setText(QString(typed).replace("S: x = 3", "S: x = 4"));
+        QTRY_VERIFY(!w_->session()->isBuilding());
+        QVERIFY(itemsByName().at("c1")->label().join(' ').contains("x = 4"));
+        expectDrawnAsFresh();
+    }
+
     void theFrameOfAnExpandedInstanceFollowsAnEdit() {
         load(kLatch);
         w_->session()->expandAll();

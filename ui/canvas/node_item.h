@@ -6,6 +6,7 @@
 
 #include "node_type.h"
 #include "state.h"
+#include "value.h"
 
 #include <QFont>
 #include <QFontMetricsF>
@@ -14,6 +15,7 @@
 #include <QStringList>
 
 #include <array>
+#include <string>
 
 namespace tp::ui {
 
@@ -78,6 +80,13 @@ class NodeItem : public QGraphicsItem {
         bool looksLike(const Content& o) const;
     };
 
+    // What the content was made from: the node's name and fields, or the instance's name, template and
+    // shown arguments. A rebuild that finds them unchanged copies the content instead of making its text.
+    struct Source {
+        std::string name, templateName;
+        Value fields;
+    };
+
     NodeItem(const NodeStyle* style, Content content);
 
     int type() const override { return Type; }
@@ -85,6 +94,9 @@ class NodeItem : public QGraphicsItem {
     // look is laid out again (state, highlight and position stay).
     void setContent(Content c);
     bool looksLike(const Content& c) const { return c_.looksLike(c); }
+    const Content& content() const { return c_; }
+    void setSource(Source s) { source_ = std::move(s); }
+    const Source& source() const { return source_; }
     QRectF boundingRect() const override;
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
 
@@ -136,6 +148,7 @@ class NodeItem : public QGraphicsItem {
 
     const NodeStyle* style_;
     Content c_;
+    Source source_;
     std::vector<Line> lines_;
     QRectF rect_;
     double countsBaseline_ = 0;

@@ -20,6 +20,8 @@ class DocumentSession;
 class EdgeItem;
 class FrameItem;
 
+class FrameLabels; // the frame labels a rebuild keeps for the next one
+
 class TreeScene : public QGraphicsScene {
     Q_OBJECT
   public:
@@ -109,6 +111,7 @@ class TreeScene : public QGraphicsScene {
     std::vector<FrameItem*> frames_;
     std::vector<BusItem*> buses_; // the bus lines of the wrapped wide nodes (none or one item)
     std::vector<FrameItem*> frameByInstance_;
+    std::unique_ptr<FrameLabels> frameLabels_;
     std::vector<NodeItem*> collapsed_; // the collapsed items, whose counts change with the tick
     QRectF content_, indexArea_;
     NodeItem* highlighted_ = nullptr;
