@@ -71,11 +71,15 @@ bool isIdentifier(std::string_view s) {
     return true;
 }
 
-std::string trim(std::string s) {
+std::string_view trimmed(std::string_view s) {
     std::size_t a = s.find_first_not_of(" \t\r\n");
-    if (a == std::string::npos) return {};
+    if (a == std::string_view::npos) return {};
     std::size_t b = s.find_last_not_of(" \t\r\n");
     return s.substr(a, b - a + 1);
+}
+
+std::string trim(std::string_view s) {
+    return std::string(trimmed(s));
 }
 
 // The text on one line, for a message: a block or multi-line scalar's line breaks become spaces.
@@ -272,7 +276,7 @@ void Compiler::buildCondition(const TreeNode& n, ExecNode& e) {
     // memory an empty expression is false, so it is no rule at all.
     auto rule = [&](const Value& v) -> std::int32_t {
         if (!js()) return compile(v, v.text(), 0);
-        return trim(v.text()).empty() ? -1 : jsFunction(n, v, v.text(), true);
+        return trimmed(v.text()).empty() ? -1 : jsFunction(n, v, v.text(), true);
     };
     const Value* x = n.fields.find("expr");
     bool abtm1 = n.fields.find("S") || n.fields.find("F") || n.fields.find("R");
@@ -289,17 +293,17 @@ void Compiler::buildCondition(const TreeNode& n, ExecNode& e) {
         if (x)
             diags_.warning(x->loc, "condition `" + n.name + "` has both S/F/R and `expr`: `expr` is ignored");
         bool haveDefault = false;
-        for (const char* key : {"F", "S", "R"}) {
+        for (const auto& [key, st] :
+             {std::pair{"F", State::Failure}, {"S", State::Success}, {"R", State::Running}}) {
             const Value* v = n.fields.find(key);
             if (!v) continue;
-            State st = *parseState(key);
             if (!v->isScalar()) {
                 diags_.error(v->loc, std::string("`") + key + "` of `" + n.name +
                                          "` must be an expression or `default`");
                 failed_ = true;
                 continue;
             }
-            if (trim(v->text()) == "default") {
+            if (trimmed(v->text()) == "default") {
                 if (!haveDefault) e.fallback = st;
                 haveDefault = true;
                 continue;
@@ -313,7 +317,7 @@ void Compiler::buildCondition(const TreeNode& n, ExecNode& e) {
         if (!x->isScalar()) {
             diags_.error(x->loc, "`expr` of condition `" + n.name + "` must be an expression");
             failed_ = true;
-        } else if (trim(x->text()) == "default") {
+        } else if (trimmed(x->text()) == "default") {
             e.fallback = t;
         } else {
             if (std::int32_t ex = rule(*x); ex >= 0) p_.rules.push_back({ex, t});
@@ -403,7 +407,7 @@ void Compiler::buildJsAction(const TreeNode& n, ExecNode& e) {
                     failed_ = true;
                     continue;
                 }
-                std::string rhs = trim(en.value.text()) == "default" ? std::string("1") : en.value.text();
+                std::string rhs = trimmed(en.value.text()) == "default" ? std::string("1") : en.value.text();
                 p_.assigns.push_back({-1, jsFunction(n, en.value, rhs, false, en.key + " = (")});
             }
         }
@@ -412,7 +416,7 @@ void Compiler::buildJsAction(const TreeNode& n, ExecNode& e) {
         if (!x->isScalar()) {
             diags_.error(x->loc, "`expr` of action `" + n.name + "` must be JavaScript statements");
             failed_ = true;
-        } else if (!trim(x->text()).empty()) {
+        } else if (!trimmed(x->text()).empty()) {
             p_.assigns.push_back({-1, jsFunction(n, *x, x->text(), false)});
         }
     }
