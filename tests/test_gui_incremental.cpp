@@ -168,13 +168,11 @@ class TestGuiIncremental : public QObject {
         load(kLatch);
         const std::map<QString, NodeItem*> before = itemsByName();
         QVERIFY(before.at("example")->label().join(' ').contains("child: c"));
-        const QString typed = QString(kLatch)
-                                  .replace("child: c}", "child: d}")
-                                  .replace("  c: {type: sequence", "  d: {type: sequence")
-                                  .replace("S: x = 1", "S: x = 3")
-                                  .replace("assign: {y: 1}", "assign: {y: 2}");
-        w_->session()->setText(typed);
-        QTRY_VERIFY(!w_->session()->isBuilding());
+        typeOver("child: c}", 7, "d");          // the latch's argument
+        typeOver("c: {type: sequence", 0, "d"); // and the node it names
+        typeOver("S: x = 1", 7, "3");           // a member's expression
+        typeOver("assign: {y: 1}", 12, "2");    // a node of the file
+        QTRY_VERIFY(w_->session()->text().contains("assign: {y: 2}") && !w_->session()->isBuilding());
         const std::map<QString, NodeItem*> after = itemsByName();
         QVERIFY(after.at("example")->label().join(' ').contains("child: d"));
         QVERIFY(after.at("after")->label().join(' ').contains("y = 2"));
@@ -183,8 +181,8 @@ class TestGuiIncremental : public QObject {
         // Expanded, the latch's members show the new child's fields too.
         w_->session()->expandAll();
         QVERIFY(itemsByName().at("c1")->label().join(' ').contains("x = 3"));
-        w_->session()->setText(QString(typed).replace("S: x = 3", "S: x = 4"));
-        QTRY_VERIFY(!w_->session()->isBuilding());
+        typeOver("S: x = 3", 7, "4");
+        QTRY_VERIFY(w_->session()->text().contains("S: x = 4") && !w_->session()->isBuilding());
         QVERIFY(itemsByName().at("c1")->label().join(' ').contains("x = 4"));
         expectDrawnAsFresh();
     }
@@ -356,6 +354,18 @@ class TestGuiIncremental : public QObject {
     TreeScene* scene() const { return w_->canvas()->treeScene(); }
     void load(const char* yaml) { load(QString::fromUtf8(yaml)); }
     void load(const QString& yaml) { QVERIFY(w_->session()->loadText(yaml, "/tmp/incremental.yaml")); }
+    // In the text pane, the character `offset` characters into the first `text` is typed over with
+    // `typed`: found as Ctrl+F would, then Shift+Right selects it and the keys replace it.
+    void typeOver(const QString& text, int offset, const QString& typed) {
+        YamlEditor* editor = w_->textEditor();
+        editor->setFocus();
+        QTest::keyClick(editor, Qt::Key_Home, Qt::ControlModifier);
+        QVERIFY2(editor->find(text), qPrintable(text));
+        QTest::keyClick(editor, Qt::Key_Left); // to the start of the match
+        for (int i = 0; i < offset; ++i) QTest::keyClick(editor, Qt::Key_Right);
+        for (int i = 0; i < typed.size(); ++i) QTest::keyClick(editor, Qt::Key_Right, Qt::ShiftModifier);
+        QTest::keyClicks(editor, typed);
+    }
     void select(const char* name) { w_->session()->selectByName(name); }
 
     std::map<QString, NodeItem*> itemsByName() const {

@@ -95,7 +95,12 @@ class NodeItem : public QGraphicsItem {
     void setContent(Content c);
     bool looksLike(const Content& c) const { return c_.looksLike(c); }
     const Content& content() const { return c_; }
-    void setSource(Source s) { source_ = std::move(s); }
+    // Assigned in place: a rebuild of 20,000 items reuses their strings' room instead of allocating.
+    void setSource(const std::string& name, const std::string& templateName, const Value& fields) {
+        source_.name = name;
+        source_.templateName = templateName;
+        source_.fields = fields;
+    }
     const Source& source() const { return source_; }
     QRectF boundingRect() const override;
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;

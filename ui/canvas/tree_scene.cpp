@@ -128,15 +128,17 @@ NodeItem::Content contentOf(const Tree& tree, const ViewItem& v, int viewIndex) 
     return c;
 }
 
-// What contentOf reads of view item `v` (besides the view's own flags), to keep on its item.
-NodeItem::Source sourceOf(const Tree& tree, const ViewItem& v) {
-    if (v.kind == ViewItem::Kind::Broken) return {};
-    if (v.kind == ViewItem::Kind::Instance) {
+// Keeps on `item` what contentOf reads of view item `v` (besides the view's own flags).
+void keepSource(NodeItem& item, const Tree& tree, const ViewItem& v) {
+    static const std::string none;
+    if (v.kind == ViewItem::Kind::Broken) {
+        item.setSource(none, none, Value());
+    } else if (v.kind == ViewItem::Kind::Instance) {
         const TemplateInstance& in = tree.instances[v.index];
-        return {in.name, in.templateName, in.viewArgs};
+        item.setSource(in.name, in.templateName, in.viewArgs);
+    } else {
+        item.setSource(tree.nodes[v.node].name, none, tree.nodes[v.node].fields);
     }
-    const TreeNode& n = tree.nodes[v.node];
-    return {n.name, {}, n.fields};
 }
 
 // `item` was made from what view item `v` shows now: the same kind, type, name (and template) and equal
@@ -652,7 +654,7 @@ std::vector<NodeItem*> TreeScene::makeNodeItems(const std::vector<NodeItem::Cont
             item = new NodeItem(style_.get(), contents[i]);
             added.push_back(item);
         }
-        item->setSource(sourceOf(tree, v));
+        keepSource(*item, tree, v);
         nodes_.push_back(item);
         if (v.node >= 0) byNode_[v.node] = item;
         if (v.kind == ViewItem::Kind::Instance) byInstance_[v.index] = item;
