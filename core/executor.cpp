@@ -66,6 +66,50 @@ void Executor::buildRunNodes() {
         }
         }
     }
+    walk_ = impliedWalk(assignedByCode);
+}
+
+std::shared_ptr<const TickWalk> Executor::impliedWalk(const std::vector<std::uint8_t>& assignedByCode) const {
+    if (program_.memory == MemoryKind::JavaScript || program_.root < 0) return nullptr;
+    const std::size_t n = program_.nodes.size();
+    auto walk = std::make_shared<TickWalk>();
+    walk->nodes.resize(n);
+    walk->children = program_.childIndex;
+    walk->root = program_.root;
+    std::vector<std::uint8_t> parents(n, 0), slotUsed(program_.initial.size(), 0);
+    parents[static_cast<std::size_t>(program_.root)] = 1;
+    constexpr auto bit = [](State s) { return static_cast<std::uint8_t>(1u << static_cast<unsigned>(s)); };
+    for (std::size_t i = 0; i < n; ++i) {
+        const ExecNode& e = program_.nodes[i];
+        const auto slot = static_cast<std::size_t>(e.stateSlot);
+        if (e.stateSlot < 0 || slot >= slotUsed.size() || slotUsed[slot] || assignedByCode[slot])
+            return nullptr;
+        slotUsed[slot] = 1;
+        TickWalk::Node& w = walk->nodes[i];
+        w.stateSlot = static_cast<std::uint32_t>(slot);
+        switch (e.type) {
+        case NodeType::Sequence:
+            w.goOn = bit(State::Success);
+            break;
+        case NodeType::Selector:
+            w.goOn = bit(State::Failure);
+            break;
+        case NodeType::Skipper:
+            w.goOn = bit(State::Running) | bit(State::Undefined);
+            break;
+        case NodeType::Parallel:
+            w.goOn = 0xf;
+            break;
+        case NodeType::Action:
+        case NodeType::Condition:
+            continue; // a leaf
+        }
+        w.first = e.first;
+        w.count = e.count;
+        for (std::uint32_t k = 0; k < e.count; ++k)
+            if (parents[program_.childIndex[e.first + k]]++) return nullptr; // ticked twice
+    }
+    return walk;
 }
 
 void Executor::reset() {
@@ -89,7 +133,7 @@ void Executor::reset() {
     changes_.clear();
     textChanges_.clear();
     tickCount_ = 0;
-    trace_.begin(memory_, program_.nodes.size());
+    trace_.begin(memory_, program_.nodes.size(), walk_);
 }
 
 void Executor::queueWrite(std::int32_t slot, double value) {
@@ -138,9 +182,11 @@ void Executor::rewindTo(std::size_t tick) {
     changes_ = trace_.changesAt(tick);
     textChanges_ = js_ ? textTrace_.changesAt(tick) : std::vector<TextTrace::Change>();
     std::fill(ticked_.begin(), ticked_.end(), 0);
-    if (tick > 0)
-        for (std::size_t n = 0; n < program_.nodes.size(); ++n)
-            if (trace_.wasTicked(tick, n)) ticked_[n / 64] |= std::uint64_t(1) << (n % 64);
+    if (tick > 0) {
+        const std::vector<char> ticked = trace_.tickedAt(tick);
+        for (std::size_t n = 0; n < ticked.size(); ++n)
+            if (ticked[n]) ticked_[n / 64] |= std::uint64_t(1) << (n % 64);
+    }
 }
 
 void Executor::write(std::int32_t slot, double value) {

@@ -90,6 +90,11 @@ class Executor {
         bool everyWrite = false;         // the state slot is assigned by code too (see finish)
     };
     void buildRunNodes();
+    // The walk that gives each tick's ticked nodes from the states after it, when it gives them exactly:
+    // numeric memory, every node ticked from one parent at most, and no state slot that code assigns too
+    // (its value after the tick need not be the state its node returned). Else null: the trace stores
+    // them.
+    std::shared_ptr<const TickWalk> impliedWalk(const std::vector<std::uint8_t>& assignedByCode) const;
 
     State tickNode(std::uint32_t node);
     // A child is ticked here: a Test inline, other numeric conditions through tickRules, anything else
@@ -132,11 +137,12 @@ class Executor {
 
     const Program& program_;
     std::vector<double> memory_;
-    std::vector<double> before_;         // value of a slot at its first write in this tick
-    std::vector<std::uint64_t> stamp_;   // tick of a slot's first write
-    std::vector<std::int32_t> dirty_;    // slots written in this tick
-    std::vector<RunNode> run_;           // per node, as Program::nodes
-    std::vector<const FastInstr*> code_; // per expression: its lowered code, or null
+    std::vector<double> before_;           // value of a slot at its first write in this tick
+    std::vector<std::uint64_t> stamp_;     // tick of a slot's first write
+    std::vector<std::int32_t> dirty_;      // slots written in this tick
+    std::vector<RunNode> run_;             // per node, as Program::nodes
+    std::shared_ptr<const TickWalk> walk_; // see impliedWalk
+    std::vector<const FastInstr*> code_;   // per expression: its lowered code, or null
     std::vector<std::uint64_t> ticked_;
     std::vector<Trace::Change> changes_; // the last tick's
     std::vector<TextTrace::Change> textChanges_;

@@ -191,7 +191,32 @@ BitsCount countTicked(std::span<const std::uint64_t> bits) {
 
 } // namespace
 
-void Trace::begin(const std::vector<double>& initial, std::size_t nodeCount) {
+std::vector<char> TickWalk::ticked(const std::vector<double>& memory) const {
+    std::vector<char> out(nodes.size(), 0);
+    if (root < 0 || static_cast<std::size_t>(root) >= nodes.size()) return out;
+    // Which children a node goes on to depends only on their states, so a node's children are marked as
+    // soon as it is reached: a worklist, in no particular order, with no recursion on deep trees.
+    std::vector<std::uint32_t> reached{static_cast<std::uint32_t>(root)};
+    out[static_cast<std::size_t>(root)] = 1;
+    while (!reached.empty()) {
+        const Node& n = nodes[reached.back()];
+        reached.pop_back();
+        for (std::uint32_t k = 0; k < n.count; ++k) {
+            const std::uint32_t c = children[n.first + k];
+            out[c] = 1;
+            if (nodes[c].count > 0) reached.push_back(c);
+            const double v = nodes[c].stateSlot < memory.size() ? memory[nodes[c].stateSlot] : 3.0;
+            const unsigned state = v == 0.0 ? 0u : v == 1.0 ? 1u : v == 2.0 ? 2u : 3u;
+            if (!((n.goOn >> state) & 1u)) break;
+        }
+    }
+    return out;
+}
+
+void Trace::begin(const std::vector<double>& initial, std::size_t nodeCount,
+                  std::shared_ptr<const TickWalk> walk) {
+    walk_ = walk && walk->nodes.size() == nodeCount ? std::move(walk) : nullptr;
+    implied_.forget();
     nodeCount_ = nodeCount;
     bitsetUnits_ = (nodeCount + 15) / 16;
     wideIndices_ = nodeCount > 65536;
@@ -212,6 +237,11 @@ void Trace::record(const std::vector<Change>& changes, std::span<const std::uint
     std::uint8_t* p = encoded_.data();
     for (const auto& [slot, value] : changes) p = encodeChange(p, static_cast<std::uint32_t>(slot), value);
     changes_.append(encoded_.data(), static_cast<std::size_t>(p - encoded_.data()));
+    if (walk_) { // the set is read off the memory
+        ticks_.push_back({changes_.size(), 0});
+        checkpoint(memoryAfter);
+        return;
+    }
 
     // The smallest of three forms: a sorted index list (binary-searched by wasTicked), a sparse bitset (a
     // mask of the non-zero 16-bit units, then those units: for ticks that run whole branches, whose nodes
@@ -261,6 +291,10 @@ void Trace::record(const std::vector<Change>& changes, std::span<const std::uint
         haveLastSet_ = true;
     }
     ticks_.push_back({changes_.size(), pos | count << kPosBits});
+    checkpoint(memoryAfter);
+}
+
+void Trace::checkpoint(const std::vector<double>& memoryAfter) {
     if (tickCount() % kCheckpointEvery == 0 &&
         (changes_.size() - changeBegin(checkpointTick_.back() + 1)) * 2 >=
             memoryAfter.size() * sizeof(double)) {
@@ -271,6 +305,7 @@ void Trace::record(const std::vector<Change>& changes, std::span<const std::uint
 
 void Trace::truncate(std::size_t tick) {
     if (tick >= tickCount()) return;
+    implied_.forget();
     ticks_.truncate(tick);
     changes_.truncate(changeBegin(tick + 1));
     const auto kept = std::upper_bound(checkpointTick_.begin(), checkpointTick_.end(), tick);
@@ -383,6 +418,14 @@ std::vector<double> Trace::memoryAt(std::size_t tick) const {
 
 bool Trace::wasTicked(std::size_t tick, std::size_t node) const {
     if (tick == 0 || tick > tickCount() || node >= nodeCount_) return false;
+    if (walk_) {
+        std::lock_guard<std::mutex> held(implied_.lock);
+        if (implied_.tick != tick) {
+            implied_.flags = walk_->ticked(memoryAt(tick));
+            implied_.tick = tick;
+        }
+        return implied_.flags[node] != 0;
+    }
     const std::uint64_t e = ticks_[tick - 1].ticked, pos = e & kPosMask, count = e >> kPosBits;
     if (count == kBitset) return (units_[pos + node / 16] >> (node % 16)) & 1u;
     if (!wideIndices_ && (count & kSparse)) {
@@ -408,6 +451,12 @@ bool Trace::wasTicked(std::size_t tick, std::size_t node) const {
 // Calls f(node) for each node ticked in tick `tick`, in ascending order.
 template <class F> void Trace::forEachTicked(std::size_t tick, F&& f) const {
     if (tick == 0 || tick > tickCount()) return;
+    if (walk_) {
+        const std::vector<char> flags = walk_->ticked(memoryAt(tick));
+        for (std::size_t n = 0; n < flags.size(); ++n)
+            if (flags[n]) f(static_cast<std::uint32_t>(n));
+        return;
+    }
     const std::uint64_t e = ticks_[tick - 1].ticked, pos = e & kPosMask, count = e >> kPosBits;
     if (count == kBitset) {
         for (std::size_t u = 0; u < bitsetUnits_; ++u)
@@ -438,6 +487,7 @@ std::vector<int> Trace::tickedNodesAt(std::size_t tick) const {
 }
 
 std::vector<char> Trace::tickedAt(std::size_t tick) const {
+    if (walk_ && tick > 0 && tick <= tickCount()) return walk_->ticked(memoryAt(tick));
     std::vector<char> out(nodeCount_, 0);
     forEachTicked(tick, [&](std::uint32_t n) { out[n] = 1; });
     return out;

@@ -12,6 +12,11 @@
 // Everything lives in fixed 64 KiB blocks, so a long record never copies itself to grow, and step back
 // decodes it in place. wasTicked is O(1) for a bitset, O(log k) for a list of k, and counts at most 4,096
 // mask bits for a sparse bitset.
+//
+// A record begun with a TickWalk stores no ticked sets at all: which nodes a tick ticked follows from the
+// node states after it (a sequence ticks its children up to the first one that did not succeed, and so
+// on), so it is read off memoryAt(tick). The executor gives one where that holds exactly (see
+// Executor::reset); it is most of the record of a typical tick (issue 13).
 #pragma once
 
 #include <algorithm>
@@ -19,6 +24,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <memory>
+#include <mutex>
 #include <span>
 #include <type_traits>
 #include <utility>
@@ -26,13 +32,31 @@
 
 namespace tp {
 
+// How a tick walks the tree: from the root, each node ticks its children in order while the state the last
+// one ended in is one of its `goOn` states (bit s for the state of value s, 0-3).
+struct TickWalk {
+    struct Node {
+        std::uint32_t first = 0, count = 0; // children[first, first + count)
+        std::uint32_t stateSlot = 0;        // the memory slot of its state
+        std::uint8_t goOn = 0;              // a leaf has no children
+    };
+    std::vector<Node> nodes; // per node
+    std::vector<std::uint32_t> children;
+    std::int64_t root = -1; // none: nothing is ticked
+
+    // Every node `memory` (after a tick) says the tick ticked, as flags per node.
+    std::vector<char> ticked(const std::vector<double>& memory) const;
+};
+
 class Trace {
   public:
     static constexpr std::size_t kCheckpointEvery = 512;
     using Change = std::pair<std::int32_t, double>;
 
-    // Starts a new record from the memory before tick 1.
-    void begin(const std::vector<double>& initial, std::size_t nodeCount);
+    // Starts a new record from the memory before tick 1. With a walk, record() keeps no ticked sets and
+    // every tick's are read off its memory by that walk: only for ticks whose bits the walk gives exactly.
+    void begin(const std::vector<double>& initial, std::size_t nodeCount,
+               std::shared_ptr<const TickWalk> walk = nullptr);
     // Appends one tick: its changes (slot, new value), the nodes it ticked (node n is bit n % 64 of word
     // n / 64; at least (nodeCount + 63) / 64 words, any beyond them zero), and memory after it.
     void record(const std::vector<Change>& changes, std::span<const std::uint64_t> tickedBits,
@@ -52,6 +76,8 @@ class Trace {
     // The nodes ticked in tick `tick`, in ascending order.
     std::vector<int> tickedNodesAt(std::size_t tick) const;
     std::size_t nodeCount() const { return nodeCount_; }
+    // The record was begun with a walk: its ticked sets are read off its memory.
+    bool readsTickedOffStates() const { return walk_ != nullptr; }
     // Bytes held by the record (the budget: 100,000 ticks of a 1,000-node tree in under 100 MB).
     std::size_t memoryBytes() const;
 
@@ -151,6 +177,7 @@ class Trace {
         std::uint64_t ticked;    // low 40 bits: first unit in units_; high 24: its form (see trace.cpp)
     };
 
+    void checkpoint(const std::vector<double>& memoryAfter); // every kCheckpointEvery ticks (see above)
     std::uint64_t changeBegin(std::size_t tick) const { return tick <= 1 ? 0 : ticks_[tick - 2].changeEnd; }
     bool listHas(std::uint64_t from, std::size_t length, std::uint16_t low) const;
     std::size_t tickedUnits(std::uint64_t count) const;
@@ -172,6 +199,27 @@ class Trace {
     std::vector<std::uint8_t> encoded_;
     std::vector<std::uint16_t> set_, lastSet_;
     bool haveLastSet_ = false;
+
+    // A record with a walk: the last tick whose set was read off its memory, for wasTicked asked node by
+    // node (the canvas asks it for each of its nodes). Guarded, as a const read may come from any thread.
+    struct Implied {
+        std::mutex lock;
+        std::size_t tick = 0; // 0: none
+        std::vector<char> flags;
+        Implied() = default;
+        Implied(const Implied&) {} // a copy starts with nothing read
+        Implied& operator=(const Implied&) {
+            forget();
+            return *this;
+        }
+        void forget() {
+            std::lock_guard<std::mutex> held(lock);
+            tick = 0;
+            flags.clear();
+        }
+    };
+    std::shared_ptr<const TickWalk> walk_;
+    mutable Implied implied_;
 };
 
 } // namespace tp

@@ -65,6 +65,36 @@ std::string denseTree(int groups, int perGroup) {
     return y;
 }
 
+// A random tree of every control node kind over conditions on x that end in any of the three states, and
+// a toggle that others read: each tick stops somewhere else in it.
+std::string mixedTree(std::uint32_t seed) {
+    std::mt19937 rng(seed);
+    const char* const kinds[] = {"sequence", "selector", "skipper", "parallel"};
+    std::string nodes;
+    int named = 0;
+    const auto make = [&](auto&& self, int depth) -> std::string {
+        const std::string name = "n" + std::to_string(named++);
+        if (depth >= 4 || (depth > 0 && rng() % 3 == 0)) {
+            if (rng() % 7 == 0) {
+                nodes += "  " + name + ": {type: action, assign: {f: 1 - f}}\n";
+            } else {
+                const int a = static_cast<int>(rng() % 10), b = static_cast<int>(rng() % 10);
+                nodes += "  " + name + ": {type: condition, S: x > 0." + std::to_string(std::max(a, b)) +
+                         " & f = " + std::to_string(rng() % 2) + ", F: x < 0." +
+                         std::to_string(std::min(a, b)) + ", R: default}\n";
+            }
+            return name;
+        }
+        std::string children;
+        const int count = 2 + static_cast<int>(rng() % 3);
+        for (int k = 0; k < count; ++k) children += (k ? ", " : "") + self(self, depth + 1);
+        nodes += "  " + name + ": {type: " + kinds[rng() % 4] + ", children: [" + children + "]}\n";
+        return name;
+    };
+    make(make, 0);
+    return "vars: {x: 0, f: 0}\nnodes:\n" + nodes;
+}
+
 bool sameBits(double a, double b) {
     return std::memcmp(&a, &b, sizeof a) == 0;
 }
@@ -155,6 +185,8 @@ class TestTrace : public QObject {
     void tickedMatchesExecutorSparse();
     void tickedMatchesExecutorDense();
     void rewindThenRecordAgain();
+    void tickedReadOffStatesOfEveryKind();
+    void tickedStoredWhenCodeWritesAState();
     void nonStateDoublesDecodeExactly();
     void directRecordAgainstModel_data();
     void directRecordAgainstModel();
@@ -231,6 +263,49 @@ void TestTrace::tickedMatchesExecutorDense() {
     const auto work = static_cast<std::size_t>(b->tree.find("work"));
     QVERIFY(seen.ticked[0][work] != seen.ticked[1][work]); // consecutive ticks differ
     QVERIFY(std::count(seen.ticked[5].begin(), seen.ticked[5].end(), 1) >= 320);
+}
+
+// A record of the numeric memory keeps no ticked sets: they are read off the node states after each tick,
+// and must be the executor's own in every tick, over trees of every control node kind.
+void TestTrace::tickedReadOffStatesOfEveryKind() {
+    std::size_t ranOn = 0, stoppedEarly = 0;
+    for (std::uint32_t seed = 1; seed <= 24; ++seed) {
+        auto b = mustBuild(mixedTree(seed));
+        QVERIFY(b->runnable());
+        Executor ex(b->program);
+        QVERIFY(ex.trace().readsTickedOffStates());
+        Seen seen;
+        runAndWatch(ex, seen, 300, randomX(seed, 1.0));
+        compareTicked(ex.trace(), seen);
+        for (const auto& f : seen.ticked) {
+            const auto n = static_cast<std::size_t>(std::count(f.begin(), f.end(), 1));
+            stoppedEarly += n < f.size();
+            ranOn += n > 1;
+        }
+        // The executor's own flags after stepping back come from the record too.
+        ex.rewindTo(123);
+        for (std::size_t n = 0; n < b->program.nodes.size(); ++n)
+            QCOMPARE(ex.tickedInLastTick(static_cast<int>(n)), seen.ticked[122][n] != 0);
+    }
+    QVERIFY(stoppedEarly > 1000); // the trees do stop part way
+    QVERIFY(ranOn > 1000);
+}
+
+// A state slot that an action assigns after its node ran: the state after the tick is not what the node
+// returned (c succeeds, then `set` makes it FAILURE), so the sets are stored and still read back exactly.
+void TestTrace::tickedStoredWhenCodeWritesAState() {
+    auto b = mustBuild("vars: {x: 0}\nnodes:\n"
+                       "  root: {type: sequence, children: [c, set]}\n"
+                       "  c: {type: condition, S: x > 0.5, F: default}\n"
+                       "  set: {type: action, assign: {__STATE__c: FAILURE}}\n");
+    QVERIFY(b->runnable());
+    Executor ex(b->program);
+    QVERIFY(!ex.trace().readsTickedOffStates());
+    Seen seen;
+    runAndWatch(ex, seen, 200, randomX(3, 1.0));
+    compareTicked(ex.trace(), seen);
+    const auto set = static_cast<std::size_t>(b->tree.find("set"));
+    QVERIFY(std::any_of(seen.ticked.begin(), seen.ticked.end(), [&](const auto& f) { return f[set] != 0; }));
 }
 
 void TestTrace::rewindThenRecordAgain() {
