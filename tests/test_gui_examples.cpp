@@ -1,6 +1,7 @@
 // File > Open Example, driven as a user does: Alt+F, X for the submenu, an entry by its title; the tree
 // it opens is drawn on the canvas and named in the title; unsaved changes are asked about first, and a
-// Cancel keeps them. Also the list itself: every bundled example by its first comment line, in teaching
+// Cancel keeps them; Ctrl+S on an example saves the user's copy, with the files it reads, and leaves the
+// example as it was. Also the list itself: every bundled example by its first comment line, in teaching
 // order, without the input samples files.
 #include "document_session.h"
 #include "example_files.h"
@@ -17,14 +18,15 @@
 #include <QFileInfo>
 #include <QMenu>
 #include <QMessageBox>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QtTest>
 
 using namespace tp;
 using namespace tp::ui;
 using tp::testutil::example;
-using tp::testutil::popupOtherThan;
 using tp::testutil::menusClosed;
+using tp::testutil::popupOtherThan;
 
 namespace {
 
@@ -46,6 +48,7 @@ class TestGuiExamples : public QObject {
     void opensAnExampleFromTheMenu();
     void asksAboutUnsavedChangesFirst();
     void opensTheExampleThatImportsALibrary();
+    void savingAnExampleSavesACopyWithWhatItReads();
 
   private:
     // File > Open Example: the submenu, opened by keys (Alt+F, X).
@@ -200,4 +203,83 @@ void TestGuiExamples::opensTheExampleThatImportsALibrary() {
 }
 
 QTEST_MAIN(TestGuiExamples)
+// An example is the program's file (read-only once installed): Ctrl+S asks where to save the user's copy,
+// offered under the example's name outside the examples folder, and writes the library it imports beside
+// the copy, so that the copy runs. The example stays as it was; the copy is then saved in place.
+void TestGuiExamples::savingAnExampleSavesACopyWithWhatItReads() {
+    QFile original(example("patrol.yaml"));
+    QVERIFY(original.open(QIODevice::ReadOnly));
+    const QByteArray before = original.readAll();
+    original.close();
+    QMenu* menu = openExamplesMenu();
+    QVERIFY(menu);
+    QVERIFY(clickExample(menu, QStringLiteral("A patrol")));
+    QVERIFY(w_->statusBar()->currentMessage().contains(QStringLiteral("your copy")));
+    YamlEditor* ed = w_->textEditor();
+    ed->setFocus();
+    ed->moveCursor(QTextCursor::End);
+    QTest::keyClicks(ed, "# my patrol");
+    QTest::keyClick(ed, Qt::Key_Return);
+
+    QTemporaryDir mine;
+    const QString copy = mine.filePath("rounds/my_patrol.yaml");
+    QVERIFY(QDir().mkpath(mine.filePath("rounds")));
+    QStringList starts;
+    w_->setFileQuestion([&](const QString&, const QString& start, const QString&) {
+        starts << start;
+        return copy;
+    });
+    QTest::keyClick(w_, Qt::Key_S, Qt::ControlModifier);
+    QCOMPARE(starts.size(), 1);
+    QCOMPARE(QFileInfo(starts[0]).fileName(), QStringLiteral("patrol.yaml"));
+    QVERIFY2(QFileInfo(starts[0]).absolutePath() != exampleDir(), qPrintable(starts[0]));
+    QCOMPARE(w_->session()->path(), copy);
+    QVERIFY(!w_->isWindowModified());
+    QFile saved(copy);
+    QVERIFY(saved.open(QIODevice::ReadOnly));
+    QVERIFY(saved.readAll().endsWith("# my patrol\n"));
+    QVERIFY(QFileInfo::exists(mine.filePath("rounds/skills_library.yaml")));
+    QVERIFY(w_->statusBar()->currentMessage().contains(QStringLiteral("skills_library.yaml")));
+    QVERIFY(w_->session()->runnable()); // its import is found beside it
+    QVERIFY(w_->session()->diagnostics().all().empty());
+    QVERIFY(original.open(QIODevice::ReadOnly));
+    QCOMPARE(original.readAll(), before);
+    original.close();
+
+    // The copy is the user's now: Ctrl+S saves it where it is.
+    ed->setFocus();
+    QTest::keyClicks(ed, "# again");
+    QTest::keyClick(ed, Qt::Key_Return);
+    QTest::keyClick(w_, Qt::Key_S, Qt::ControlModifier);
+    QCOMPARE(starts.size(), 1);
+    QVERIFY(!w_->isWindowModified());
+
+    // A second copy in the same folder keeps the library the user may have changed there; an example's
+    // input samples go along under the copy's name.
+    QFile lib(mine.filePath("rounds/skills_library.yaml"));
+    QVERIFY(lib.open(QIODevice::Append) && lib.write("# mine\n") > 0);
+    lib.close();
+    w_->setSaveQuestion([](const QString&) { return QMessageBox::Discard; });
+    QVERIFY(w_->openFile(example("patrol.yaml")));
+    const QString second = mine.filePath("rounds/patrol2.yaml");
+    w_->setFileQuestion([&](const QString&, const QString&, const QString&) { return second; });
+    ed->setFocus();
+    QTest::keyClicks(ed, "# two");
+    QTest::keyClick(w_, Qt::Key_S, Qt::ControlModifier);
+    QCOMPARE(w_->session()->path(), second);
+    QVERIFY(lib.open(QIODevice::ReadOnly));
+    QVERIFY(lib.readAll().endsWith("# mine\n"));
+    lib.close();
+    QVERIFY(w_->statusBar()->currentMessage().contains(QStringLiteral("kept")));
+
+    QVERIFY(w_->openFile(example("robot_fetch.yaml")));
+    const QString fetch = mine.filePath("fetch.yaml");
+    w_->setFileQuestion([&](const QString&, const QString&, const QString&) { return fetch; });
+    ed->setFocus();
+    QTest::keyClicks(ed, "# fetch");
+    QTest::keyClick(w_, Qt::Key_S, Qt::ControlModifier);
+    QCOMPARE(w_->session()->path(), fetch);
+    QVERIFY(QFileInfo::exists(mine.filePath("fetch_input.yaml")));
+}
+
 #include "test_gui_examples.moc"

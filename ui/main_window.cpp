@@ -13,6 +13,7 @@
 #include "document_session.h"
 #include "edit_actions.h"
 #include "errors_panel.h"
+#include "example_copy.h"
 #include "example_files.h"
 #include "find_bar.h"
 #include "inspector_panel.h"
@@ -53,6 +54,7 @@
 #include <QSlider>
 #include <QSplitter>
 #include <QStackedWidget>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QTabBar>
 #include <QTabWidget>
@@ -230,7 +232,8 @@ void MainWindow::createActions() {
     });
     // Ctrl+Shift+Z, and Ctrl+Y as on Windows; QKeySequence::Redo is one of the two on each platform (on
     // X11 Ctrl+Shift+Z itself), and a key bound twice is an ambiguous shortcut that does nothing.
-    QList<QKeySequence> redoKeys{QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)};
+    QList<QKeySequence> redoKeys{QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z),
+                                 QKeySequence(Qt::CTRL | Qt::Key_Y)};
     redoAction->setShortcuts(redoKeys);
     auto updateUndo = [undo, undoAction, redoAction] {
         undoAction->setEnabled(undo->canUndo());
@@ -241,10 +244,11 @@ void MainWindow::createActions() {
     // Rewrites the whole file in the canonical style (treeplate-cli format writes the same), one undo step.
     make("formatDocument", tr("&Format Document"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_I), [this] {
         QString why;
-        if (!session_->edit(tr("Format Document"), [](Document&, std::string&) { return true; }, &why, {},
-                            DocumentSession::Rewrite::Canonical))
-            statusBar()->showMessage(why == tr("Nothing changed.") ? tr("The document is already formatted.") : why,
-                                     6000);
+        if (!session_->edit(
+                tr("Format Document"), [](Document&, std::string&) { return true; }, &why, {},
+                DocumentSession::Rewrite::Canonical))
+            statusBar()->showMessage(
+                why == tr("Nothing changed.") ? tr("The document is already formatted.") : why, 6000);
     });
     connect(undo, &QUndoStack::indexChanged, this, updateUndo);
     connect(undo, &QUndoStack::cleanChanged, this, updateUndo);
@@ -272,7 +276,8 @@ void MainWindow::createActions() {
     auto* fit = make("fit", tr("&Fit to Window"), QKeySequence(Qt::CTRL | Qt::Key_0),
                      [this] { canvas_->fitToWindow(); });
     fit->setShortcuts({QKeySequence(Qt::CTRL | Qt::Key_0), QKeySequence(Qt::Key_F)});
-    make("fitWhole", tr("Fit &Whole Tree"), QKeySequence(Qt::SHIFT | Qt::Key_F), [this] { canvas_->fitWholeTree(); });
+    make("fitWhole", tr("Fit &Whole Tree"), QKeySequence(Qt::SHIFT | Qt::Key_F),
+         [this] { canvas_->fitWholeTree(); });
     make("expandAll", tr("&Expand All Templated Nodes"), QKeySequence(Qt::CTRL | Qt::Key_E),
          [this] { session_->expandAll(); });
     make("collapseAll", tr("&Hide All Templated Nodes"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E),
@@ -326,8 +331,14 @@ void MainWindow::createMenus() {
     QMenu* examples = file->addMenu(tr("Open E&xample"));
     examples->setObjectName("examplesMenu");
     for (const ExampleFile& e : exampleFiles())
-        examples->addAction(QString(e.title).replace(QLatin1Char('&'), QLatin1String("&&")), this,
-                            [this, path = e.path] { openFile(path); })
+        examples
+            ->addAction(QString(e.title).replace(QLatin1Char('&'), QLatin1String("&&")), this,
+                        [this, path = e.path] {
+                            if (openFile(path))
+                                statusBar()->showMessage(
+                                    tr("An example: Save (Ctrl+S) writes your copy where you choose, "
+                                       "with the files it imports; the example stays as it is."));
+                        })
             ->setToolTip(QDir::toNativeSeparators(e.path));
     examples->setEnabled(!examples->isEmpty());
     file->addAction(action("reload"));
@@ -367,7 +378,8 @@ void MainWindow::createMenus() {
     QMenu* debug = menuBar()->addMenu(tr("&Debug"));
     for (const char* n : {"step", "run", "stepBack", "reset"}) debug->addAction(action(n));
     debug->addSeparator();
-    debug->addMenu(makeBreakpointMenu(session_, [this] { return session_->selectedNode(); }, debug));
+    debug->addMenu(makeBreakpointMenu(
+        session_, [this] { return session_->selectedNode(); }, debug));
     debug->addAction(action("runPastSamples"));
     debug->addSeparator();
     debug->addMenu(makeMemoryMenu(session_, this));
@@ -511,7 +523,8 @@ void MainWindow::newFile() {
 }
 
 bool MainWindow::saveFile() {
-    if (session_->isUntitled()) return saveFileAs();
+    // A bundled example is the program's file: Save makes the user's copy (see saveFileAs).
+    if (session_->isUntitled() || isBundledExample(session_->path())) return saveFileAs();
     QString error;
     if (!session_->save(&error)) {
         QMessageBox::warning(this, tr("Save"), error + tr("\nNothing was lost: the document is still open."));
@@ -523,9 +536,17 @@ bool MainWindow::saveFile() {
 }
 
 bool MainWindow::saveFileAs() {
-    const QString path = chooseFile(tr("Save Tree As"), session_->isUntitled() ? QString() : session_->path(),
-                                    tr("Behavior trees (*.yaml *.yml)"), true);
+    const bool example = !session_->isUntitled() && isBundledExample(session_->path());
+    QString start = session_->isUntitled() ? QString() : session_->path();
+    if (example) { // offered in the user's documents, not in the program's folder
+        QString docs = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+        if (docs.isEmpty() || !QFileInfo(docs).isDir()) docs = QDir::homePath();
+        start = QDir(docs).filePath(QFileInfo(session_->path()).fileName());
+    }
+    const QString path = chooseFile(tr("Save Tree As"), start, tr("Behavior trees (*.yaml *.yml)"), true);
     if (path.isEmpty()) return false;
+    CopiedCompanions companions;
+    if (example) companions = copyExampleCompanions(session_->path(), session_->build(), path);
     QString error;
     if (!session_->saveAs(path, &error)) {
         QMessageBox::warning(this, tr("Save As"),
@@ -533,7 +554,12 @@ bool MainWindow::saveFileAs() {
         return false;
     }
     addRecent(QFileInfo(path).absoluteFilePath());
-    statusBar()->showMessage(tr("Saved %1").arg(path));
+    QString message = tr("Saved %1").arg(path);
+    if (!companions.copied.isEmpty()) message += tr(", with %1 beside it").arg(companions.copied.join(", "));
+    if (!companions.kept.isEmpty())
+        message += tr("; kept the %1 already there").arg(companions.kept.join(", "));
+    if (!companions.error.isEmpty()) message += tr("; %1").arg(companions.error);
+    statusBar()->showMessage(message);
     emit saved(path);
     return true;
 }

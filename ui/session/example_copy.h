@@ -1,0 +1,30 @@
+// Saving a bundled example: the examples folder is the program's (read-only once installed), so Save on an
+// example saves a copy where the user chooses, and the files the example reads from beside it go along:
+// its imports and scripts, and its input samples (`NAME_input.yaml`, as `COPY_input.yaml`), each at the
+// same place relative to the copy. A file already there is kept, never overwritten.
+#pragma once
+
+#include <QString>
+#include <QStringList>
+
+namespace tp {
+struct Build;
+}
+
+namespace tp::ui {
+
+// Whether `path` is one of the bundled examples (a file in exampleDir()).
+bool isBundledExample(const QString& path);
+
+struct CopiedCompanions {
+    QStringList copied; // written beside the copy, as relative paths
+    QStringList kept;   // already there, left as they were
+    QString error;      // the first file that could not be written; empty when none
+};
+
+// Copies what the example at `examplePath` reads from its folder (by `build`, its build) to the folder of
+// `copyPath`, before the copy itself is written there.
+CopiedCompanions copyExampleCompanions(const QString& examplePath, const Build* build,
+                                       const QString& copyPath);
+
+} // namespace tp::ui
