@@ -329,17 +329,22 @@ bool Expander::bindArguments(const TemplateDecl& t, const ArgSpec& spec, const s
             defaulted.push_back(&o);
             sub.set(o.key, o.value);
         }
+    // Each round says what it found wrong; only the last round's messages are kept, as every round finds
+    // the same (a default that puts a list into a text was reported once per round).
     bool settled = defaulted.empty();
+    Diagnostics lastRound;
     for (std::size_t round = 0; round <= defaulted.size() + 1 && !settled; ++round) {
         settled = true;
+        lastRound = Diagnostics();
         for (const Value::Entry* o : defaulted) {
-            Value v = sub.value(o->value, diags_);
+            Value v = sub.value(o->value, lastRound);
             if (!(v == *sub.get(o->key))) {
                 sub.set(o->key, v);
                 settled = false;
             }
         }
     }
+    diags_.append(lastRound);
     if (!settled) {
         diags_.error(loc, "the defaults of template `" + t.name + "` refer to each other without end");
         ok = false;

@@ -107,8 +107,7 @@ const std::vector<Case>& cases() {
             "warning", 8, 3, "node `a` is not reachable from the root", {});
         add("tree: plain node not reachable",
             "root: root\nnodes:\n  root: {type: condition, S: x = 2}\n  b: {type: condition, S: x = 1}\n",
-            "warning", 4, 3,
-            "node `b` is not reachable from the root", {});
+            "warning", 4, 3, "node `b` is not reachable from the root", {});
 
         // --- the file's shape
         add("file: a list, not a map", "- a\n- b\n", "error", 1, 1, "the top level must be a map",
@@ -297,6 +296,21 @@ nodes:
 )",
             "error", 5, 42,
             "list argument `$kids` is used inside a text (`first_$kids`); a list can only stand alone", {});
+        // Defaults are settled to a fixed point in rounds: the message is given once, not once a round.
+        add("template: list argument inside a default",
+            R"(templates:
+  t:
+    args:
+      required: [xs]
+      optional: {y: "pre_$xs"}
+    nodes:
+      $name: {type: action, assign: {v: 1}}
+nodes:
+  r: {type: t/t, xs: [a, b]}
+)",
+            "error", 5, 21,
+            "list argument `$xs` is used inside a text (`pre_$xs`); a list can only stand alone",
+            {.errors = 1});
 
         // --- linking
         add("link: child does not exist",
