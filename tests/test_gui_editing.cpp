@@ -583,6 +583,8 @@ void TestGuiEditing::exportsExpandedYamlDotAndImage() {
     w_->action("exportExpanded")->trigger();
     const QString expanded = readAll(target);
     QVERIFY2(!expanded.contains("t/latch") && expanded.contains("_example_mask"), qPrintable(expanded));
+    // Streamed, yet the very bytes of the expanded document written whole.
+    QCOMPARE(expanded, QString::fromStdString(saveDocument(expandedDocument(*w_->session()->build()))));
     QCOMPARE(trace(expanded, {"example", "c"}, 5), trace(text(), {"example", "c"}, 5));
     target = dir_.filePath("tree.dot");
     w_->action("exportDot")->trigger();

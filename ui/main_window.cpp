@@ -613,9 +613,12 @@ void MainWindow::exportExpanded() {
         chooseFile(tr("Export Expanded YAML"), siblingName(session_->path(), "_expanded.yaml"),
                    tr("YAML (*.yaml *.yml)"), true);
     if (path.isEmpty()) return;
-    QString error;
-    if (!writeAtomically(path, QByteArray::fromStdString(saveDocument(expandedDocument(*b))), &error))
-        QMessageBox::warning(this, tr("Export expanded YAML"), error);
+    // Streamed a node at a time, as `treeplate-cli expand` writes it: a big tree's expansion is never held
+    // whole a second time.
+    if (QString reason; !writeStreamAtomically(
+            path, [b](std::ostream& out) { writeExpandedDocument(*b, out); }, &reason))
+        QMessageBox::warning(this, tr("Export expanded YAML"),
+                             tr("Could not write %1: %2").arg(path, reason));
     else
         statusBar()->showMessage(tr("Exported the template-free tree to %1").arg(path));
 }

@@ -6,6 +6,7 @@
 #include <QString>
 
 #include <functional>
+#include <iosfwd>
 
 class QIODevice;
 
@@ -15,5 +16,9 @@ namespace tp::ui {
 // `reason` (QSaveFile's message; may be null).
 bool writeFileAtomically(const QString& path, const std::function<bool(QIODevice&)>& write, QString* reason);
 bool writeFileAtomically(const QString& path, const QByteArray& bytes, QString* reason);
+// The same for a writer of a std::ostream (core's streaming writers): what it writes goes to the file in
+// 64 KiB pieces, so a large file is never held whole in memory.
+bool writeStreamAtomically(const QString& path, const std::function<void(std::ostream&)>& write,
+                           QString* reason);
 
 } // namespace tp::ui
