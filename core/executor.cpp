@@ -7,7 +7,8 @@
 
 namespace tp {
 
-Executor::Executor(const Program& program) : program_(program) {
+Executor::Executor(const Program& program, bool storeTickedSets)
+    : program_(program), storeTickedSets_(storeTickedSets) {
     code_.reserve(program_.exprs.size());
     for (const CompiledExpr& e : program_.exprs)
         code_.push_back(e.lowered().empty() ? nullptr : e.lowered().data());
@@ -70,7 +71,7 @@ void Executor::buildRunNodes() {
 }
 
 std::shared_ptr<const TickWalk> Executor::impliedWalk(const std::vector<std::uint8_t>& assignedByCode) const {
-    if (program_.memory == MemoryKind::JavaScript || program_.root < 0) return nullptr;
+    if (storeTickedSets_ || program_.memory == MemoryKind::JavaScript || program_.root < 0) return nullptr;
     const std::size_t n = program_.nodes.size();
     auto walk = std::make_shared<TickWalk>();
     walk->nodes.resize(n);
@@ -114,6 +115,7 @@ std::shared_ptr<const TickWalk> Executor::impliedWalk(const std::vector<std::uin
 
 void Executor::reset() {
     memory_ = program_.initial;
+    walkedValid_ = false;
     errors_.clear();
     errorTotal_ = 0;
     queuedTexts_.clear();
@@ -182,7 +184,8 @@ void Executor::rewindTo(std::size_t tick) {
     changes_ = trace_.changesAt(tick);
     textChanges_ = js_ ? textTrace_.changesAt(tick) : std::vector<TextTrace::Change>();
     std::fill(ticked_.begin(), ticked_.end(), 0);
-    if (tick > 0) {
+    walkedValid_ = false;
+    if (tick > 0 && !walk_) {
         const std::vector<char> ticked = trace_.tickedAt(tick);
         for (std::size_t n = 0; n < ticked.size(); ++n)
             if (ticked[n]) ticked_[n / 64] |= std::uint64_t(1) << (n % 64);
@@ -204,27 +207,38 @@ double Executor::eval(std::int32_t expr) const {
     return code ? runLowered(code, memory_.data()) : 0.0;
 }
 
-State Executor::tickNode(std::uint32_t i) {
+bool Executor::tickedInLastTick(int node) const {
+    if (node < 0 || static_cast<std::size_t>(node) >= program_.nodes.size()) return false;
+    if (!walk_) return (ticked_[static_cast<std::size_t>(node) / 64] >> (node % 64)) & 1u;
+    if (tickCount_ == 0) return false;
+    if (!walkedValid_) {
+        walked_ = walk_->ticked(memory_);
+        walkedValid_ = true;
+    }
+    return walked_[static_cast<std::size_t>(node)] != 0;
+}
+
+template <bool Mark> State Executor::tickNode(std::uint32_t i) {
     const RunNode& n = run_[i];
-    ticked_[i / 64] |= std::uint64_t(1) << (i % 64);
+    mark<Mark>(i);
     switch (n.kind) {
     case Kind::Sequence:
         for (std::uint32_t k = 0; k < n.count; ++k)
-            if (State s = tickChild(n.children[k]); s != State::Success) return finish(n, s);
+            if (State s = tickChild<Mark>(n.children[k]); s != State::Success) return finish(n, s);
         return finish(n, State::Success);
     case Kind::Selector:
         for (std::uint32_t k = 0; k < n.count; ++k)
-            if (State s = tickChild(n.children[k]); s != State::Failure) return finish(n, s);
+            if (State s = tickChild<Mark>(n.children[k]); s != State::Failure) return finish(n, s);
         return finish(n, State::Failure);
     case Kind::Skipper:
         for (std::uint32_t k = 0; k < n.count; ++k)
-            if (State s = tickChild(n.children[k]); s == State::Success || s == State::Failure)
+            if (State s = tickChild<Mark>(n.children[k]); s == State::Success || s == State::Failure)
                 return finish(n, s);
         return finish(n, State::Running);
     case Kind::Parallel: {
         bool anyFailure = false, anyRunning = false;
         for (std::uint32_t k = 0; k < n.count; ++k) {
-            State s = tickChild(n.children[k]);
+            State s = tickChild<Mark>(n.children[k]);
             anyFailure |= s == State::Failure;
             anyRunning |= s == State::Running;
         }
@@ -247,16 +261,16 @@ State Executor::tickNode(std::uint32_t i) {
         }
         return finish(n, n.fallback);
     case Kind::Rules:
-        return tickRules(i);
+        return tickRules<Mark>(i);
     case Kind::Test:
         return finish(n, runLowered(n.code, memory_.data()) != 0.0 ? n.onTrue : n.fallback);
     }
     return State::Undefined;
 }
 
-State Executor::tickRules(std::uint32_t i) {
+template <bool Mark> State Executor::tickRules(std::uint32_t i) {
     const RunNode& n = run_[i];
-    ticked_[i / 64] |= std::uint64_t(1) << (i % 64);
+    mark<Mark>(i);
     for (std::uint32_t k = 0; k < n.count; ++k)
         if (eval(n.rules[k].expr) != 0.0) return finish(n, n.rules[k].state);
     return finish(n, n.fallback);
@@ -295,7 +309,8 @@ void Executor::recordJsChanges() {
 }
 
 State Executor::tick() {
-    std::fill(ticked_.begin(), ticked_.end(), 0);
+    if (!walk_) std::fill(ticked_.begin(), ticked_.end(), 0);
+    walkedValid_ = false;
     dirty_.clear();
     if (tickCount_ < program_.samples.size())
         for (const auto& [slot, v] : program_.samples[tickCount_]) write(slot, v);
@@ -314,7 +329,10 @@ State Executor::tick() {
         for (std::int32_t slot : dirty_) // samples and writes of node states
             if (slot < program_.js.firstVariable) mirrorState(slot);
     }
-    State s = program_.root >= 0 ? tickNode(static_cast<std::uint32_t>(program_.root)) : State::Undefined;
+    State s = State::Undefined;
+    if (program_.root >= 0)
+        s = walk_ ? tickNode<false>(static_cast<std::uint32_t>(program_.root))
+                  : tickNode<true>(static_cast<std::uint32_t>(program_.root));
     if (js_) {
         recordJsChanges();
         js_->endTick();

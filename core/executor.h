@@ -26,7 +26,9 @@ struct EvalError {
 
 class Executor {
   public:
-    explicit Executor(const Program& program);
+    // `storeTickedSets`: the trace stores every tick's ticked nodes and the executor marks them as it
+    // ticks, even where they follow from the states after the tick (see impliedWalk; tests compare both).
+    explicit Executor(const Program& program, bool storeTickedSets = false);
 
     // Back to the initial memory, before tick 1; the trace is cleared.
     void reset();
@@ -46,7 +48,9 @@ class Executor {
     std::size_t tickCount() const { return tickCount_; }
     const std::vector<double>& memory() const { return memory_; }
     State state(int node) const { return stateFromValue(memory_[program_.nodes[node].stateSlot]); }
-    bool tickedInLastTick(int node) const { return (ticked_[node / 64] >> (node % 64)) & 1u; }
+    // Whether the last tick ticked `node`. Where the ticked nodes follow from the states, they are read off
+    // the memory by the walk at the first question after a tick (not from two threads at once).
+    bool tickedInLastTick(int node) const;
     const Trace& trace() const { return trace_; }
     // JavaScript memory: every variable slot's value text now (state slots: use valueText), and their
     // record (empty on the numeric memory).
@@ -96,20 +100,25 @@ class Executor {
     // them.
     std::shared_ptr<const TickWalk> impliedWalk(const std::vector<std::uint8_t>& assignedByCode) const;
 
-    State tickNode(std::uint32_t node);
+    // `Mark`: each ticked node is marked in ticked_ (when the record stores the sets; else the walk gives
+    // them, and a tick is spared a store a node).
+    template <bool Mark> void mark(std::uint32_t node) {
+        if constexpr (Mark) ticked_[node / 64] |= std::uint64_t(1) << (node % 64);
+    }
+    template <bool Mark> State tickNode(std::uint32_t node);
     // A child is ticked here: a Test inline, other numeric conditions through tickRules, anything else
     // through tickNode. Half or more of a tree's nodes are leaves, and a call of tickNode costs about as
     // much as the condition's own evaluation.
-    State tickChild(std::uint32_t node) {
+    template <bool Mark> State tickChild(std::uint32_t node) {
         const RunNode& n = run_[node];
         if (n.kind == Kind::Test) {
-            ticked_[node / 64] |= std::uint64_t(1) << (node % 64);
+            mark<Mark>(node);
             return finish(n, runLowered(n.code, memory_.data()) != 0.0 ? n.onTrue : n.fallback);
         }
-        return n.kind == Kind::Rules ? tickRules(node) : tickNode(node);
+        return n.kind == Kind::Rules ? tickRules<Mark>(node) : tickNode<Mark>(node);
     }
     // Out of line: a call of it saves fewer registers than one of tickNode (a latch's mask is one).
-    State tickRules(std::uint32_t node);
+    template <bool Mark> State tickRules(std::uint32_t node);
     double eval(std::int32_t expr) const; // a numeric expression of the program on the memory now
     void write(std::int32_t slot, double value);
     // A node's state is written only when it changes (most stay the same tick after tick). Skipping the
@@ -142,7 +151,10 @@ class Executor {
     std::vector<std::int32_t> dirty_;      // slots written in this tick
     std::vector<RunNode> run_;             // per node, as Program::nodes
     std::shared_ptr<const TickWalk> walk_; // see impliedWalk
-    std::vector<const FastInstr*> code_;   // per expression: its lowered code, or null
+    bool storeTickedSets_ = false;
+    mutable std::vector<char> walked_;   // with a walk: the last tick's ticked nodes, once asked
+    mutable bool walkedValid_ = false;   // ... for the memory now
+    std::vector<const FastInstr*> code_; // per expression: its lowered code, or null
     std::vector<std::uint64_t> ticked_;
     std::vector<Trace::Change> changes_; // the last tick's
     std::vector<TextTrace::Change> textChanges_;

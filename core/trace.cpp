@@ -508,7 +508,8 @@ std::size_t Trace::memoryBytes() const {
                         checkpointTick_.capacity() * sizeof(std::size_t) + encoded_.capacity() +
                         (set_.capacity() + lastSet_.capacity()) * sizeof(std::uint16_t);
     for (const auto& c : checkpoints_) bytes += c.capacity() * sizeof(double);
-    return bytes;
+    std::lock_guard<std::mutex> held(implied_.lock);
+    return bytes + implied_.flags.capacity(); // the walk is the program's, shared
 }
 
 } // namespace tp

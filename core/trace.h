@@ -16,7 +16,7 @@
 // A record begun with a TickWalk stores no ticked sets at all: which nodes a tick ticked follows from the
 // node states after it (a sequence ticks its children up to the first one that did not succeed, and so
 // on), so it is read off memoryAt(tick). The executor gives one where that holds exactly (see
-// Executor::reset); it is most of the record of a typical tick (issue 13).
+// Executor::impliedWalk); it is most of the record of a typical tick (issue 13).
 #pragma once
 
 #include <algorithm>

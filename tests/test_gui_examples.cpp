@@ -279,7 +279,21 @@ void TestGuiExamples::savingAnExampleSavesACopyWithWhatItReads() {
     QTest::keyClicks(ed, "# fetch");
     QTest::keyClick(w_, Qt::Key_S, Qt::ControlModifier);
     QCOMPARE(w_->session()->path(), fetch);
-    QVERIFY(QFileInfo::exists(mine.filePath("fetch_input.yaml")));
+    QVERIFY(QFileInfo::exists(mine.filePath("robot_fetch_input.yaml"))); // by the name its comments give
+
+    // Never over the copy itself, nor into the examples folder.
+    QVERIFY(w_->openFile(example("patrol.yaml")));
+    const QString clash = mine.filePath("skills_library.yaml");
+    w_->setFileQuestion([&](const QString&, const QString&, const QString&) { return clash; });
+    ed->setFocus();
+    ed->moveCursor(QTextCursor::End);
+    QTest::keyClicks(ed, "# clash");
+    QTest::keyClick(w_, Qt::Key_S, Qt::ControlModifier);
+    QCOMPARE(w_->session()->path(), clash);
+    QVERIFY(w_->statusBar()->currentMessage().contains(QStringLiteral("was not copied")));
+    QFile tree(clash);
+    QVERIFY(tree.open(QIODevice::ReadOnly));
+    QVERIFY(tree.readAll().endsWith("# clash"));
 }
 
 #include "test_gui_examples.moc"

@@ -110,17 +110,32 @@ struct Seen {
     std::vector<std::vector<char>> ticked; // [t - 1] = tick t
 };
 
-// Ticks `ticks` times; before tick t (1-based) queues x = input(t) unless it is NaN.
+// Ticks `ticks` times; before tick t (1-based) queues x = input(t) unless it is NaN. The ticked flags are
+// an executor's that marks every node as it ticks it (storeTickedSets), run beside `ex` on the same inputs
+// (from tick 1: input(t) must give what `ex` was given so far), so that a record that reads them off the
+// states is checked against what was ticked. `ex` must show the same flags and memory.
 template <class Input> void runAndWatch(Executor& ex, Seen& seen, int ticks, Input input) {
     const std::int32_t x = ex.program().slot("x");
+    Executor marked(ex.program(), true);
+    const auto step = [&](Executor& e, std::size_t t) {
+        const double v = input(t);
+        if (!std::isnan(v)) e.queueWrite(x, v);
+        e.tick();
+    };
+    for (std::size_t t = 1; t <= ex.tickCount(); ++t) step(marked, t);
     if (seen.memory.empty()) seen.memory.push_back(ex.memory());
     for (int i = 0; i < ticks; ++i) {
-        const double v = input(ex.tickCount() + 1);
-        if (!std::isnan(v)) ex.queueWrite(x, v);
-        ex.tick();
+        const std::size_t t = ex.tickCount() + 1;
+        step(ex, t);
+        step(marked, t);
         seen.memory.push_back(ex.memory());
+        QVERIFY(std::memcmp(ex.memory().data(), marked.memory().data(),
+                            ex.memory().size() * sizeof(double)) == 0);
         std::vector<char> flags(ex.program().nodes.size());
-        for (std::size_t n = 0; n < flags.size(); ++n) flags[n] = ex.tickedInLastTick(static_cast<int>(n));
+        for (std::size_t n = 0; n < flags.size(); ++n) {
+            flags[n] = marked.tickedInLastTick(static_cast<int>(n));
+            QCOMPARE(ex.tickedInLastTick(static_cast<int>(n)), flags[n] != 0);
+        }
         seen.ticked.push_back(std::move(flags));
     }
 }
@@ -301,6 +316,7 @@ void TestTrace::tickedStoredWhenCodeWritesAState() {
     QVERIFY(b->runnable());
     Executor ex(b->program);
     QVERIFY(!ex.trace().readsTickedOffStates());
+    QVERIFY(!Executor(mustBuild(mixedTree(1))->program, true).trace().readsTickedOffStates());
     Seen seen;
     runAndWatch(ex, seen, 200, randomX(3, 1.0));
     compareTicked(ex.trace(), seen);

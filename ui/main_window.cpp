@@ -545,8 +545,17 @@ bool MainWindow::saveFileAs() {
     }
     const QString path = chooseFile(tr("Save Tree As"), start, tr("Behavior trees (*.yaml *.yml)"), true);
     if (path.isEmpty()) return false;
+    if (example && QFileInfo(QFileInfo(path).absolutePath()).canonicalFilePath() == exampleDir()) {
+        QMessageBox::warning(this, tr("Save As"),
+                             tr("The examples folder is the program's: save your copy in another folder.\n"
+                                "Nothing was lost: the document is still open."));
+        return false;
+    }
     CopiedCompanions companions;
-    if (example) companions = copyExampleCompanions(session_->path(), session_->build(), path);
+    if (example) {
+        session_->settle(); // what was typed last is what is imported
+        companions = copyExampleCompanions(session_->path(), session_->build(), path);
+    }
     QString error;
     if (!session_->saveAs(path, &error)) {
         QMessageBox::warning(this, tr("Save As"),
@@ -613,6 +622,8 @@ void MainWindow::exportExpanded() {
         chooseFile(tr("Export Expanded YAML"), siblingName(session_->path(), "_expanded.yaml"),
                    tr("YAML (*.yaml *.yml)"), true);
     if (path.isEmpty()) return;
+    b = session_->build(); // a build may have been delivered while the dialog was open
+    if (!b || !b->document) return;
     // Streamed a node at a time, as `treeplate-cli expand` writes it: a big tree's expansion is never held
     // whole a second time.
     if (QString reason; !writeStreamAtomically(

@@ -583,6 +583,8 @@ State DocumentSession::shownState(int node) const {
 
 bool DocumentSession::tickedInShownTick(int node) const {
     if (!executor_ || shownTick_ == 0 || node < 0) return false;
+    // The newest tick (while stepping or running) is the executor's own: no step back to read it.
+    if (shownTick_ == executor_->tickCount()) return executor_->tickedInLastTick(node);
     return executor_->trace().wasTicked(shownTick_, static_cast<std::size_t>(node));
 }
 

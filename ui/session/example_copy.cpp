@@ -18,6 +18,11 @@ namespace {
 
 // `from` copied to `to` unless something is there already.
 void copyOne(const QString& from, const QString& to, const QString& shown, CopiedCompanions& out) {
+    if (to == out.copyTarget) {
+        if (out.error.isEmpty())
+            out.error = QObject::tr("%1 was not copied: the copy has its name").arg(shown);
+        return;
+    }
     if (QFileInfo::exists(to)) {
         out.kept << shown;
         return;
@@ -37,8 +42,13 @@ void copyOne(const QString& from, const QString& to, const QString& shown, Copie
 CopiedCompanions copyExampleCompanions(const QString& examplePath, const Build* build,
                                        const QString& copyPath) {
     CopiedCompanions out;
-    const QDir from(QFileInfo(examplePath).absolutePath()), to(QFileInfo(copyPath).absolutePath());
+    // Canonical, as the build's paths of imports and scripts are (an example opened through a symlink).
+    const QString fromPath = QFileInfo(examplePath).canonicalPath();
+    const QString toCanonical = QFileInfo(QFileInfo(copyPath).absolutePath()).canonicalFilePath();
+    const QDir from(fromPath.isEmpty() ? QFileInfo(examplePath).absolutePath() : fromPath);
+    const QDir to(toCanonical.isEmpty() ? QFileInfo(copyPath).absolutePath() : toCanonical);
     if (from == to) return out; // saved in its own folder: everything is there
+    out.copyTarget = to.filePath(QFileInfo(copyPath).fileName());
     QStringList files;
     if (build) {
         for (const std::string& f : build->library.importedFiles) files << QString::fromStdString(f);
@@ -48,15 +58,15 @@ CopiedCompanions copyExampleCompanions(const QString& examplePath, const Build* 
     files.removeDuplicates();
     for (const QString& f : files) {
         const QString rel = from.relativeFilePath(QFileInfo(f).absoluteFilePath());
-        // Only what lies in the example's folder: a built-in or system file is found from anywhere.
+        // Only what lies in the example's folder: a file found in a folder above it (where a relative import
+        // also looks) is not copied, nor found from the copy; no bundled example imports one.
         if (rel.startsWith(QLatin1String("..")) || QDir::isAbsolutePath(rel)) continue;
         copyOne(f, to.filePath(rel), rel, out);
     }
-    const QString samples = from.filePath(QFileInfo(examplePath).completeBaseName() + "_input.yaml");
-    if (QFileInfo::exists(samples)) {
-        const QString name = QFileInfo(copyPath).completeBaseName() + "_input.yaml";
-        copyOne(samples, to.filePath(name), name, out);
-    }
+    // The input samples keep their name: the example's comments give it.
+    const QString samples = QFileInfo(examplePath).completeBaseName() + "_input.yaml";
+    if (QFileInfo::exists(from.filePath(samples)))
+        copyOne(from.filePath(samples), to.filePath(samples), samples, out);
     return out;
 }
 
