@@ -1,5 +1,7 @@
 #include "trace.h"
 
+#include "state.h"
+
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -205,9 +207,9 @@ std::vector<char> TickWalk::ticked(const std::vector<double>& memory) const {
             const std::uint32_t c = children[n.first + k];
             out[c] = 1;
             if (nodes[c].count > 0) reached.push_back(c);
-            const double v = nodes[c].stateSlot < memory.size() ? memory[nodes[c].stateSlot] : 3.0;
-            const unsigned state = v == 0.0 ? 0u : v == 1.0 ? 1u : v == 2.0 ? 2u : 3u;
-            if (!((n.goOn >> state) & 1u)) break;
+            const State s = nodes[c].stateSlot < memory.size() ? stateFromValue(memory[nodes[c].stateSlot])
+                                                               : State::Undefined;
+            if (!((n.goOn >> static_cast<unsigned>(s)) & 1u)) break;
         }
     }
     return out;

@@ -58,7 +58,8 @@ class Trace {
     void begin(const std::vector<double>& initial, std::size_t nodeCount,
                std::shared_ptr<const TickWalk> walk = nullptr);
     // Appends one tick: its changes (slot, new value), the nodes it ticked (node n is bit n % 64 of word
-    // n / 64; at least (nodeCount + 63) / 64 words, any beyond them zero), and memory after it.
+    // n / 64; at least (nodeCount + 63) / 64 words, any beyond them zero; not read with a walk), and memory
+    // after it.
     void record(const std::vector<Change>& changes, std::span<const std::uint64_t> tickedBits,
                 const std::vector<double>& memoryAfter);
     // Forgets every tick after `tick` (a new history starts from there).

@@ -545,7 +545,7 @@ bool MainWindow::saveFileAs() {
     }
     const QString path = chooseFile(tr("Save Tree As"), start, tr("Behavior trees (*.yaml *.yml)"), true);
     if (path.isEmpty()) return false;
-    if (example && QFileInfo(QFileInfo(path).absolutePath()).canonicalFilePath() == exampleDir()) {
+    if (example && isBundledExample(path)) {
         QMessageBox::warning(this, tr("Save As"),
                              tr("The examples folder is the program's: save your copy in another folder.\n"
                                 "Nothing was lost: the document is still open."));

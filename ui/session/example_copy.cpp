@@ -11,12 +11,14 @@ namespace tp::ui {
 
 bool isBundledExample(const QString& path) {
     const QString dir = exampleDir();
-    return !dir.isEmpty() && !path.isEmpty() && QFileInfo(path).canonicalPath() == dir;
+    // By its folder, so that a file not written yet is asked about too.
+    return !dir.isEmpty() && !path.isEmpty() &&
+           QFileInfo(QFileInfo(path).absolutePath()).canonicalFilePath() == dir;
 }
 
 namespace {
 
-// `from` copied to `to` unless something is there already.
+// `from` copied to `to`, unless something is there already or the copy itself goes there.
 void copyOne(const QString& from, const QString& to, const QString& shown, CopiedCompanions& out) {
     if (to == out.copyTarget) {
         if (out.error.isEmpty())

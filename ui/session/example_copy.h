@@ -14,7 +14,7 @@ struct Build;
 
 namespace tp::ui {
 
-// Whether `path` is one of the bundled examples (a file in exampleDir()).
+// Whether `path` is in the bundled examples' folder, exampleDir() (the file need not exist yet).
 bool isBundledExample(const QString& path);
 
 struct CopiedCompanions {
